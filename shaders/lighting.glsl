@@ -1,0 +1,25 @@
+// Blinn-Phong lighting from the one directional light, in linear RGB, and the
+// conversion to display values (the framebuffer is not sRGB-capable
+// everywhere, so the shaders encode gamma themselves).
+
+// `lit` is 1 where the light reaches the surface, 0 in full shadow.
+vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, float shininess, float lit) {
+    vec3 l = u_light_direction.xyz;
+    vec3 v = normalize(u_eye.xyz - world_pos);
+    vec3 h = normalize(l + v);
+    float n_dot_l = max(dot(n, l), 0.0);
+    // Normalised Blinn-Phong: the highlight keeps its energy as it narrows.
+    float spec = n_dot_l > 0.0 ? specular * (shininess + 8.0) / 25.13 * pow(max(dot(n, h), 0.0), shininess) : 0.0;
+    vec3 direct = (albedo * n_dot_l + vec3(spec) * n_dot_l) * u_light_color.rgb * lit;
+    // Hemisphere ambient: a little more from the sky than from the floor.
+    vec3 ambient = albedo * u_ambient.rgb * (0.75 + 0.25 * n.y);
+    return direct + ambient;
+}
+
+vec3 encode_display(vec3 linear_rgb) {
+    // Reinhard-style shoulder above 0.8 so bright highlights roll off instead of clipping.
+    vec3 c = max(linear_rgb, vec3(0.0));
+    vec3 over = max(c - 0.8, vec3(0.0));
+    c = min(c, vec3(0.8)) + over / (1.0 + over * 5.0);
+    return pow(c, vec3(1.0 / 2.2));
+}

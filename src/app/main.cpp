@@ -1,0 +1,76 @@
+// tribbles: parses the command line, checks what can be checked before any
+// window opens (outputs writable, data found), then hands over to the demo.
+#include <sys/stat.h>
+
+#include <cstdio>
+
+#include "app/app.h"
+#include "app/options.h"
+#include "app/tunables.h"
+#include "core/data_paths.h"
+
+using namespace tribbles;
+
+namespace {
+
+int bad_usage(const std::string& message) {
+    std::fprintf(stderr, "tribbles: %s\n", message.c_str());
+    return 2;
+}
+
+// Features whose issues have not landed yet: reported, not silently ignored.
+const char* unavailable_feature(const Options& o) {
+    if (o.bench) return "--bench";
+    if (!o.beats_path.empty()) return "--beats";
+    if (!o.music.empty()) return "--music";
+    if (o.camera != CameraMode::Free) return "--camera flight/follow";
+    return nullptr;
+}
+
+// Fails early (before an hour of rendering) when an output cannot be written.
+bool check_outputs(const Options& o, std::string* error) {
+    if (!o.screenshot.empty() && !can_create_file(o.screenshot, error)) return false;
+    if (!o.stats_path.empty() && !can_create_file(o.stats_path, error)) return false;
+    if (!o.record_dir.empty()) {
+        if (!is_directory(o.record_dir) && ::mkdir(o.record_dir.c_str(), 0777) != 0) {
+            *error = "cannot create the --record directory " + o.record_dir;
+            return false;
+        }
+        if (!can_create_file(o.record_dir + "/frame_000000.png", error)) return false;
+    }
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    Options options;
+    std::string error;
+    if (!parse_options(argc, argv, &options, &error)) return bad_usage(error);
+    if (options.help) {
+        std::fputs(usage_text().c_str(), stdout);
+        return 0;
+    }
+    if (options.version) {
+        std::printf("tribbles %s\n", TRIBBLES_VERSION);
+        return 0;
+    }
+    Settings settings;
+    register_tunables(settings);
+    for (const std::string& assignment : options.assignments)
+        if (!settings.set_assignment(assignment, &error)) return bad_usage(error);
+    settings.apply_quality(options.quality);
+    if (options.list_settings) {
+        std::fputs(settings.describe().c_str(), stdout);
+        return 0;
+    }
+    if (const char* feature = unavailable_feature(options))
+        return bad_usage(std::string(feature) + " is not available yet");
+
+    DataPaths paths;
+    if (!find_data_paths(argv[0], &paths, &error) || !check_outputs(options, &error)) {
+        std::fprintf(stderr, "tribbles: %s\n", error.c_str());
+        return 1;
+    }
+    return run_demo(options, settings, paths);
+}

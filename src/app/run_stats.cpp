@@ -1,0 +1,82 @@
+#include "app/run_stats.h"
+
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+#include "core/json_writer.h"
+#include "core/summary_stats.h"
+
+namespace tribbles {
+
+void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
+    if (frames_ % stride_ == 0) {
+        if (frame_ms_.size() == kMaxSamples) {
+            std::size_t kept = 0;
+            for (std::size_t i = 0; i < frame_ms_.size(); i += 2) frame_ms_[kept++] = frame_ms_[i];
+            frame_ms_.resize(kept);
+            stride_ *= 2;
+        }
+        if (frame_ms_.capacity() == 0) frame_ms_.reserve(kMaxSamples);
+        frame_ms_.push_back(cpu_ms);
+    }
+    ++frames_;
+    draw_calls_ += c.draw_calls;
+    bodies_drawn_ += c.bodies_drawn;
+    bodies_culled_ += c.bodies_culled;
+}
+
+void RunStats::add_gpu(const gl::GpuFrameResult& r) {
+    if (!r.valid) return;
+    fragments_ += r.fragments;
+    gpu_ms_ += r.gpu_ms;
+    ++gpu_frames_;
+}
+
+std::string RunStats::to_json(const RunInfo& info) const {
+    const Summary ms = summarize(frame_ms_);
+    const double n = frames_ ? double(frames_) : 1.0;
+    const double g = gpu_frames_ ? double(gpu_frames_) : 1.0;
+    JsonWriter j;
+    j.begin_object();
+    j.value("frames", (long long)frames_);
+    j.begin_array("size").value("", info.width).value("", info.height).end_array();
+    j.value("seed", (long long)info.seed); // JSON readers take 64-bit seeds as doubles; fine below 2^53
+    j.value("quality", info.quality);
+    j.value("renderer", info.renderer);
+    j.value("platform", info.platform);
+    j.begin_object("frame_ms").value("median", ms.median).value("p95", ms.p95).value("max", ms.max)
+        .value("mean", ms.mean).end_object();
+    j.begin_object("render")
+        .value("draw_calls", draw_calls_ / n)
+        .value("fragments", fragments_ / g)
+        .value("tribbles_drawn", bodies_drawn_ / n)
+        .value("tribbles_culled", bodies_culled_ / n)
+        .end_object();
+    j.begin_object("camera").begin_array("modes_visited");
+    for (const std::string& m : info.camera_modes) j.value("", m);
+    j.end_array().end_object();
+    if (info.gpu_time) j.value("gpu_ms_mean", gpu_ms_ / g);
+    j.value("gl_errors", (long long)info.gl_errors);
+    j.end_object();
+    return j.str();
+}
+
+bool write_text_file(const std::string& path, const std::string& text, std::string* error) {
+    // Written to a temporary name and renamed, so a reader never sees half a file.
+    const std::string tmp = path + ".tmp";
+    FILE* f = std::fopen(tmp.c_str(), "wb");
+    if (!f) {
+        *error = "cannot write " + path + ": " + std::strerror(errno);
+        return false;
+    }
+    const bool ok = std::fwrite(text.data(), 1, text.size(), f) == text.size();
+    if (std::fclose(f) != 0 || !ok || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        *error = "cannot write " + path + ": " + std::strerror(errno);
+        std::remove(tmp.c_str());
+        return false;
+    }
+    return true;
+}
+
+} // namespace tribbles

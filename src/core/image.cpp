@@ -1,0 +1,52 @@
+#include "core/image.h"
+
+#include <stb_image.h>
+#include <stb_image_write.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+
+namespace tribbles {
+
+void flip_rows(Image& image) {
+    const std::size_t row = std::size_t(image.width) * 4;
+    for (int y = 0; y < image.height / 2; ++y)
+        std::swap_ranges(&image.rgba[y * row], &image.rgba[(y + 1) * row], &image.rgba[(image.height - 1 - y) * row]);
+}
+
+bool write_png(const std::string& path, const Image& image, std::string* error) {
+    if (image.empty()) {
+        *error = "cannot write an empty image to " + path;
+        return false;
+    }
+    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
+        *error = "cannot write " + path + ": " + std::strerror(errno ? errno : EIO);
+        return false;
+    }
+    return true;
+}
+
+bool read_png(const std::string& path, Image* image, std::string* error) {
+    int w = 0, h = 0, channels = 0;
+    unsigned char* data = stbi_load(path.c_str(), &w, &h, &channels, 4);
+    if (!data) {
+        *error = "cannot read image " + path + ": " + (stbi_failure_reason() ? stbi_failure_reason() : "unknown error");
+        return false;
+    }
+    image->width = w;
+    image->height = h;
+    image->rgba.assign(data, data + std::size_t(w) * h * 4);
+    stbi_image_free(data);
+    return true;
+}
+
+bool is_uniform(const Image& image) {
+    if (image.rgba.size() < 4) return true;
+    const std::uint32_t* p = reinterpret_cast<const std::uint32_t*>(image.rgba.data());
+    const std::size_t n = image.rgba.size() / 4;
+    return std::all_of(p, p + n, [&](std::uint32_t v) { return v == p[0]; });
+}
+
+} // namespace tribbles

@@ -1,0 +1,11 @@
+# Thin helpers over OpenGL: the loader that works under GLX and OSMesa, owned
+# GL names, the shader loader, meshes on the GPU, debug output and counters.
+add_library(tribbles_gfx STATIC
+  gl_loader.cpp
+  gl_handles.cpp
+  gl_debug.cpp
+  shader.cpp
+  gpu_mesh.cpp
+  gpu_counters.cpp)
+target_include_directories(tribbles_gfx PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tribbles_gfx PUBLIC GLEW::GLEW glm::glm tribbles_core tribbles_scene)

@@ -1,0 +1,19 @@
+// GL error reporting. With KHR_debug (debug builds, or --set gl.debug=1) the
+// driver's messages are logged as they happen; glGetError is also polled once
+// per frame so a run can report how many errors it saw (a test asserts zero).
+#pragma once
+#include <cstdint>
+
+namespace tribbles::gl {
+
+// Turns on synchronous KHR_debug output to stderr where the context has it.
+void enable_debug_output();
+
+// Drains glGetError(); returns how many errors were pending (and logs them
+// once with `where`).
+int drain_errors(const char* where);
+
+// Errors seen by both paths since start.
+std::uint64_t error_count();
+
+} // namespace tribbles::gl

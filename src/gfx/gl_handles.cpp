@@ -1,0 +1,50 @@
+#include "gfx/gl_handles.h"
+
+#include <cstring>
+
+namespace tribbles::gl {
+
+void label_object(GLenum identifier, GLuint name, const char* label) {
+    if (GLEW_KHR_debug && label) glObjectLabel(identifier, name, GLsizei(std::strlen(label)), label);
+}
+
+Buffer make_buffer(GLenum target, const char* label) {
+    GLuint n = 0;
+    glGenBuffers(1, &n);
+    glBindBuffer(target, n); // a name becomes an object at its first bind
+    label_object(GL_BUFFER, n, label);
+    return Buffer(n);
+}
+
+VertexArray make_vertex_array(const char* label) {
+    GLuint n = 0;
+    glGenVertexArrays(1, &n);
+    glBindVertexArray(n);
+    label_object(GL_VERTEX_ARRAY, n, label);
+    return VertexArray(n);
+}
+
+Texture make_texture(GLenum target, const char* label) {
+    GLuint n = 0;
+    glGenTextures(1, &n);
+    glBindTexture(target, n);
+    label_object(GL_TEXTURE, n, label);
+    return Texture(n);
+}
+
+Framebuffer make_framebuffer(const char* label) {
+    GLuint n = 0;
+    glGenFramebuffers(1, &n);
+    glBindFramebuffer(GL_FRAMEBUFFER, n);
+    label_object(GL_FRAMEBUFFER, n, label);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    return Framebuffer(n);
+}
+
+Query make_query() {
+    GLuint n = 0;
+    glGenQueries(1, &n);
+    return Query(n);
+}
+
+} // namespace tribbles::gl

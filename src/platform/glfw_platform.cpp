@@ -1,0 +1,191 @@
+// A GLFW window with an OpenGL 3.3+ core context (GLX), vsync, resizable,
+// fullscreen on the window's own monitor and back to the exact old geometry.
+#define GLFW_INCLUDE_NONE // GL comes from gfx/gl.h
+#include <GLFW/glfw3.h>
+
+#include <cstdio>
+
+#include "gfx/gl.h"
+#include "platform/platform.h"
+
+namespace tribbles {
+namespace {
+
+std::string g_glfw_error; // last message from GLFW's error callback
+
+void on_glfw_error(int code, const char* description) { g_glfw_error = description ? description : "unknown error"; }
+
+gl::ProcAddress glfw_loader(const char* name) { return glfwGetProcAddress(name); }
+
+bool map_key(int glfw_key, Key* out) {
+    switch (glfw_key) {
+    case GLFW_KEY_W: *out = Key::W; return true;
+    case GLFW_KEY_A: *out = Key::A; return true;
+    case GLFW_KEY_S: *out = Key::S; return true;
+    case GLFW_KEY_D: *out = Key::D; return true;
+    case GLFW_KEY_Q: *out = Key::Q; return true;
+    case GLFW_KEY_E: *out = Key::E; return true;
+    case GLFW_KEY_LEFT_SHIFT:
+    case GLFW_KEY_RIGHT_SHIFT: *out = Key::Shift; return true;
+    case GLFW_KEY_ESCAPE: *out = Key::Escape; return true;
+    case GLFW_KEY_F: *out = Key::F; return true;
+    case GLFW_KEY_M: *out = Key::M; return true;
+    case GLFW_KEY_H: *out = Key::H; return true;
+    case GLFW_KEY_F1: *out = Key::F1; return true;
+    case GLFW_KEY_F12: *out = Key::F12; return true;
+    case GLFW_KEY_TAB: *out = Key::Tab; return true;
+    case GLFW_KEY_N: *out = Key::N; return true;
+    case GLFW_KEY_SPACE: *out = Key::Space; return true;
+    default: return false;
+    }
+}
+
+class GlfwPlatform final : public Platform {
+public:
+    ~GlfwPlatform() override {
+        if (window_) glfwDestroyWindow(window_);
+        glfwTerminate();
+    }
+
+    bool init(const PlatformDesc& desc, std::string* error) {
+        glfwSetErrorCallback(on_glfw_error);
+        if (!glfwInit()) {
+            *error = "cannot open a window: " + g_glfw_error + " (use --headless to render without a display)";
+            return false;
+        }
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, gl::kRequiredMajor);
+        glfwWindowHint(GLFW_CONTEXT_VERSION_MINOR, gl::kRequiredMinor);
+        glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
+        glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
+        glfwWindowHint(GLFW_OPENGL_DEBUG_CONTEXT, desc.debug_context ? GLFW_TRUE : GLFW_FALSE);
+        glfwWindowHint(GLFW_RESIZABLE, GLFW_TRUE);
+        glfwWindowHint(GLFW_DEPTH_BITS, 24);
+        window_ = glfwCreateWindow(desc.width, desc.height, desc.title, nullptr, nullptr);
+        if (!window_) {
+            *error = "cannot create an OpenGL " + std::to_string(gl::kRequiredMajor) + "." +
+                     std::to_string(gl::kRequiredMinor) + " core window: " + g_glfw_error;
+            return false;
+        }
+        glfwSetWindowUserPointer(window_, this);
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
+            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_key(key, action);
+        });
+        glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
+            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
+        });
+        glfwMakeContextCurrent(window_);
+        if (!gl::load_functions(glfw_loader, error)) return false;
+        glfwSwapInterval(desc.vsync ? 1 : 0);
+        if (desc.fullscreen) set_fullscreen(true);
+        set_mouse_captured(true);
+        return true;
+    }
+
+    const char* name() const override { return "window"; }
+    bool headless() const override { return false; }
+
+    void poll(InputFrame* input) override {
+        input_ = input;
+        input->begin_frame();
+        glfwPollEvents();
+        input->close_requested = glfwWindowShouldClose(window_);
+        input_ = nullptr;
+    }
+
+    int width() const override { return framebuffer_size().first; }
+    int height() const override { return framebuffer_size().second; }
+
+    bool read_pixels(Image* out) override {
+        const auto [w, h] = framebuffer_size();
+        if (w <= 0 || h <= 0) return false;
+        *out = Image(w, h);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+        glReadBuffer(GL_BACK);
+        glPixelStorei(GL_PACK_ALIGNMENT, 1);
+        glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out->rgba.data());
+        flip_rows(*out);
+        return true;
+    }
+
+    void present() override { glfwSwapBuffers(window_); }
+    double seconds() const override { return glfwGetTime(); }
+    void wait_events(double timeout) override { glfwWaitEventsTimeout(timeout); }
+
+    void set_fullscreen(bool on) override {
+        if (on == fullscreen()) return;
+        if (on) {
+            glfwGetWindowPos(window_, &saved_x_, &saved_y_);
+            glfwGetWindowSize(window_, &saved_w_, &saved_h_);
+            GLFWmonitor* monitor = monitor_under_window();
+            if (!monitor) return;
+            const GLFWvidmode* mode = glfwGetVideoMode(monitor);
+            glfwSetWindowMonitor(window_, monitor, 0, 0, mode->width, mode->height, mode->refreshRate);
+        } else {
+            glfwSetWindowMonitor(window_, nullptr, saved_x_, saved_y_, saved_w_, saved_h_, 0);
+        }
+    }
+    bool fullscreen() const override { return glfwGetWindowMonitor(window_) != nullptr; }
+
+    void set_mouse_captured(bool on) override {
+        captured_ = on;
+        glfwSetInputMode(window_, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
+        if (on && glfwRawMouseMotionSupported()) glfwSetInputMode(window_, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
+        have_cursor_ = false; // the first position after a change is not a movement
+    }
+    bool mouse_captured() const override { return captured_; }
+
+private:
+    std::pair<int, int> framebuffer_size() const {
+        if (glfwGetWindowAttrib(window_, GLFW_ICONIFIED)) return {0, 0};
+        int w = 0, h = 0;
+        glfwGetFramebufferSize(window_, &w, &h);
+        return {w, h};
+    }
+
+    // The monitor holding the window's centre, else the primary one.
+    GLFWmonitor* monitor_under_window() const {
+        int count = 0;
+        GLFWmonitor** monitors = glfwGetMonitors(&count);
+        const int cx = saved_x_ + saved_w_ / 2, cy = saved_y_ + saved_h_ / 2;
+        for (int i = 0; i < count; ++i) {
+            int mx = 0, my = 0;
+            glfwGetMonitorPos(monitors[i], &mx, &my);
+            const GLFWvidmode* mode = glfwGetVideoMode(monitors[i]);
+            if (mode && cx >= mx && cx < mx + mode->width && cy >= my && cy < my + mode->height) return monitors[i];
+        }
+        return glfwGetPrimaryMonitor();
+    }
+
+    void on_key(int glfw_key, int action) {
+        Key key;
+        if (!input_ || !map_key(glfw_key, &key) || action == GLFW_REPEAT) return;
+        input_->held[int(key)] = action == GLFW_PRESS;
+        if (action == GLFW_PRESS) input_->pressed.push_back(key);
+    }
+
+    void on_cursor(double x, double y) {
+        if (input_ && have_cursor_ && captured_) {
+            input_->mouse_dx += x - cursor_x_;
+            input_->mouse_dy += y - cursor_y_;
+        }
+        cursor_x_ = x;
+        cursor_y_ = y;
+        have_cursor_ = true;
+    }
+
+    GLFWwindow* window_ = nullptr;
+    InputFrame* input_ = nullptr; // valid only inside poll()
+    bool captured_ = false, have_cursor_ = false;
+    double cursor_x_ = 0, cursor_y_ = 0;
+    int saved_x_ = 0, saved_y_ = 0, saved_w_ = 0, saved_h_ = 0;
+};
+
+} // namespace
+
+std::unique_ptr<Platform> create_window_platform(const PlatformDesc& desc, std::string* error) {
+    auto platform = std::make_unique<GlfwPlatform>();
+    if (!platform->init(desc, error)) return nullptr;
+    return platform;
+}
+
+} // namespace tribbles

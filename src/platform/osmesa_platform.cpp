@@ -1,0 +1,93 @@
+// Headless rendering: an OSMesa (llvmpipe) OpenGL core context drawing into
+// a buffer in memory. No display, no GPU, no audio device needed.
+#include "gfx/gl.h"
+
+// glew.h undefines GLAPI at its end; osmesa.h needs it (PLATFORM.md).
+#ifndef GLAPI
+#define GLAPI extern
+#endif
+#include <GL/osmesa.h>
+
+#include <chrono>
+#include <cstring>
+
+#include "platform/platform.h"
+
+namespace tribbles {
+namespace {
+
+gl::ProcAddress osmesa_loader(const char* name) { return OSMesaGetProcAddress(name); }
+
+class OsMesaPlatform final : public Platform {
+public:
+    ~OsMesaPlatform() override {
+        if (context_) OSMesaDestroyContext(context_);
+    }
+
+    bool init(const PlatformDesc& desc, std::string* error) {
+        width_ = desc.width;
+        height_ = desc.height;
+        pixels_.assign(std::size_t(width_) * height_ * 4, 0);
+        // Ask for the newest core profile first; 3.3 is what the renderer needs.
+        const int versions[][2] = {{4, 5}, {gl::kRequiredMajor, gl::kRequiredMinor}};
+        for (const auto& v : versions) {
+            const int attribs[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24, OSMESA_STENCIL_BITS, 8,
+                                   OSMESA_PROFILE, OSMESA_CORE_PROFILE, OSMESA_CONTEXT_MAJOR_VERSION, v[0],
+                                   OSMESA_CONTEXT_MINOR_VERSION, v[1], 0};
+            context_ = OSMesaCreateContextAttribs(attribs, nullptr);
+            if (context_) break;
+        }
+        if (!context_) {
+            *error = "OSMesa cannot create an OpenGL 3.3 core context";
+            return false;
+        }
+        if (!OSMesaMakeCurrent(context_, pixels_.data(), GL_UNSIGNED_BYTE, width_, height_)) {
+            *error = "OSMesa cannot make a " + std::to_string(width_) + "x" + std::to_string(height_) +
+                     " buffer current (too large?)";
+            return false;
+        }
+        return gl::load_functions(osmesa_loader, error);
+    }
+
+    const char* name() const override { return "osmesa"; }
+    bool headless() const override { return true; }
+    void poll(InputFrame* input) override { input->begin_frame(); }
+    int width() const override { return width_; }
+    int height() const override { return height_; }
+
+    bool read_pixels(Image* out) override {
+        glFinish();
+        *out = Image(width_, height_);
+        std::memcpy(out->rgba.data(), pixels_.data(), pixels_.size());
+        flip_rows(*out); // OSMesa's rows run bottom-up, like GL's
+        return true;
+    }
+
+    // glFinish makes the frame's cost land in this frame's time.
+    void present() override { glFinish(); }
+
+    double seconds() const override {
+        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
+    }
+    void wait_events(double) override {}
+    void set_fullscreen(bool) override {}
+    bool fullscreen() const override { return false; }
+    void set_mouse_captured(bool) override {}
+    bool mouse_captured() const override { return false; }
+
+private:
+    OSMesaContext context_ = nullptr;
+    int width_ = 0, height_ = 0;
+    std::vector<unsigned char> pixels_;
+    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
+};
+
+} // namespace
+
+std::unique_ptr<Platform> create_headless_platform(const PlatformDesc& desc, std::string* error) {
+    auto platform = std::make_unique<OsMesaPlatform>();
+    if (!platform->init(desc, error)) return nullptr;
+    return platform;
+}
+
+} // namespace tribbles

@@ -1,0 +1,50 @@
+// The one interface between the demo and its OpenGL context: a GLFW window or
+// an OSMesa buffer in memory. Both load GL through gfx/gl.h, so the renderer
+// above is the same code either way.
+#pragma once
+#include <memory>
+#include <string>
+
+#include "core/image.h"
+#include "core/input.h"
+
+namespace tribbles {
+
+struct PlatformDesc {
+    int width = 1280, height = 720;  // framebuffer size in pixels
+    bool fullscreen = false;
+    bool vsync = true;
+    bool debug_context = false;      // KHR_debug output (debug builds)
+    const char* title = "Tribbles";
+};
+
+class Platform {
+public:
+    virtual ~Platform() = default;
+
+    virtual const char* name() const = 0;      // "window" or "osmesa"
+    virtual bool headless() const = 0;
+    // Gathers input since the last call into *input (held keys are kept).
+    virtual void poll(InputFrame* input) = 0;
+    // Size to render at; 0x0 while a window is minimised (skip the frame).
+    virtual int width() const = 0;
+    virtual int height() const = 0;
+    // Reads the frame just drawn (call before present), top row first.
+    virtual bool read_pixels(Image* out) = 0;
+    virtual void present() = 0;
+    // Monotonic seconds since start (real time, also when headless).
+    virtual double seconds() const = 0;
+    // Blocks until an event or the timeout (used while minimised).
+    virtual void wait_events(double timeout_seconds) = 0;
+
+    virtual void set_fullscreen(bool on) = 0;
+    virtual bool fullscreen() const = 0;
+    virtual void set_mouse_captured(bool on) = 0;
+    virtual bool mouse_captured() const = 0;
+};
+
+// Both return nullptr with one line in *error when no context can be had.
+std::unique_ptr<Platform> create_window_platform(const PlatformDesc& desc, std::string* error);
+std::unique_ptr<Platform> create_headless_platform(const PlatformDesc& desc, std::string* error);
+
+} // namespace tribbles

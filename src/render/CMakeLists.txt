@@ -1,0 +1,8 @@
+# The passes that draw a frame, in order; each owns its GL objects and sets
+# every piece of GL state it relies on.
+add_library(tribbles_render STATIC
+  renderer.cpp
+  frame_uniforms.cpp
+  room_pass.cpp
+  body_pass.cpp)
+target_link_libraries(tribbles_render PUBLIC tribbles_gfx tribbles_camera tribbles_scene tribbles_core)

@@ -1,0 +1,70 @@
+#include "render/body_pass.h"
+
+#include "camera/frustum.h"
+#include "render/frame_uniforms.h"
+
+namespace tribbles {
+
+// Quads per cube edge of the body sphere: 16 keeps silhouettes round at
+// close range (3072 triangles per body).
+constexpr int kSphereSubdivisions = 16;
+// Per instance: position+radius, orientation quaternion (xyzw), colour.
+constexpr int kFloatsPerInstance = 12;
+
+bool BodyPass::init(const std::string& shader_dir, bool cull_enabled, std::string* error) {
+    cull = cull_enabled;
+    program = gl::build_program({shader_dir, "body", {}}, error);
+    if (!program) return false;
+    FrameUniforms::attach(program);
+    sphere = gl::upload_mesh(make_cube_sphere(kSphereSubdivisions), "body sphere");
+    glBindVertexArray(sphere.vao.get());
+    instances = gl::make_buffer(GL_ARRAY_BUFFER, "body instances");
+    for (GLuint i = 0; i < 3; ++i) {
+        const GLuint location = gl::attrib::kFirstInstance + i;
+        glEnableVertexAttribArray(location);
+        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, kFloatsPerInstance * sizeof(float),
+                              reinterpret_cast<void*>(i * 4 * sizeof(float)));
+        glVertexAttribDivisor(location, 1);
+    }
+    glBindVertexArray(0);
+    return true;
+}
+
+void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
+    const Frustum frustum = Frustum::from_matrix(view.projection * view.view);
+    staging.clear();
+    int drawn = 0;
+    for (const BodyInstance& b : view.bodies) {
+        if (cull && !frustum.intersects_sphere(b.position, b.radius)) {
+            counters->bodies_culled += 1;
+            continue;
+        }
+        const float data[kFloatsPerInstance] = {b.position.x,      b.position.y,      b.position.z,
+                                                b.radius,          b.orientation.x,   b.orientation.y,
+                                                b.orientation.z,   b.orientation.w,   b.color.r,
+                                                b.color.g,         b.color.b,         1.0f};
+        staging.insert(staging.end(), data, data + kFloatsPerInstance);
+        ++drawn;
+    }
+    counters->bodies_drawn += drawn;
+    if (drawn == 0) return;
+
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glDisable(GL_BLEND);
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glUseProgram(program.get());
+    glBindBuffer(GL_ARRAY_BUFFER, instances.get());
+    // Orphan and refill: the driver hands out fresh storage instead of
+    // waiting for last frame's draw to finish with the old one.
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging.size() * sizeof(float)), staging.data(), GL_STREAM_DRAW);
+    glBindVertexArray(sphere.vao.get());
+    glDrawElementsInstanced(GL_TRIANGLES, sphere.index_count, GL_UNSIGNED_INT, nullptr, drawn);
+    counters->draw_calls += 1;
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+} // namespace tribbles

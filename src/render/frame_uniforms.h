@@ -1,0 +1,23 @@
+// The per-frame values every program reads (camera, light, clock), uploaded
+// once per frame into one uniform buffer bound at kFrameBinding. Its layout
+// matches `uniform Frame` in shaders/frame.glsl (std140).
+#pragma once
+#include "gfx/gl_handles.h"
+#include "render/frame_view.h"
+
+namespace tribbles {
+
+constexpr GLuint kFrameBinding = 0;
+
+class FrameUniforms {
+public:
+    void init();
+    void upload(const FrameView& view);
+    // Connects a program's `Frame` block to the buffer's binding point.
+    static void attach(const gl::Program& program);
+
+private:
+    gl::Buffer buffer_;
+};
+
+} // namespace tribbles

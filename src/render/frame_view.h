@@ -1,0 +1,38 @@
+// Everything the renderer needs to know about one frame, filled by the update
+// phase (simulation, camera, light) and only read by the draw phase.
+#pragma once
+#include <vector>
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace tribbles {
+
+struct BodyInstance {
+    glm::vec3 position;      // world, interpolated between physics steps
+    float radius;
+    glm::quat orientation;   // model to world
+    glm::vec3 color;         // linear RGB
+};
+
+struct FrameView {
+    int width = 0, height = 0; // framebuffer pixels
+    glm::mat4 view{1}, projection{1};
+    glm::vec3 eye{0};
+    glm::vec3 light_direction{0, 1, 0}; // unit vector from surfaces toward the light
+    glm::vec3 light_color{1};
+    glm::vec3 ambient_color{0.1f};
+    double time = 0;                    // demo clock, seconds
+    float beat = 0;                     // music's beat energy, 0..1
+    std::vector<BodyInstance> bodies;   // reused every frame (no reallocation)
+};
+
+// What the renderer did, for --stats and the overlay.
+struct RenderCounters {
+    int draw_calls = 0;
+    int bodies_drawn = 0;
+    int bodies_culled = 0;
+};
+
+} // namespace tribbles

@@ -1,0 +1,46 @@
+#include "render/renderer.h"
+
+#include "core/settings.h"
+
+namespace tribbles {
+
+// Background seen above the walls: a dusky blue, in display (sRGB) values.
+constexpr float kClearColor[3] = {0.10f, 0.12f, 0.16f};
+
+bool Renderer::init(const RendererDesc& desc, std::string* error) {
+    const GLubyte* name = glGetString(GL_RENDERER);
+    renderer_name_ = name ? reinterpret_cast<const char*>(name) : "unknown";
+    wait_for_counters_ = desc.wait_for_counters;
+    frame_uniforms_.init();
+    const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
+                          renderer_name_.find("softpipe") != std::string::npos;
+    counters_.init(software);
+    if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
+    if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), error)) return false;
+    return true;
+}
+
+void Renderer::draw(const FrameView& view, RenderCounters* counters) {
+    counters_.begin_frame();
+    frame_uniforms_.upload(view);
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, view.width, view.height);
+    glDisable(GL_SCISSOR_TEST);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glDepthMask(GL_TRUE);
+    glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
+    glClearDepth(1.0);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+
+    // Bodies before the room: they stand in front of it, so the room's
+    // fragments behind them fail the depth test instead of being shaded.
+    bodies_.draw(view, counters);
+    room_.draw(counters);
+
+    counters_.end_frame();
+}
+
+gl::GpuFrameResult Renderer::collect_counters() { return counters_.collect(wait_for_counters_); }
+
+} // namespace tribbles

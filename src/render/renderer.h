@@ -1,0 +1,43 @@
+// Draws one frame: clears, then the passes in order (room, bodies), inside a
+// pair of GPU counter queries. Later passes (shadow map, fur, overlay) join
+// here; each keeps its own GL objects and state.
+#pragma once
+#include <string>
+
+#include "gfx/gpu_counters.h"
+#include "render/body_pass.h"
+#include "render/frame_uniforms.h"
+#include "render/room_pass.h"
+#include "scene/room.h"
+
+namespace tribbles {
+
+class Settings;
+
+struct RendererDesc {
+    std::string shader_dir;
+    const Room* room = nullptr;
+    const Settings* settings = nullptr;
+    bool wait_for_counters = false; // headless: read GPU counters every frame
+};
+
+class Renderer {
+public:
+    bool init(const RendererDesc& desc, std::string* error);
+    void draw(const FrameView& view, RenderCounters* counters);
+    // GPU counters of a finished frame (possibly a few frames old).
+    gl::GpuFrameResult collect_counters();
+    const char* gl_renderer() const { return renderer_name_.c_str(); }
+    bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
+    bool has_gpu_time() const { return counters_.has_gpu_time(); }
+
+private:
+    FrameUniforms frame_uniforms_;
+    RoomPass room_;
+    BodyPass bodies_;
+    gl::GpuCounters counters_;
+    std::string renderer_name_;
+    bool wait_for_counters_ = false;
+};
+
+} // namespace tribbles
