@@ -141,6 +141,9 @@ bool App::finish(std::string* error) {
     }
     if (!options.stats_path.empty()) {
         info.gl_errors = gl::error_count();
+        for (int i = 0; i < 3; ++i) info.camera_position[i] = camera.position[i];
+        info.camera_yaw = camera.yaw;
+        info.camera_pitch = camera.pitch;
         if (!write_text_file(options.stats_path, stats.to_json(info), error)) return false;
     }
     return true;

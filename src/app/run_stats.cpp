@@ -55,7 +55,12 @@ std::string RunStats::to_json(const RunInfo& info) const {
         .end_object();
     j.begin_object("camera").begin_array("modes_visited");
     for (const std::string& m : info.camera_modes) j.value("", m);
-    j.end_array().end_object();
+    j.end_array();
+    j.begin_array("position");
+    for (float c : info.camera_position) j.value("", double(c));
+    j.end_array();
+    j.value("yaw", double(info.camera_yaw)).value("pitch", double(info.camera_pitch));
+    j.end_object();
     if (info.gpu_time) j.value("gpu_ms_mean", gpu_ms_ / g);
     j.value("gl_errors", (long long)info.gl_errors);
     j.end_object();

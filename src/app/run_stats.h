@@ -15,6 +15,8 @@ struct RunInfo {
     std::uint64_t seed = 0;
     std::string quality, renderer, platform;
     std::vector<std::string> camera_modes; // in the order visited
+    float camera_position[3] = {0, 0, 0};  // where the camera ended
+    float camera_yaw = 0, camera_pitch = 0;
     std::uint64_t gl_errors = 0;
     bool gpu_time = false; // the renderer's timer queries are trustworthy
 };

@@ -1,0 +1,82 @@
+// Test helper: compares PNGs for the golden-image tests.
+//   image_tool compare GOLDEN ACTUAL DIFF [MIN_PSNR MAX_FRACTION_OFF THRESHOLD]
+//   image_tool identical A B
+//   image_tool not-blank IMAGE [WIDTHxHEIGHT]
+// Exit 0 when the check holds, 1 when it does not, 2 on bad usage.
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "core/image_compare.h"
+
+using namespace tribbles;
+
+namespace {
+
+bool load(const char* path, Image* img) {
+    std::string error;
+    if (read_png(path, img, &error)) return true;
+    std::fprintf(stderr, "%s\n", error.c_str());
+    return false;
+}
+
+int compare(int argc, char** argv) {
+    if (argc < 5) return 2;
+    const double min_psnr = argc > 5 ? std::atof(argv[5]) : 40.0;
+    const double max_off = argc > 6 ? std::atof(argv[6]) : 0.001;
+    const int threshold = argc > 7 ? std::atoi(argv[7]) : 8;
+    Image golden, actual;
+    if (!load(argv[2], &golden) || !load(argv[3], &actual)) return 1;
+    if (golden.width != actual.width || golden.height != actual.height) {
+        std::fprintf(stderr, "size differs: golden %dx%d, actual %dx%d\n", golden.width, golden.height, actual.width,
+                     actual.height);
+        return 1;
+    }
+    const ImageDifference d = compare_images(golden, actual, threshold);
+    const bool ok = d.psnr_db >= min_psnr && d.fraction_off <= max_off;
+    std::printf("PSNR %.2f dB (need >= %.1f), %.4f%% of pixels off by more than %d/255 (need <= %.4f%%), worst %g/255\n",
+                d.psnr_db, min_psnr, d.fraction_off * 100, threshold, max_off * 100, d.max_channel_error);
+    if (!ok) {
+        std::string error;
+        if (write_png(argv[4], d.diff, &error)) std::printf("actual: %s\ndiff:   %s\n", argv[3], argv[4]);
+        else std::fprintf(stderr, "%s\n", error.c_str());
+    }
+    return ok ? 0 : 1;
+}
+
+int identical(int argc, char** argv) {
+    Image a, b;
+    if (argc < 4 || !load(argv[2], &a) || !load(argv[3], &b)) return argc < 4 ? 2 : 1;
+    const bool same = a.width == b.width && a.height == b.height && a.rgba == b.rgba;
+    if (!same) std::printf("%s and %s differ\n", argv[2], argv[3]);
+    return same ? 0 : 1;
+}
+
+int not_blank(int argc, char** argv) {
+    Image img;
+    if (argc < 3 || !load(argv[2], &img)) return argc < 3 ? 2 : 1;
+    if (argc > 3) {
+        int w = 0, h = 0;
+        if (std::sscanf(argv[3], "%dx%d", &w, &h) != 2 || w != img.width || h != img.height) {
+            std::printf("%s is %dx%d, expected %s\n", argv[2], img.width, img.height, argv[3]);
+            return 1;
+        }
+    }
+    if (is_uniform(img)) {
+        std::printf("%s is blank (one colour)\n", argv[2]);
+        return 1;
+    }
+    return 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const std::string cmd = argc > 1 ? argv[1] : "";
+    int r = 2;
+    if (cmd == "compare") r = compare(argc, argv);
+    else if (cmd == "identical") r = identical(argc, argv);
+    else if (cmd == "not-blank") r = not_blank(argc, argv);
+    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|not-blank ...\n");
+    return r;
+}

@@ -1,0 +1,83 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include <glm/geometric.hpp>
+
+#include "camera/free_fly_camera.h"
+#include "core/rng.h"
+
+using namespace tribbles;
+
+TEST(FreeFlyCamera, PitchIsClampedShortOfVertical) {
+    FreeFlyCamera cam;
+    FlyControls c;
+    c.look = glm::vec2(0, -1e6f); // far past straight up
+    cam.update(c, 0.016);
+    EXPECT_LE(cam.pitch, FreeFlyCamera::kMaxPitch);
+    EXPECT_LT(std::fabs(cam.forward().y), 1.0f);
+    c.look = glm::vec2(0, 1e6f);
+    cam.update(c, 0.016);
+    EXPECT_GE(cam.pitch, -FreeFlyCamera::kMaxPitch);
+}
+
+TEST(FreeFlyCamera, NeverRollsAfterManyRandomMouseMoves) {
+    FreeFlyCamera cam;
+    Rng rng(7);
+    for (int i = 0; i < 20000; ++i) {
+        FlyControls c;
+        c.look = glm::vec2(rng.uniform(-400, 400), rng.uniform(-400, 400));
+        cam.update(c, 0.016);
+        const glm::mat4 v = cam.view_matrix();
+        const glm::vec3 camera_right(v[0][0], v[1][0], v[2][0]);
+        ASSERT_NEAR(camera_right.y, 0.0f, 1e-5f) << "the horizon tilted at move " << i;
+        ASSERT_TRUE(std::isfinite(cam.yaw) && std::isfinite(cam.pitch));
+    }
+}
+
+TEST(FreeFlyCamera, SpeedDoesNotDependOnFrameRate) {
+    FlyControls forward;
+    forward.move.z = 1;
+    FreeFlyCamera at30, at240;
+    for (int i = 0; i < 30; ++i) at30.update(forward, 1.0 / 30);
+    for (int i = 0; i < 240; ++i) at240.update(forward, 1.0 / 240);
+    EXPECT_NEAR(glm::distance(at30.position, at240.position), 0.0f, 1e-4f);
+    EXPECT_NEAR(glm::distance(at30.position, FreeFlyCamera().position), at30.speed, 1e-3f);
+}
+
+TEST(FreeFlyCamera, DiagonalsAreNotFaster) {
+    FlyControls diagonal;
+    diagonal.move = glm::vec3(1, 1, 1);
+    FreeFlyCamera cam;
+    cam.pitch = 0; // level: right, up and forward are orthonormal
+    const glm::vec3 start = cam.position;
+    cam.update(diagonal, 1.0);
+    EXPECT_NEAR(glm::distance(start, cam.position), 0.25f * cam.speed, 1e-4f); // dt capped at 0.25 s
+}
+
+TEST(FreeFlyCamera, StaysFiniteOverHoursAndBogusInput) {
+    FreeFlyCamera cam;
+    FlyControls c;
+    c.look = glm::vec2(3.7f, 0.0f);
+    for (int i = 0; i < 60 * 60 * 60; ++i) cam.update(c, 1.0 / 60); // an hour of turning
+    EXPECT_LE(std::fabs(cam.yaw), float(M_PI) + 1e-3f);
+    c.look = glm::vec2(NAN, INFINITY);
+    c.move = glm::vec3(NAN, 0, INFINITY);
+    cam.update(c, NAN);
+    cam.update(c, 1e30);
+    EXPECT_TRUE(std::isfinite(cam.yaw) && std::isfinite(cam.pitch));
+    EXPECT_TRUE(std::isfinite(cam.position.x) && std::isfinite(cam.position.y) && std::isfinite(cam.position.z));
+}
+
+TEST(FlyControls, KeysMapToMovement) {
+    InputFrame in;
+    in.held[int(Key::W)] = true;
+    in.held[int(Key::Q)] = true;
+    in.held[int(Key::A)] = true;
+    in.held[int(Key::Shift)] = true;
+    in.mouse_dx = 5;
+    const FlyControls c = fly_controls_from_input(in);
+    EXPECT_EQ(c.move, glm::vec3(-1, 1, 1));
+    EXPECT_TRUE(c.fast);
+    EXPECT_EQ(c.look.x, 5.0f);
+}
