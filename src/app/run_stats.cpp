@@ -41,7 +41,7 @@ std::string RunStats::to_json(const RunInfo& info) const {
     j.begin_object();
     j.value("frames", (long long)frames_);
     j.begin_array("size").value("", info.width).value("", info.height).end_array();
-    j.value("seed", (long long)info.seed); // JSON readers take 64-bit seeds as doubles; fine below 2^53
+    j.value("seed", (unsigned long long)info.seed);
     j.value("quality", info.quality);
     j.value("renderer", info.renderer);
     j.value("platform", info.platform);

@@ -90,6 +90,11 @@ JsonWriter& JsonWriter::value(std::string_view k, long long v) {
     return *this;
 }
 
+JsonWriter& JsonWriter::value(std::string_view k, unsigned long long v) {
+    raw(k, std::to_string(v));
+    return *this;
+}
+
 JsonWriter& JsonWriter::value(std::string_view k, std::string_view v) {
     raw(k, json_escape(v));
     return *this;

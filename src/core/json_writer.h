@@ -17,6 +17,7 @@ public:
     JsonWriter& value(std::string_view key, double v);
     JsonWriter& value(std::string_view key, long long v);
     JsonWriter& value(std::string_view key, int v) { return value(key, (long long)v); }
+    JsonWriter& value(std::string_view key, unsigned long long v);
     JsonWriter& value(std::string_view key, std::string_view v);
     JsonWriter& value(std::string_view key, const char* v) { return value(key, std::string_view(v)); }
     JsonWriter& value(std::string_view key, bool v);
