@@ -8,6 +8,7 @@
 #   cmake --build build --target update-goldens
 set(GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(GOLDEN_OUT ${TEST_OUT}/golden)
+file(MAKE_DIRECTORY ${GOLDEN_OUT})
 add_custom_target(update-goldens COMMENT "Rewriting tests/golden/*.png")
 add_dependencies(update-goldens tribbles)
 
