@@ -33,6 +33,7 @@ void HoppingSpheres::init(std::uint64_t seed, int count, const Room& room) {
 
 void HoppingSpheres::step(double dt) {
     time_ += dt;
+    step_ = dt > 0 ? dt : step_;
     previous_ = current_;
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
         const Sphere& s = spheres_[i];
@@ -45,7 +46,8 @@ void HoppingSpheres::interpolate(double alpha, std::vector<BodyInstance>* out) c
     out->clear();
     for (std::size_t i = 0; i < spheres_.size(); ++i) {
         const glm::vec3 p = glm::mix(previous_[i], current_[i], float(alpha));
-        out->push_back({p, spheres_[i].radius, glm::quat(1, 0, 0, 0), spheres_[i].color});
+        const glm::vec3 velocity = (current_[i] - previous_[i]) / float(step_);
+        out->push_back({p, spheres_[i].radius, glm::quat(1, 0, 0, 0), spheres_[i].color, velocity, std::uint32_t(i)});
     }
 }
 

@@ -25,7 +25,7 @@ private:
     };
     std::vector<Sphere> spheres_;
     std::vector<glm::vec3> previous_, current_;
-    double time_ = 0;
+    double time_ = 0, step_ = 1.0 / 120.0;
 };
 
 } // namespace tribbles

@@ -61,6 +61,11 @@ std::string RunStats::to_json(const RunInfo& info) const {
     j.end_array();
     j.value("yaw", double(info.camera_yaw)).value("pitch", double(info.camera_pitch));
     j.end_object();
+    for (const auto& [name, write] : info.sections) {
+        j.begin_object(name);
+        write(j);
+        j.end_object();
+    }
     if (info.gpu_time) j.value("gpu_ms_mean", gpu_ms_ / g);
     j.value("gl_errors", (long long)info.gl_errors);
     j.end_object();

@@ -2,9 +2,11 @@
 // JSON of SPEC §4 when the run ends, however it ends.
 #pragma once
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
+#include "core/json_writer.h"
 #include "gfx/gpu_counters.h"
 #include "render/frame_view.h"
 
@@ -19,6 +21,9 @@ struct RunInfo {
     float camera_yaw = 0, camera_pitch = 0;
     std::uint64_t gl_errors = 0;
     bool gpu_time = false; // the renderer's timer queries are trustworthy
+    // More top-level objects from subsystems ("physics", "audio", ...): each
+    // writes its members into the object opened under its name.
+    std::vector<std::pair<std::string, std::function<void(JsonWriter&)>>> sections;
 };
 
 class RunStats {
