@@ -12,7 +12,8 @@ add_executable(tribbles_unit_tests
   unit/json_writer_test.cpp
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
-  unit/shader_log_test.cpp)
+  unit/shader_log_test.cpp
+  unit/closed_bspline_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 

@@ -7,7 +7,8 @@ add_library(tribbles_core STATIC
   image_compare.cpp
   json_writer.cpp
   data_paths.cpp
-  summary_stats.cpp)
+  summary_stats.cpp
+  closed_bspline.cpp)
 target_include_directories(tribbles_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(tribbles_core PRIVATE
