@@ -13,7 +13,11 @@ add_executable(tribbles_unit_tests
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
   unit/shader_log_test.cpp
-  unit/closed_bspline_test.cpp)
+  unit/closed_bspline_test.cpp
+  unit/flight_path_test.cpp
+  unit/follow_camera_test.cpp
+  unit/camera_rig_test.cpp
+  unit/overlay_layout_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -95,7 +99,9 @@ find_program(IMPORT import)
 if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.keys_mouse_escape
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window)
-  set_tests_properties(window.keys_mouse_escape PROPERTIES LABELS window TIMEOUT 120 RUN_SERIAL ON)
+  # Exit 77: a tool went missing after configuring; reported as skipped.
+  set_tests_properties(window.keys_mouse_escape PROPERTIES LABELS window TIMEOUT 180 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()

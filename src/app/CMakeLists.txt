@@ -5,6 +5,7 @@ add_library(tribbles_app STATIC
   tunables.cpp
   run_stats.cpp
   quit_signal.cpp
+  controls.cpp
   hopping_spheres.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC

@@ -1,19 +1,22 @@
 // The frame loop: poll input -> advance the clock -> step the simulation at a
-// fixed rate -> move the camera -> draw -> present -> outputs. Update never
-// draws and draw never updates: everything draw needs is in FrameView.
+// fixed rate -> move the camera -> draw (overlay last) -> outputs -> present.
+// Update never draws and draw never updates: everything draw needs is in
+// FrameView.
 #include "app/app.h"
 
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <ctime>
 #include <memory>
 
 #include <glm/ext/matrix_clip_space.hpp>
 
+#include "app/controls.h"
 #include "app/hopping_spheres.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
-#include "camera/free_fly_camera.h"
+#include "camera/camera_rig.h"
 #include "core/fixed_step_clock.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
@@ -39,7 +42,7 @@ struct App {
     std::unique_ptr<Platform> platform;
     Room room;
     HoppingSpheres bodies;
-    FreeFlyCamera camera;
+    CameraRig camera{room, options.camera};
     Renderer renderer;
     FixedStepClock clock{120, 16};
     InputFrame input;
@@ -50,9 +53,17 @@ struct App {
     std::uint64_t frame = 0;
     double last_seconds = 0;
 
+    // Overlay: allowed by overlay.enabled (window) / overlay.headless; O
+    // hides it, H or F1 shows the key help.
+    bool overlay_allowed = false, overlay_on = true, help_on = false;
+    FrameRateMeter frame_rate;
+    bool screenshot_requested = false; // F12
+
     bool init(std::string* error);
+    void handle_keys();
     void update(double dt);
     bool frame_outputs(bool last_frame, std::string* error);
+    void save_key_screenshot();
     bool finish(std::string* error);
 };
 
@@ -71,11 +82,16 @@ bool App::init(std::string* error) {
     rd.room = &room;
     rd.settings = &settings;
     rd.wait_for_counters = platform->headless();
+    overlay_allowed = settings.get_bool(platform->headless() ? "overlay.headless" : "overlay.enabled");
+    rd.overlay = overlay_allowed;
     if (!renderer.init(rd, error)) return false;
 
     clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
     bodies.init(options.seed, options.tribbles, room);
     view.bodies.reserve(std::size_t(options.tribbles));
+    camera.blend_seconds = settings.get_float("camera.blend_seconds");
+    view.overlay.help_lines = kKeyHelp;
+    view.overlay.help_count = kKeyHelpCount;
 
     info.width = options.width;
     info.height = options.height;
@@ -84,30 +100,66 @@ bool App::init(std::string* error) {
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
-    info.camera_modes = {camera_mode_name(options.camera)};
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
     return true;
 }
 
+// The demo's own keys (the camera rig reads M, N and the movement keys).
+void App::handle_keys() {
+    const AppActions a = app_actions_from_input(input);
+    if (a.toggle_fullscreen) platform->set_fullscreen(!platform->fullscreen());
+    if (a.toggle_mouse) platform->set_mouse_captured(!platform->mouse_captured());
+    if (a.toggle_help) help_on = !help_on;
+    if (a.toggle_overlay) overlay_on = !overlay_on;
+    if (a.screenshot) screenshot_requested = true;
+}
+
 void App::update(double dt) {
     const int steps = clock.advance(dt);
     for (int i = 0; i < steps; ++i) bodies.step(clock.step_seconds());
+    view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
+    bodies.interpolate(clock.alpha(), &view.bodies);
 
-    if (platform->mouse_captured() || platform->headless()) camera.update(fly_controls_from_input(input), dt);
+    // Every mode runs on the demo clock; the mouse only moves while captured
+    // (the platform reports no movement otherwise).
+    camera.update(input, CameraWorld{view.time, &view.bodies}, dt);
 
+    // Size, projection and overlay follow the framebuffer every frame, so a
+    // resize or fullscreen switch needs nothing else.
     view.width = platform->width();
     view.height = platform->height();
     view.view = camera.view_matrix();
     const float aspect = view.height > 0 ? float(view.width) / float(view.height) : 1.0f;
     view.projection = glm::perspective(kFovY, aspect, kNear, kFar);
-    view.eye = camera.position;
+    view.eye = camera.pose().position;
     view.light_direction = kLightDirection;
     view.light_color = glm::vec3(1.7f, 1.6f, 1.45f);
     view.ambient_color = glm::vec3(0.16f, 0.18f, 0.24f);
-    view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
     view.beat = 0.0f;
-    bodies.interpolate(clock.alpha(), &view.bodies);
+
+    OverlayView& o = view.overlay;
+    o.visible = overlay_allowed && overlay_on;
+    o.help = help_on;
+    o.frame_ms = frame_rate.ms;
+    o.fps = frame_rate.fps;
+    o.camera_mode = camera_mode_name(camera.mode());
+    o.follow_target = camera.mode() == CameraMode::Follow && camera.follow().has_target
+                          ? int(camera.follow().target_id) : -1;
+    o.tribbles = int(view.bodies.size());
+    o.mouse_captured = platform->headless() || platform->mouse_captured();
+}
+
+// F12: the frame just drawn (with its overlay), under a fresh name in the
+// current folder. A failure is reported and the demo goes on.
+void App::save_key_screenshot() {
+    screenshot_requested = false;
+    Image shot;
+    std::string error;
+    const std::string path = unused_screenshot_path(".", std::time(nullptr));
+    if (!platform->read_pixels(&shot)) return;
+    if (write_png(path, shot, &error)) std::fprintf(stderr, "tribbles: screenshot saved to %s\n", path.c_str());
+    else std::fprintf(stderr, "tribbles: %s\n", error.c_str());
 }
 
 bool App::frame_outputs(bool last_frame, std::string* error) {
@@ -141,9 +193,12 @@ bool App::finish(std::string* error) {
     }
     if (!options.stats_path.empty()) {
         info.gl_errors = gl::error_count();
-        for (int i = 0; i < 3; ++i) info.camera_position[i] = camera.position[i];
-        info.camera_yaw = camera.yaw;
-        info.camera_pitch = camera.pitch;
+        const CameraPose pose = camera.pose();
+        for (int i = 0; i < 3; ++i) info.camera_position[i] = pose.position[i];
+        info.camera_yaw = pose.yaw;
+        info.camera_pitch = pose.pitch;
+        info.camera_modes.clear();
+        for (CameraMode m : camera.modes_visited()) info.camera_modes.push_back(camera_mode_name(m));
         if (!write_text_file(options.stats_path, stats.to_json(info), error)) return false;
     }
     return true;
@@ -163,12 +218,13 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
     while (!options.frames || app.frame < *options.frames) {
         const double frame_start = app.platform->seconds();
         app.platform->poll(&app.input);
-        if (app.input.close_requested || app.input.was_pressed(Key::Escape) || quit_signal_received()) break;
-        if (app.input.was_pressed(Key::F)) app.platform->set_fullscreen(!app.platform->fullscreen());
+        if (app_actions_from_input(app.input).quit || quit_signal_received()) break;
+        app.handle_keys();
 
         // Headless: exactly 1/fps per frame. Window: real elapsed time (the
         // clock caps catch-up after a stall).
-        const double dt = app.platform->headless() ? 1.0 / options.fps : frame_start - app.last_seconds;
+        const double since_last = frame_start - app.last_seconds;
+        const double dt = app.platform->headless() ? 1.0 / options.fps : since_last;
         app.last_seconds = frame_start;
         app.update(dt);
 
@@ -184,9 +240,12 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
             failed = true;
             break;
         }
+        if (app.screenshot_requested) app.save_key_screenshot();
         app.platform->present();
         app.stats.add_gpu(app.renderer.collect_counters());
-        app.stats.add_frame((app.platform->seconds() - frame_start) * 1000.0, counters);
+        const double frame_seconds = app.platform->seconds() - frame_start;
+        app.stats.add_frame(frame_seconds * 1000.0, counters);
+        app.frame_rate.add(frame_seconds, since_last);
         ++app.frame;
     }
     if (!failed && !app.finish(&error)) failed = true;

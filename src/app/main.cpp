@@ -23,7 +23,6 @@ const char* unavailable_feature(const Options& o) {
     if (o.bench) return "--bench";
     if (!o.beats_path.empty()) return "--beats";
     if (!o.music.empty()) return "--music";
-    if (o.camera != CameraMode::Free) return "--camera flight/follow";
     return nullptr;
 }
 

@@ -9,15 +9,6 @@
 
 namespace tribbles {
 
-const char* camera_mode_name(CameraMode m) {
-    switch (m) {
-    case CameraMode::Free: return "free";
-    case CameraMode::Flight: return "flight";
-    case CameraMode::Follow: return "follow";
-    }
-    return "free";
-}
-
 namespace {
 
 // Digits only: no sign, no spaces, no hex, no overflow.

@@ -6,12 +6,10 @@
 #include <string>
 #include <vector>
 
+#include "camera/camera_mode.h"
 #include "core/settings.h"
 
 namespace tribbles {
-
-enum class CameraMode { Free, Flight, Follow };
-const char* camera_mode_name(CameraMode m);
 
 struct Options {
     bool help = false, version = false, list_settings = false;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cmath>
 
-#include <glm/ext/matrix_transform.hpp>
 #include <glm/geometric.hpp>
 
 namespace tribbles {
@@ -35,14 +34,15 @@ void FreeFlyCamera::update(const FlyControls& c, double dt_seconds) {
     position += (right() * move.x + glm::vec3(0, 1, 0) * move.y + forward() * move.z) * v;
 }
 
-glm::vec3 FreeFlyCamera::forward() const {
-    return {std::cos(pitch) * std::sin(yaw), std::sin(pitch), -std::cos(pitch) * std::cos(yaw)};
-}
+glm::vec3 FreeFlyCamera::forward() const { return pose_forward(pose()); }
+glm::vec3 FreeFlyCamera::right() const { return pose_right(pose()); }
+glm::mat4 FreeFlyCamera::view_matrix() const { return pose_view_matrix(pose()); }
 
-glm::vec3 FreeFlyCamera::right() const { return {std::cos(yaw), 0.0f, std::sin(yaw)}; }
-
-glm::mat4 FreeFlyCamera::view_matrix() const {
-    return glm::lookAt(position, position + forward(), glm::vec3(0, 1, 0));
+void FreeFlyCamera::set_pose(const CameraPose& p) {
+    const bool finite = std::isfinite(p.position.x) && std::isfinite(p.position.y) && std::isfinite(p.position.z);
+    if (finite) position = p.position;
+    yaw = wrap_angle(p.yaw);
+    pitch = std::isfinite(p.pitch) ? std::clamp(p.pitch, -kMaxPitch, kMaxPitch) : 0.0f;
 }
 
 } // namespace tribbles

@@ -6,6 +6,7 @@
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>
 
+#include "camera/camera_pose.h"
 #include "core/input.h"
 
 namespace tribbles {
@@ -28,12 +29,16 @@ struct FreeFlyCamera {
     float speed = 3.0f;              // metres per second
     float fast_multiplier = 4.0f;    // with Shift held
     float radians_per_pixel = 0.0025f;
-    static constexpr float kMaxPitch = 1.53f; // ~87.7 degrees
+    static constexpr float kMaxPitch = tribbles::kMaxPitch; // ~87.7 degrees
 
     void update(const FlyControls& controls, double dt_seconds);
     glm::vec3 forward() const;
     glm::vec3 right() const;
     glm::mat4 view_matrix() const;
+
+    CameraPose pose() const { return {position, yaw, pitch}; }
+    // Takes over another camera's view (switching modes): no jump.
+    void set_pose(const CameraPose& p);
 };
 
 } // namespace tribbles

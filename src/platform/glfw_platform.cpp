@@ -1,5 +1,7 @@
 // A GLFW window with an OpenGL 3.3+ core context (GLX), vsync, resizable,
 // fullscreen on the window's own monitor and back to the exact old geometry.
+// The mouse is captured for looking around; losing focus releases it and a
+// click into the window captures it again.
 #define GLFW_INCLUDE_NONE // GL comes from gfx/gl.h
 #include <GLFW/glfw3.h>
 
@@ -36,6 +38,7 @@ bool map_key(int glfw_key, Key* out) {
     case GLFW_KEY_TAB: *out = Key::Tab; return true;
     case GLFW_KEY_N: *out = Key::N; return true;
     case GLFW_KEY_SPACE: *out = Key::Space; return true;
+    case GLFW_KEY_O: *out = Key::O; return true;
     default: return false;
     }
 }
@@ -72,6 +75,19 @@ public:
         });
         glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
             static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
+        });
+        // GLFW reports the real pointer position when it enters the window,
+        // even while the cursor is disabled (virtual): not a movement.
+        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) {
+            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->have_cursor_ = false;
+        });
+        glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
+            if (!focused) static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->set_mouse_captured(false);
+        });
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
+            auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
+            if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !self->mouse_captured())
+                self->set_mouse_captured(true);
         });
         glfwMakeContextCurrent(window_);
         if (!gl::load_functions(glfw_loader, error)) return false;
@@ -130,7 +146,10 @@ public:
         captured_ = on;
         glfwSetInputMode(window_, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
         if (on && glfwRawMouseMotionSupported()) glfwSetInputMode(window_, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
-        have_cursor_ = false; // the first position after a change is not a movement
+        // Movement counts from where the cursor is now (GLFW's virtual cursor
+        // while disabled): the very next motion event is already a movement.
+        glfwGetCursorPos(window_, &cursor_x_, &cursor_y_);
+        have_cursor_ = true;
     }
     bool mouse_captured() const override { return captured_; }
 

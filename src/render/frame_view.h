@@ -19,6 +19,25 @@ struct BodyInstance {
     std::uint32_t id = 0;          // stable per tribble: seeds its hair and colour variation
 };
 
+// One row of the key help: "keys" and what they do (the app owns the table).
+struct HelpLine {
+    const char* keys;
+    const char* does;
+};
+
+// What the overlay shows (render/overlay_pass.h); filled by the app.
+struct OverlayView {
+    bool visible = false;          // draw the overlay at all
+    bool help = false;             // the key help panel
+    float frame_ms = 0, fps = 0;   // averaged over a fraction of a second
+    const char* camera_mode = "";  // "free", "flight", "follow"
+    int follow_target = -1;        // id of the followed tribble; -1: none
+    int tribbles = 0;
+    bool mouse_captured = true;
+    const HelpLine* help_lines = nullptr;
+    int help_count = 0;
+};
+
 struct FrameView {
     int width = 0, height = 0; // framebuffer pixels
     glm::mat4 view{1}, projection{1};
@@ -30,6 +49,7 @@ struct FrameView {
     float beat = 0;                     // music's beat energy, 0..1
     glm::vec3 gravity{0, -9.81f, 0};    // world gravity (the fur sags along it)
     std::vector<BodyInstance> bodies;   // reused every frame (no reallocation)
+    OverlayView overlay;
 };
 
 // What the renderer did, for --stats and the overlay.

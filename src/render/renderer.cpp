@@ -17,6 +17,8 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     counters_.init(software);
     if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
     if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), error)) return false;
+    if (desc.overlay && !overlay_.init(desc.shader_dir, error)) return false;
+    has_overlay_ = desc.overlay;
     return true;
 }
 
@@ -37,6 +39,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // fragments behind them fail the depth test instead of being shaded.
     bodies_.draw(view, counters);
     room_.draw(counters);
+    if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
 
     counters_.end_frame();
 }

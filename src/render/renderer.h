@@ -1,12 +1,13 @@
 // Draws one frame: clears, then the passes in order (room, bodies), inside a
-// pair of GPU counter queries. Later passes (shadow map, fur, overlay) join
-// here; each keeps its own GL objects and state.
+// pair of GPU counter queries, and the overlay last. Later passes (shadow
+// map, fur) join here; each keeps its own GL objects and state.
 #pragma once
 #include <string>
 
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
+#include "render/overlay_pass.h"
 #include "render/room_pass.h"
 #include "scene/room.h"
 
@@ -19,6 +20,7 @@ struct RendererDesc {
     const Room* room = nullptr;
     const Settings* settings = nullptr;
     bool wait_for_counters = false; // headless: read GPU counters every frame
+    bool overlay = false;           // build the overlay pass (it may be shown)
 };
 
 class Renderer {
@@ -35,6 +37,8 @@ private:
     FrameUniforms frame_uniforms_;
     RoomPass room_;
     BodyPass bodies_;
+    OverlayPass overlay_;
+    bool has_overlay_ = false;
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;

@@ -47,3 +47,37 @@ add_test(NAME golden.stats_and_gl_errors COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${T
   "-DEXPECT=gl_errors=^0$;renderer=llvmpipe;frames=^20$;size.0=^160$;size.1=^90$;seed=^3$;quality=^high$;frame_ms.median>0;frame_ms.p95>0;frame_ms.max>0;render.draw_calls>0;render.fragments>1000"
   -P ${GOLDEN_DIR}/check_stats.cmake)
 set_tests_properties(golden.stats_and_gl_errors PROPERTIES LABELS golden)
+
+# --- camera modes headless ---------------------------------------------------
+# The flight is the benchmark's fixed path: a golden frame, and two runs give
+# the same pixels frame by frame (follow too: it rides the simulation).
+golden_test(camera_flight --size 320x180 --frames 150 --seed 1 --camera flight)
+function(repeat_test name)
+  list(JOIN ARGN "|" args)
+  add_test(NAME golden.${name} COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+    -DIMAGE_TOOL=$<TARGET_FILE:image_tool> "-DARGS=${args}" -DOUT_DIR=${GOLDEN_OUT}/${name}
+    -P ${GOLDEN_DIR}/repeat_frames.cmake)
+  set_tests_properties(golden.${name} PROPERTIES LABELS golden TIMEOUT 600)
+endfunction()
+repeat_test(flight_repeats_every_frame --camera flight --size 160x90 --fps 10 --frames 40)
+repeat_test(follow_repeats_every_frame --camera follow --size 160x90 --fps 10 --frames 40)
+
+# Follow with many, one and no tribbles: runs clean, the eye ends in the room.
+foreach(count 24 1 0)
+  add_test(NAME golden.follow_${count}_tribbles COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+    "-DARGS=--camera;follow;--tribbles;${count};--size;96x54;--frames;90" -DOUT=${GOLDEN_OUT}/follow_${count}.json
+    "-DEXPECT=gl_errors=^0$;camera.modes_visited.0=^follow$;camera.position.0>-5.75;camera.position.0<5.75;camera.position.1>0.25;camera.position.1<7.75;camera.position.2>-5.75;camera.position.2<5.75"
+    -P ${GOLDEN_DIR}/check_stats.cmake)
+  set_tests_properties(golden.follow_${count}_tribbles PROPERTIES LABELS golden)
+endforeach()
+
+# The overlay is off headless unless overlay.headless=1 (its frame time would
+# make pixels differ between runs); asked for, it draws without GL errors.
+add_test(NAME golden.overlay_headless.render COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--size;320x180;--frames;30;--set;overlay.headless=1;--screenshot;${GOLDEN_OUT}/overlay_on.png"
+  -DOUT=${GOLDEN_OUT}/overlay.json "-DEXPECT=gl_errors=^0$;render.draw_calls>2" -P ${GOLDEN_DIR}/check_stats.cmake)
+add_test(NAME golden.overlay_headless_draws
+  COMMAND sh -c "! '$<TARGET_FILE:image_tool>' identical '${GOLDEN_OUT}/repeat_a.png' '${GOLDEN_OUT}/overlay_on.png'")
+set_tests_properties(golden.overlay_headless.render PROPERTIES FIXTURES_SETUP overlay_frame LABELS golden)
+set_tests_properties(golden.overlay_headless_draws PROPERTIES FIXTURES_REQUIRED "overlay_frame;repeat_frames"
+  LABELS golden)

@@ -81,3 +81,50 @@ TEST(FlyControls, KeysMapToMovement) {
     EXPECT_TRUE(c.fast);
     EXPECT_EQ(c.look.x, 5.0f);
 }
+
+TEST(FreeFlyCamera, NoRollAndUnitBasisWhileFlyingWithJitteryFrames) {
+    // Mouse, keys and frame times all random, as in a window under load.
+    FreeFlyCamera cam;
+    Rng rng(21);
+    for (int i = 0; i < 50000; ++i) {
+        FlyControls c;
+        c.look = glm::vec2(rng.uniform(-300, 300), rng.uniform(-300, 300));
+        c.move = glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
+        c.fast = rng.uniform() < 0.3f;
+        cam.update(c, rng.uniform(0.0f, 0.1f));
+        const glm::mat4 v = cam.view_matrix();
+        const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+        ASSERT_NEAR(right.y, 0.0f, 1e-5f) << i;
+        ASSERT_GT(up.y, 0.0f) << "upside down at " << i; // pitch never passes vertical
+        ASSERT_NEAR(glm::length(cam.forward()), 1.0f, 1e-5f) << i;
+    }
+}
+
+TEST(FreeFlyCamera, FastAndTurningAreFrameRateIndependentToo) {
+    // Shift, and flying while turning at a steady mouse rate (pixels per
+    // second): 30 and 240 fps end up at the same place and heading.
+    auto fly = [](int fps) {
+        FreeFlyCamera cam;
+        FlyControls c;
+        c.move = glm::vec3(0.3f, 0, 1);
+        c.fast = true;
+        c.look = glm::vec2(240.0f / fps, 0); // 240 px per second
+        for (int i = 0; i < 2 * fps; ++i) cam.update(c, 1.0 / fps);
+        return cam;
+    };
+    const FreeFlyCamera a = fly(30), b = fly(240);
+    EXPECT_NEAR(a.yaw, b.yaw, 1e-4f);
+    // Turning while moving follows an arc; a coarser step cuts it a little.
+    EXPECT_LT(glm::distance(a.position, b.position), 0.05f * glm::distance(a.position, FreeFlyCamera().position));
+}
+
+TEST(FreeFlyCamera, SetPoseTakesOverAViewAndRejectsGarbage) {
+    FreeFlyCamera cam;
+    cam.set_pose({{1, 2, 3}, 7.0f, 3.0f});
+    EXPECT_EQ(cam.position, glm::vec3(1, 2, 3));
+    EXPECT_NEAR(cam.yaw, 7.0f - 2 * float(M_PI), 1e-5f);
+    EXPECT_EQ(cam.pitch, FreeFlyCamera::kMaxPitch);
+    cam.set_pose({{NAN, 0, 0}, NAN, NAN});
+    EXPECT_EQ(cam.position, glm::vec3(1, 2, 3));
+    EXPECT_TRUE(std::isfinite(cam.yaw) && std::isfinite(cam.pitch));
+}

@@ -1,36 +1,134 @@
 #!/usr/bin/env bash
-# The windowed demo under a real X server (Xvfb), driven by xdotool:
-# W moves the camera, the mouse turns it, Esc exits with status 0, and the
-# stats written at exit say so. Usage: window_test.sh TRIBBLES OUT_DIR
+# The windowed demo under a real X server (Xvfb), driven by xdotool.
+# Session 1: W moves the camera, the mouse turns it, Tab releases the mouse
+# (moving it then turns nothing), a click captures it again, Esc exits 0.
+# Session 2: F gives a screen-sized window whose frame fills the screen, F
+# again restores the exact size and position; a resize is followed by the
+# frame; M cycles the camera modes (stats list them in order); H shows the key
+# help, O hides the overlay; F12 writes a screenshot and says where.
+# Usage: window_test.sh TRIBBLES OUT_DIR   (exit 77: skipped, no Xvfb/xdotool)
 set -euo pipefail
-tribbles=$1
+tribbles=$(realpath "$1")
 out=$2
+for tool in Xvfb xdotool import convert; do
+  command -v $tool >/dev/null || { echo "SKIP: $tool is not installed"; exit 77; }
+done
 mkdir -p "$out"
-rm -f "$out/window.json"
+out=$(realpath "$out")
+check_stats="$(dirname "$(realpath "$0")")/../golden/check_stats.cmake"
 
-# -displayfd picks a free display number and tells us which.
-exec 3< <(Xvfb -displayfd 1 -screen 0 1280x720x24 -nolisten tcp 2>/dev/null)
+# -displayfd picks a free display number and tells us which; -br: a black
+# root window, so "not black" means "the demo drew there".
+exec 3< <(Xvfb -displayfd 1 -br -screen 0 1280x720x24 -nolisten tcp 2>/dev/null)
+xvfb_pid=$!
 read -r -t 20 display <&3 || { echo "Xvfb did not start"; exit 1; }
-xvfb_pid=$(pgrep -n Xvfb)
-trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
+demo=
+cleanup() {
+  [ -n "$demo" ] && kill "$demo" 2>/dev/null || true
+  kill "$xvfb_pid" 2>/dev/null || true
+}
+trap cleanup EXIT
 export DISPLAY=:$display
 
-"$tribbles" --no-music --size 640x360 --stats "$out/window.json" &
-demo=$!
-window=$(timeout 30 xdotool search --sync --name '^Tribbles$' | head -1)
-[ -n "$window" ] || { echo "no Tribbles window appeared"; exit 1; }
-xdotool windowfocus --sync "$window" 2>/dev/null || true
-sleep 1
+fail() { echo "FAIL: $*"; exit 1; }
+
+start_demo() { # name, extra args...
+  local name=$1; shift
+  rm -f "$out/$name.json"
+  (cd "$out" && exec "$tribbles" --no-music --size 640x360 --stats "$out/$name.json" "$@" 2>"$out/$name.err") &
+  demo=$!
+  window=$(timeout 30 xdotool search --sync --name '^Tribbles$' | head -1)
+  [ -n "$window" ] || fail "no Tribbles window appeared"
+  xdotool windowfocus --sync "$window" 2>/dev/null || true
+  sleep 1
+}
+
+quit_demo() { # expects exit status 0 on Esc
+  xdotool key Escape
+  local status=0
+  wait "$demo" || status=$?
+  demo=
+  [ $status -eq 0 ] || { cat "$out"/*.err; fail "Esc exited with status $status, expected 0"; }
+}
+
+geometry() { # "X,Y WxH" of the window
+  xdotool getwindowgeometry "$window" | awk '/Position/{p=$2} /Geometry/{g=$2} END{print p, g}'
+}
+
+# Mean brightness (0..1) of a w x h block at x,y of a screenshot.
+brightness() { convert "$1" -crop "$4x$5+$2+$3" +repage -colorspace Gray -format "%[fx:mean]" info:; }
+
+# Number of pixels of exactly this colour.
+count_colour() {
+  convert "$1" -fill black +opaque "$2" -fill white -opaque "$2" -colorspace Gray -format "%[fx:round(mean*w*h)]" info:
+}
+
+# --- session 1: fly, look, release and recapture the mouse ---------------
+start_demo fly
 xdotool keydown w; sleep 1; xdotool keyup w        # fly forward (towards -z)
 xdotool mousemove_relative --sync -- 200 0 2>/dev/null || xdotool mousemove_relative -- 200 0
 sleep 0.5
 import -window root "$out/window.png"
-xdotool key Escape
-status=0
-wait $demo || status=$?
-[ $status -eq 0 ] || { echo "Esc exited with status $status, expected 0"; exit 1; }
+xdotool key Tab; sleep 0.5                          # release: the mouse turns nothing now
+xdotool mousemove_relative -- 400 0; sleep 0.5
+xdotool mousemove --window "$window" 320 180 click 1; sleep 0.5   # a click captures it again
+xdotool mousemove_relative -- 200 0 2>/dev/null; sleep 0.5
+quit_demo
+# Started at z = 5.6 looking along -z (yaw 0); 0.0025 rad per pixel: 200 px
+# turn 0.5 rad. 200 + 200 captured pixels: ~1.0; the 400 released ones: none.
+cmake -DOUT="$out/fly.json" \
+  "-DEXPECT=platform=^window$;frames>5;camera.position.2<5.0;camera.yaw>0.8;camera.yaw<1.3;camera.modes_visited.0=^free$" \
+  -P "$check_stats" || fail "flying, looking or the mouse release went wrong"
 
-# The camera starts at z = 5.6 looking along -z with yaw 0.
-cmake -DOUT="$out/window.json" \
-  "-DEXPECT=platform=^window$;frames>5;camera.position.2<5.0;camera.yaw>0.05" \
-  -P "$(dirname "$0")/../golden/check_stats.cmake"
+# --- session 2: fullscreen, resize, modes, help, overlay, screenshot ------
+start_demo modes
+xdotool windowmove --sync "$window" 100 50 2>/dev/null || xdotool windowmove "$window" 100 50
+sleep 0.5
+before=$(geometry)
+[ "$before" = "100,50 640x360" ] || fail "window is at '$before', expected '100,50 640x360'"
+import -window root "$out/windowed.png"
+[ "$(brightness "$out/windowed.png" 1200 660 60 40)" = 0 ] || fail "the screen outside the window is not black"
+
+xdotool key f; sleep 2
+full=$(geometry)
+[ "$full" = "0,0 1280x720" ] || fail "fullscreen window is '$full', expected '0,0 1280x720'"
+import -window root "$out/fullscreen.png"
+for corner in "0 0" "1220 0" "0 680" "1220 680"; do
+  b=$(brightness "$out/fullscreen.png" $corner 60 40)
+  awk -v b="$b" 'BEGIN{exit !(b > 0.05)}' || fail "fullscreen frame does not reach the corner at $corner (brightness $b)"
+done
+xdotool key f; sleep 2
+after=$(geometry)
+[ "$after" = "$before" ] || fail "F again gave '$after', expected the old '$before'"
+
+xdotool windowsize --sync "$window" 800 450 2>/dev/null || xdotool windowsize "$window" 800 450
+sleep 1.5
+import -window root "$out/resized.png"
+b=$(brightness "$out/resized.png" 840 440 50 50)    # inside the grown part of the window
+awk -v b="$b" 'BEGIN{exit !(b > 0.05)}' || fail "the frame did not follow the resize (brightness $b)"
+
+# The help's key column is drawn in exactly rgb(255,214,120); the status
+# text in rgb(236,236,230).
+import -window root "$out/overlay.png"
+xdotool key h; sleep 1
+import -window root "$out/help.png"
+[ "$(count_colour "$out/overlay.png" "rgb(255,214,120)")" -lt 20 ] || fail "key help shown before H"
+[ "$(count_colour "$out/help.png" "rgb(255,214,120)")" -gt 200 ] || fail "H did not show the key help"
+[ "$(count_colour "$out/overlay.png" "rgb(236,236,230)")" -gt 200 ] || fail "no overlay text in the window"
+xdotool key h o; sleep 1
+import -window root "$out/no_overlay.png"
+[ "$(count_colour "$out/no_overlay.png" "rgb(236,236,230)")" -lt 20 ] || fail "O did not hide the overlay"
+xdotool key o
+
+rm -f "$out"/tribbles-*.png
+xdotool key F12; sleep 1.5
+shot=$(sed -n 's/^tribbles: screenshot saved to \.\/\(tribbles-[0-9-]*\.png\)$/\1/p' "$out/modes.err" | head -1)
+[ -n "$shot" ] && [ -f "$out/$shot" ] || { cat "$out/modes.err"; fail "F12 wrote no screenshot"; }
+[ "$(identify -format %wx%h "$out/$shot")" = "800x450" ] || fail "screenshot $shot is not the window's size"
+
+for mode in flight follow free; do xdotool key m; sleep 1.5; done
+quit_demo
+cmake -DOUT="$out/modes.json" \
+  "-DEXPECT=camera.modes_visited.0=^free$;camera.modes_visited.1=^flight$;camera.modes_visited.2=^follow$;camera.modes_visited.3=^free$;gl_errors=^0$" \
+  -P "$check_stats" || fail "M did not cycle free -> flight -> follow -> free"
+echo "window test passed; screenshots in $out"

@@ -1,0 +1,48 @@
+#include "app/controls.h"
+
+#include <sys/stat.h>
+
+#include <cstdio>
+
+namespace tribbles {
+
+AppActions app_actions_from_input(const InputFrame& in) {
+    AppActions a;
+    a.quit = in.close_requested || in.was_pressed(Key::Escape);
+    a.toggle_fullscreen = in.was_pressed(Key::F);
+    a.toggle_help = in.was_pressed(Key::H) || in.was_pressed(Key::F1);
+    a.toggle_overlay = in.was_pressed(Key::O);
+    a.toggle_mouse = in.was_pressed(Key::Tab);
+    a.screenshot = in.was_pressed(Key::F12);
+    return a;
+}
+
+const HelpLine kKeyHelp[] = {
+    {"W A S D", "move forward, left, back, right (free)"},
+    {"Q / E", "move up / down (free)"},
+    {"mouse", "look around (free)"},
+    {"Shift", "move 4x faster"},
+    {"M", "camera mode: free, flight, follow"},
+    {"N", "follow the next tribble (follow)"},
+    {"F", "fullscreen on / off"},
+    {"Tab", "release / capture the mouse (or click)"},
+    {"H or F1", "this help"},
+    {"O", "overlay on / off"},
+    {"F12", "screenshot (file name on stderr)"},
+    {"Esc", "quit"},
+};
+const int kKeyHelpCount = int(sizeof kKeyHelp / sizeof kKeyHelp[0]);
+
+std::string unused_screenshot_path(const std::string& dir, std::time_t now) {
+    std::tm local{};
+    localtime_r(&now, &local);
+    char stamp[32];
+    std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
+    const std::string base = (dir.empty() ? std::string(".") : dir) + "/tribbles-" + stamp;
+    std::string path = base + ".png";
+    struct stat st;
+    for (int n = 2; ::stat(path.c_str(), &st) == 0 && n < 10000; ++n) path = base + "-" + std::to_string(n) + ".png";
+    return path;
+}
+
+} // namespace tribbles
