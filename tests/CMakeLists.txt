@@ -18,7 +18,7 @@ add_executable(tribbles_unit_tests
   unit/follow_camera_test.cpp
   unit/camera_rig_test.cpp
   unit/overlay_layout_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main PkgConfig::STB)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(image_tool tools/image_tool.cpp)

@@ -31,7 +31,7 @@ void register_tunables(Settings& s) {
         {"physics.max_steps", K::Int, 1,    100,   {16,   16,   16,   16},
          "most physics steps one frame may catch up; beyond it time is dropped (no spiral of death)"},
         {"camera.blend_seconds", K::Float, 0, 5,   {1.2,  1.2,  1.2,  1.2},
-         "seconds a camera mode switch takes to cross over to the new view (0: a cut)"},
+         "shortest crossover of a camera mode switch, seconds (long ways take longer; 0: a cut)"},
         {"overlay.enabled",  K::Bool, 0,    1,     {1,    1,    1,    1},
          "overlay in a window (frame time, camera mode, beat meter, key help): one small blended draw"},
         {"overlay.headless", K::Bool, 0,    1,     {0,    0,    0,    0},

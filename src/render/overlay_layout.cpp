@@ -35,7 +35,8 @@ struct QuadWriter {
             out->push_back({ox + xs[i] * scale, oy + ys[i] * scale, 0, {c[0], c[1], c[2], c[3]}});
     }
     void text(float x, float y, const char* s, const Rgba c) {
-        const int room = max_quads - quads();
+        // stb_easy_font draws a glyph with at most 11 quads.
+        const int room = std::min(max_quads - quads(), 11 * int(std::strlen(s)));
         if (room <= 0) return;
         const std::size_t first = out->size();
         out->resize(first + std::size_t(room) * 4); // within the reserved capacity

@@ -6,12 +6,19 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <cstring>
 #include <string>
 
 #include "app/controls.h"
 #include "render/overlay_layout.h"
+
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Wunused-function"
+#include <stb_easy_font.h>
+#pragma GCC diagnostic pop
 
 using namespace tribbles;
 
@@ -77,6 +84,17 @@ TEST(OverlayLayout, HelpAddsAPanelAndTheMeterFollowsTheBeat) {
     EXPECT_EQ(build_overlay(o, 0.0f, 1280, 720, 8192, &v) + 1, build_overlay(o, 0.5f, 1280, 720, 8192, &v));
     EXPECT_EQ(rightmost(NAN), rightmost(0.0f));
     EXPECT_EQ(rightmost(7.0f), rightmost(1.0f));
+}
+
+TEST(OverlayLayout, NoGlyphNeedsMoreThanElevenQuads) {
+    // overlay_layout.cpp sizes each string's room by this bound.
+    static char buffer[64 * 64];
+    int most = 0;
+    for (char c = 32; c < 127; ++c) {
+        char s[2] = {c, 0};
+        most = std::max(most, stb_easy_font_print(0, 0, s, nullptr, buffer, sizeof buffer));
+    }
+    EXPECT_LE(most, 11);
 }
 
 TEST(OverlayLayout, StaysWithinItsBudgetAndStorage) {
