@@ -144,8 +144,10 @@ void FollowCamera::update(const std::vector<BodyInstance>& bodies, const Room& r
         goal_look = glm::vec3(0, 0.5f, 0);
         b = nullptr;
     }
-    // Both are inside the (convex) interior, so every point between is too.
-    eye = inside(eye + (goal_eye - eye) * approach(dt, eye_lag), room);
+    // Both are inside the interior box, so every per-axis mix is too.
+    const float across = approach(dt, eye_lag);
+    const glm::vec3 step(across, approach(dt, height_lag), across);
+    eye = inside(eye + (goal_eye - eye) * step, room);
     look += (goal_look - look) * approach(dt, look_lag);
     if (!finite(look)) look = goal_look;
     if (b) keep_clear_of(*b, room);

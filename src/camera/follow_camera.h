@@ -20,13 +20,14 @@ namespace tribbles {
 
 struct FollowCamera {
     // Framing, in metres: farther and higher for bigger tribbles.
-    float distance = 1.8f, distance_per_radius = 2.5f; // horizontal, behind
-    float height = 0.6f, height_per_radius = 1.5f;     // above the centre
+    float distance = 1.0f, distance_per_radius = 3.0f; // horizontal, behind
+    float height = 0.4f, height_per_radius = 1.5f;     // above the centre
     float clearance = 0.35f;   // eye to the tribble's surface, at least
     float wall_margin = 0.3f;  // eye to any wall, at least (6x the near plane)
     float floor_margin = 0.3f; // eye above the floor, at least
-    // Smoothing time constants, in seconds.
-    float eye_lag = 0.35f, look_lag = 0.12f, turn_lag = 0.9f;
+    // Smoothing time constants, in seconds. The eye rises and falls slower
+    // than it moves across, so a hopping tribble does not bob the view.
+    float eye_lag = 0.35f, height_lag = 0.8f, look_lag = 0.12f, turn_lag = 0.9f;
     float min_speed = 0.3f;    // m/s: slower than this a tribble has no "behind"
 
     // State.

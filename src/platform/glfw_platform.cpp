@@ -1,7 +1,7 @@
 // A GLFW window with an OpenGL 3.3+ core context (GLX), vsync, resizable,
 // fullscreen on the window's own monitor and back to the exact old geometry.
-// The mouse is captured for looking around; losing focus releases it and a
-// click into the window captures it again.
+// The mouse is captured for looking around; losing focus releases it (and
+// regaining focus gives it back), a click into the window captures it again.
 #define GLFW_INCLUDE_NONE // GL comes from gfx/gl.h
 #include <GLFW/glfw3.h>
 
@@ -82,7 +82,7 @@ public:
             static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->have_cursor_ = false;
         });
         glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
-            if (!focused) static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->set_mouse_captured(false);
+            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_focus(focused == GLFW_TRUE);
         });
         glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
             auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
@@ -144,6 +144,7 @@ public:
 
     void set_mouse_captured(bool on) override {
         captured_ = on;
+        released_by_focus_ = false;
         glfwSetInputMode(window_, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
         if (on && glfwRawMouseMotionSupported()) glfwSetInputMode(window_, GLFW_RAW_MOUSE_MOTION, GLFW_TRUE);
         // Movement counts from where the cursor is now (GLFW's virtual cursor
@@ -152,6 +153,17 @@ public:
         have_cursor_ = true;
     }
     bool mouse_captured() const override { return captured_; }
+
+    // Switching to another window frees the mouse; coming back returns it,
+    // unless it was released on purpose (Tab) before.
+    void on_focus(bool focused) {
+        if (!focused && captured_) {
+            set_mouse_captured(false);
+            released_by_focus_ = true;
+        } else if (focused && released_by_focus_) {
+            set_mouse_captured(true);
+        }
+    }
 
 private:
     std::pair<int, int> framebuffer_size() const {
@@ -194,7 +206,7 @@ private:
 
     GLFWwindow* window_ = nullptr;
     InputFrame* input_ = nullptr; // valid only inside poll()
-    bool captured_ = false, have_cursor_ = false;
+    bool captured_ = false, have_cursor_ = false, released_by_focus_ = false;
     double cursor_x_ = 0, cursor_y_ = 0;
     int saved_x_ = 0, saved_y_ = 0, saved_w_ = 0, saved_h_ = 0;
 };
