@@ -10,7 +10,7 @@
 set -euo pipefail
 tribbles=$(realpath "$1")
 out=$2
-for tool in Xvfb xdotool import convert; do
+for tool in Xvfb xdotool import convert identify; do
   command -v $tool >/dev/null || { echo "SKIP: $tool is not installed"; exit 77; }
 done
 mkdir -p "$out"
