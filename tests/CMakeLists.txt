@@ -13,7 +13,8 @@ add_executable(tribbles_unit_tests
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
   unit/shader_log_test.cpp
-  unit/closed_bspline_test.cpp)
+  unit/closed_bspline_test.cpp
+  unit/fur_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
@@ -87,6 +88,13 @@ set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
 # --- headless frames: golden images, determinism, stats ----------------------
 add_subdirectory(golden)
+
+# In-process renders of hand-made frames (close-ups, pinned light), compared
+# with goldens in tests/golden/ like the CLI ones.
+add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp)
+target_link_libraries(render_tests PRIVATE tribbles_app GTest::gtest_main)
+target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
 
 # --- the window under Xvfb --------------------------------------------------
 find_program(XVFB Xvfb)

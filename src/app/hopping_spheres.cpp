@@ -20,9 +20,10 @@ void HoppingSpheres::init(std::uint64_t seed, int count, const Room& room) {
         s.hop_height = rng.uniform(0.1f, 0.8f);
         s.phase = rng.uniform(0.0f, 6.2832f);
         s.rate = rng.uniform(1.5f, 3.0f);
-        // Warm fur colours: browns, oranges, creams.
+        // Warm fur colours (linear RGB): dark browns through ginger to cream.
         const float t = rng.uniform();
-        s.color = glm::mix(glm::vec3(0.35f, 0.17f, 0.07f), glm::vec3(0.85f, 0.62f, 0.38f), t);
+        s.color = t < 0.5f ? glm::mix(glm::vec3(0.10f, 0.05f, 0.02f), glm::vec3(0.40f, 0.17f, 0.05f), t * 2)
+                           : glm::mix(glm::vec3(0.40f, 0.17f, 0.05f), glm::vec3(0.62f, 0.50f, 0.36f), t * 2 - 1);
         spheres_.push_back(s);
     }
     time_ = 0;

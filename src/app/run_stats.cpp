@@ -24,6 +24,7 @@ void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
     draw_calls_ += c.draw_calls;
     bodies_drawn_ += c.bodies_drawn;
     bodies_culled_ += c.bodies_culled;
+    shells_drawn_ += c.shells_drawn;
 }
 
 void RunStats::add_gpu(const gl::GpuFrameResult& r) {
@@ -50,6 +51,7 @@ std::string RunStats::to_json(const RunInfo& info) const {
     j.begin_object("render")
         .value("draw_calls", draw_calls_ / n)
         .value("fragments", fragments_ / g)
+        .value("shells_drawn", shells_drawn_ / n)
         .value("tribbles_drawn", bodies_drawn_ / n)
         .value("tribbles_culled", bodies_culled_ / n)
         .end_object();

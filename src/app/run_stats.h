@@ -43,7 +43,7 @@ private:
     std::uint64_t frames_ = 0;
     std::vector<double> frame_ms_;
     std::uint64_t stride_ = 1;
-    double draw_calls_ = 0, bodies_drawn_ = 0, bodies_culled_ = 0;
+    double draw_calls_ = 0, bodies_drawn_ = 0, bodies_culled_ = 0, shells_drawn_ = 0;
     double fragments_ = 0, gpu_ms_ = 0;
     std::uint64_t gpu_frames_ = 0;
 };

@@ -42,6 +42,10 @@ bool read_png(const std::string& path, Image* image, std::string* error) {
     return true;
 }
 
+void make_opaque(Image& image) {
+    for (std::size_t i = 3; i < image.rgba.size(); i += 4) image.rgba[i] = 255;
+}
+
 bool is_uniform(const Image& image) {
     if (image.rgba.size() < 4) return true;
     const std::uint32_t* p = reinterpret_cast<const std::uint32_t*>(image.rgba.data());

@@ -25,6 +25,10 @@ void flip_rows(Image& image);
 bool write_png(const std::string& path, const Image& image, std::string* error);
 bool read_png(const std::string& path, Image* image, std::string* error);
 
+// Sets every alpha to 255: a screenshot is opaque whatever the framebuffer's
+// alpha channel holds.
+void make_opaque(Image& image);
+
 // True when every pixel has the same colour (a blank frame).
 bool is_uniform(const Image& image);
 

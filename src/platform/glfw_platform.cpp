@@ -104,6 +104,7 @@ public:
         glPixelStorei(GL_PACK_ALIGNMENT, 1);
         glReadPixels(0, 0, w, h, GL_RGBA, GL_UNSIGNED_BYTE, out->rgba.data());
         flip_rows(*out);
+        make_opaque(*out);
         return true;
     }
 

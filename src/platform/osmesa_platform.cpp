@@ -60,6 +60,7 @@ public:
         *out = Image(width_, height_);
         std::memcpy(out->rgba.data(), pixels_.data(), pixels_.size());
         flip_rows(*out); // OSMesa's rows run bottom-up, like GL's
+        make_opaque(*out);
         return true;
     }
 

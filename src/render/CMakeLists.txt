@@ -4,5 +4,6 @@ add_library(tribbles_render STATIC
   renderer.cpp
   frame_uniforms.cpp
   room_pass.cpp
-  body_pass.cpp)
-target_link_libraries(tribbles_render PUBLIC tribbles_gfx tribbles_camera tribbles_scene tribbles_core)
+  body_pass.cpp
+  fur_pass.cpp)
+target_link_libraries(tribbles_render PUBLIC tribbles_gfx tribbles_camera tribbles_scene tribbles_fur tribbles_core)

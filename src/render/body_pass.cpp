@@ -11,8 +11,9 @@ constexpr int kSphereSubdivisions = 16;
 // Per instance: position+radius, orientation quaternion (xyzw), colour.
 constexpr int kFloatsPerInstance = 12;
 
-bool BodyPass::init(const std::string& shader_dir, bool cull_enabled, std::string* error) {
+bool BodyPass::init(const std::string& shader_dir, bool cull_enabled, float scale, std::string* error) {
     cull = cull_enabled;
+    radius_scale = scale;
     program = gl::build_program({shader_dir, "body", {}}, error);
     if (!program) return false;
     FrameUniforms::attach(program);
@@ -40,7 +41,7 @@ void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
             continue;
         }
         const float data[kFloatsPerInstance] = {b.position.x,      b.position.y,      b.position.z,
-                                                b.radius,          b.orientation.x,   b.orientation.y,
+                                                b.radius * radius_scale, b.orientation.x,   b.orientation.y,
                                                 b.orientation.z,   b.orientation.w,   b.color.r,
                                                 b.color.g,         b.color.b,         1.0f};
         staging.insert(staging.end(), data, data + kFloatsPerInstance);

@@ -16,8 +16,9 @@ struct BodyPass {
     gl::Buffer instances;           // per-instance data, refilled each frame
     std::vector<float> staging;     // reused host copy (no per-frame allocation)
     bool cull = true;               // cull.enabled
+    float radius_scale = 1.0f;      // drawn radius / physics radius (the fur's core)
 
-    bool init(const std::string& shader_dir, bool cull_enabled, std::string* error);
+    bool init(const std::string& shader_dir, bool cull_enabled, float radius_scale, std::string* error);
     void draw(const FrameView& view, RenderCounters* counters);
 };
 

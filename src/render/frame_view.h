@@ -37,6 +37,7 @@ struct RenderCounters {
     int draw_calls = 0;
     int bodies_drawn = 0;
     int bodies_culled = 0;
+    int shells_drawn = 0; // fur shell instances in the main pass
 };
 
 } // namespace tribbles

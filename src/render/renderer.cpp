@@ -16,7 +16,10 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
                           renderer_name_.find("softpipe") != std::string::npos;
     counters_.init(software);
     if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
-    if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), error)) return false;
+    const FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
+    if (!fur_.init(fur, error)) return false;
+    // Bodies are the fur's opaque cores.
+    if (!bodies_.init(desc.shader_dir, fur.cull, fur.shape.core_fraction, error)) return false;
     return true;
 }
 
@@ -37,6 +40,10 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // fragments behind them fail the depth test instead of being shaded.
     bodies_.draw(view, counters);
     room_.draw(counters);
+    // Fur last: it blends over everything opaque, and the depth test against
+    // cores and room has already removed what they hide.
+    fur_.prepare(view);
+    fur_.draw(counters);
 
     counters_.end_frame();
 }

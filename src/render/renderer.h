@@ -1,12 +1,13 @@
-// Draws one frame: clears, then the passes in order (room, bodies), inside a
-// pair of GPU counter queries. Later passes (shadow map, fur, overlay) join
-// here; each keeps its own GL objects and state.
+// Draws one frame: clears, then the passes in order (opaque bodies, room,
+// fur shells), inside a pair of GPU counter queries. Each pass keeps its own
+// GL objects and sets its own state.
 #pragma once
 #include <string>
 
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
+#include "render/fur_pass.h"
 #include "render/room_pass.h"
 #include "scene/room.h"
 
@@ -35,6 +36,7 @@ private:
     FrameUniforms frame_uniforms_;
     RoomPass room_;
     BodyPass bodies_;
+    FurPass fur_;
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;

@@ -34,29 +34,44 @@ void append_box(MeshData& mesh, const Box& box, float uv_per_metre) {
     }
 }
 
+namespace {
+// The six cube faces in the order make_cube_sphere emits them, each with two
+// axes spanning it (u x v = face normal).
+struct CubeFace {
+    glm::vec3 n, u, v;
+};
+CubeFace cube_face(int face) {
+    static const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
+    const glm::vec3 n = normals[face];
+    const glm::vec3 u = std::fabs(n.y) > 0.5f ? glm::vec3(1, 0, 0) * n.y : glm::cross(glm::vec3(0, 1, 0), n);
+    return {n, u, glm::cross(n, u)};
+}
+} // namespace
+
+glm::vec3 cube_sphere_point(int face, float s, float t) {
+    const CubeFace f = cube_face(face);
+    const glm::vec3 c = f.n + f.u * (2.0f * s - 1.0f) + f.v * (2.0f * t - 1.0f);
+    // Equal-area-ish cube-to-sphere map (the "spherified cube").
+    const glm::vec3 c2 = c * c;
+    return {c.x * std::sqrt(1 - c2.y / 2 - c2.z / 2 + c2.y * c2.z / 3),
+            c.y * std::sqrt(1 - c2.z / 2 - c2.x / 2 + c2.z * c2.x / 3),
+            c.z * std::sqrt(1 - c2.x / 2 - c2.y / 2 + c2.x * c2.y / 3)};
+}
+
 MeshData make_cube_sphere(int subdivisions) {
     const int n = std::max(1, subdivisions);
     MeshData mesh;
-    const glm::vec3 normals[6] = {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}};
-    for (const glm::vec3& face : normals) {
-        // Two axes spanning the face with u x v = face normal.
-        const glm::vec3 u = std::fabs(face.y) > 0.5f ? glm::vec3(1, 0, 0) * face.y : glm::cross(glm::vec3(0, 1, 0), face);
-        const glm::vec3 v = glm::cross(face, u);
+    for (int face = 0; face < 6; ++face) {
         const std::uint32_t base = std::uint32_t(mesh.vertices.size());
         for (int j = 0; j <= n; ++j) {
             for (int i = 0; i <= n; ++i) {
-                const glm::vec3 c = face + u * (2.0f * i / n - 1.0f) + v * (2.0f * j / n - 1.0f);
-                // Equal-area-ish cube-to-sphere map (the "spherified cube").
-                const glm::vec3 c2 = c * c;
-                const glm::vec3 p(c.x * std::sqrt(1 - c2.y / 2 - c2.z / 2 + c2.y * c2.z / 3),
-                                  c.y * std::sqrt(1 - c2.z / 2 - c2.x / 2 + c2.z * c2.x / 3),
-                                  c.z * std::sqrt(1 - c2.x / 2 - c2.y / 2 + c2.x * c2.y / 3));
-                const glm::vec3 normal = glm::normalize(p);
+                const glm::vec2 st(float(i) / n, float(j) / n);
+                const glm::vec3 normal = glm::normalize(cube_sphere_point(face, st.x, st.y));
                 // Tangent along the longitude direction where it exists; any
                 // perpendicular works for the shading that uses it.
                 glm::vec3 t = glm::cross(glm::vec3(0, 1, 0), normal);
                 if (glm::dot(t, t) < 1e-8f) t = glm::vec3(1, 0, 0);
-                mesh.vertices.push_back({normal, normal, glm::vec4(glm::normalize(t), 1.0f), glm::vec2(0)});
+                mesh.vertices.push_back({normal, normal, glm::vec4(glm::normalize(t), 1.0f), st});
             }
         }
         for (int j = 0; j < n; ++j) {

@@ -29,9 +29,14 @@ struct MeshData {
 void append_box(MeshData& mesh, const Box& box, float uv_per_metre);
 
 // A unit sphere made from a subdivided cube, each face warped so cells have
-// nearly equal area: no poles to pinch and no seam where the texture wraps.
-// `subdivisions` quads per cube edge (>= 1). uv is unused (zero): surfaces on
-// it are textured from object-space position.
+// nearly equal area: no poles to pinch. Faces come in the order +x, -x, +y,
+// -y, +z, -z, each with (subdivisions + 1)^2 vertices, so a vertex's face is
+// its index / (subdivisions + 1)^2; uv is the position within its face, 0..1.
 MeshData make_cube_sphere(int subdivisions);
+
+// The point on the unit cube-sphere at (s, t) in 0..1 of `face` (0..5, order
+// as above): the same warp the mesh uses, so textures generated per face line
+// up with it.
+glm::vec3 cube_sphere_point(int face, float s, float t);
 
 } // namespace tribbles

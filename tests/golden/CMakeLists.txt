@@ -10,7 +10,10 @@ set(GOLDEN_DIR ${CMAKE_CURRENT_SOURCE_DIR})
 set(GOLDEN_OUT ${TEST_OUT}/golden)
 file(MAKE_DIRECTORY ${GOLDEN_OUT})
 add_custom_target(update-goldens COMMENT "Rewriting tests/golden/*.png")
-add_dependencies(update-goldens tribbles)
+add_dependencies(update-goldens tribbles render_tests)
+# The in-process renders (tests/render) rewrite theirs when asked through the environment.
+add_custom_command(TARGET update-goldens POST_BUILD
+  COMMAND ${CMAKE_COMMAND} -E env TRIBBLES_UPDATE_GOLDENS=1 $<TARGET_FILE:render_tests> VERBATIM)
 
 function(golden_test name)
   # Arguments travel "|"-joined: a ;-list would be split by add_custom_command.

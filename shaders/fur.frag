@@ -1,0 +1,79 @@
+#version 330 core
+// Fur shells, per fragment: look up the hair under this point in the seeded
+// hair layout. A hair exists up to its own length; it tapers toward its tip,
+// its alpha falls and its colour brightens with height; roots are darker
+// (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal).
+// The depth-only variant writes depth where alpha exceeds 0.1 (the seed's
+// threshold), so fur casts shadows without holes.
+#include "frame.glsl"
+#include "lighting.glsl"
+#include "shadow.glsl"
+
+uniform sampler2DArray u_hair;
+
+in vec3 v_hair_uvw;
+in float v_height;
+in vec3 v_world;
+in vec3 v_normal;
+in vec3 v_strand;
+in vec3 v_color;
+in float v_fade;
+in float v_exponent;
+#ifndef FUR_DEPTH_ONLY
+out vec4 o_color;
+#endif
+
+const float kBristle = 0.3;       // how much hairs stretch and shrink on a full beat
+const float kTipAlpha = 0.4;      // opacity at the tips relative to the roots
+const float kRootShade = 0.3;     // light reaching the roots, relative to the tips
+const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
+
+// The share of hairs under this (filtered) texel that reach height h, from the
+// mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
+// stand-in for the normal distribution's tail. One texel of a near tribble is
+// one hair with a crisp edge; a far, mipmapped texel is a soft haze of many.
+float hair_alpha(vec4 hair, float h) {
+    // Per-hair tremble: on a beat each hair stretches in its own phase.
+    float stretch = 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
+    float mean = hair.r * stretch;
+    float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
+    float coverage = 1.0 / (1.0 + exp(1.702 * (h - mean) / spread));
+    float a = coverage * mix(1.0, kTipAlpha, h);
+    // Opacity matched to the reference shell count, faded in when partial.
+    return (1.0 - pow(1.0 - min(a, 0.999), v_exponent)) * v_fade;
+}
+
+void main() {
+    vec4 hair = texture(u_hair, v_hair_uvw);
+    float h = v_height;
+    float a = hair_alpha(hair, h);
+#ifdef FUR_DEPTH_ONLY
+    if (a <= 0.1) discard;
+#else
+    if (a < 1.0 / 255.0) discard;
+    vec3 n = normalize(v_normal);
+    vec3 t = normalize(v_strand);
+    vec3 l = u_light_direction.xyz;
+    vec3 v = normalize(u_eye.xyz - v_world);
+    vec3 hv = normalize(l + v);
+
+    // Each hair its own shade (seeded), darker at the root, a little brighter
+    // toward the tip where more light gets in.
+    float variation = (hair.b - 0.5) * 0.6;
+    float occlusion = mix(kRootShade, 1.0, h);
+    vec3 albedo = v_color * (1.0 + variation) * mix(1.0, 1.25, h);
+
+    // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
+    // to the light, not on a surface normal.
+    float tl = dot(t, l), th = dot(t, hv);
+    // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
+    // ball under a high sun); real fur scatters some light there anyway.
+    float diffuse = mix(sqrt(max(1.0 - tl * tl, 0.0)), 1.0, 0.4);
+    float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
+    // Hair on the side of the ball away from the light is in the ball's shade.
+    float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
+    float lit = light_visibility(v_world, n) * facing * occlusion;
+    vec3 color = albedo * u_ambient.rgb * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit;
+    o_color = vec4(encode_display(color), a);
+#endif
+}

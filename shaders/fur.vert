@@ -1,0 +1,69 @@
+#version 330 core
+// Fur shells: an instance is one shell of one tribble. The unit cube-sphere is
+// scaled out to the shell's radius and pushed along the tribble's bend vector
+// (gravity + motion, already in model space) and the beat's tremble, more the
+// farther out the shell: fur/fur_bend.cpp is the reference of this math.
+#include "frame.glsl"
+
+layout(location = 0) in vec3 a_position;     // unit sphere point = its normal
+layout(location = 3) in vec2 a_uv;           // position within the cube face, 0..1
+layout(location = 4) in vec4 i_position_radius;
+layout(location = 5) in vec4 i_orientation;  // xyzw quaternion, model to world
+layout(location = 6) in vec4 i_bend_height;  // xyz bend in fur depths (model space), w shell height 0..1
+layout(location = 7) in vec4 i_color_fade;   // rgb base colour, a fade-in of this shell
+layout(location = 8) in vec4 i_alpha;        // x: opacity exponent (reference shells / shells)
+
+uniform int u_face_vertices;   // vertices per cube face: face = gl_VertexID / this
+uniform float u_core;          // core radius / radius
+uniform float u_depth;         // fur depth / radius
+uniform float u_max_bend;      // cap on |bend|
+uniform float u_tremble;       // tip tremble at beat 1, in fur depths
+uniform float u_max_inward;    // largest inward radial bend (shells stay nested)
+#ifdef FUR_DEPTH_ONLY
+uniform mat4 u_light_view_projection;
+#endif
+
+out vec3 v_hair_uvw;     // hair layout coordinate: uv and face layer
+out float v_height;      // shell height, 0 root .. 1 longest tip
+out vec3 v_world;
+out vec3 v_normal;       // world surface normal under this point
+out vec3 v_strand;       // world direction of the hair here
+out vec3 v_color;
+out float v_fade;
+out float v_exponent;
+
+vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
+
+// The same smooth field as tremble_direction() in fur/fur_bend.cpp.
+vec3 tremble_direction(vec3 n, float time) {
+    vec3 helper = abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
+    vec3 t1 = normalize(cross(helper, n)), t2 = cross(n, t1);
+    float phase = 6.2831853 * (n.x * 0.9 + n.y * 1.3 + n.z * 0.7);
+    return t1 * sin(time * 23.0 + phase) + t2 * cos(time * 17.0 + phase * 1.3);
+}
+
+void main() {
+    vec3 n = a_position;
+    float h = i_bend_height.w;
+    vec3 bend = i_bend_height.xyz;
+    bend += tremble_direction(n, u_time_beat.x) * (u_tremble * u_time_beat.y);
+    float radial = dot(bend, n);
+    if (radial < -u_max_inward) bend += n * (-u_max_inward - radial); // never inside out
+    vec3 offset = bend * (h * h);
+    float radius = i_position_radius.w;
+    vec3 model = n * (u_core + u_depth * h) + offset * u_depth;
+
+    v_world = i_position_radius.xyz + rotate(i_orientation, model * radius);
+    v_normal = rotate(i_orientation, n);
+    v_strand = rotate(i_orientation, normalize(n + 2.0 * h * bend)); // d(model)/dh
+    v_hair_uvw = vec3(a_uv, float(gl_VertexID / u_face_vertices));
+    v_height = h;
+    v_color = i_color_fade.rgb;
+    v_fade = i_color_fade.a;
+    v_exponent = i_alpha.x;
+#ifdef FUR_DEPTH_ONLY
+    gl_Position = u_light_view_projection * vec4(v_world, 1.0);
+#else
+    gl_Position = u_view_projection * vec4(v_world, 1.0);
+#endif
+}

@@ -1,0 +1,8 @@
+# Fur logic without GL: the seeded hair layout, bend and tremble math, shell
+# level of detail. render/fur_pass draws with it; tests check it directly.
+add_library(tribbles_fur STATIC
+  hair_layout.cpp
+  fur_bend.cpp
+  fur_lod.cpp)
+target_include_directories(tribbles_fur PUBLIC ${PROJECT_SOURCE_DIR}/src)
+target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -1,0 +1,77 @@
+// Shell fur (Lengyel et al. 2001, after the 2007 seed): every visible tribble
+// gets N concentric shells around its opaque core, all of them in ONE
+// instanced draw (an instance is one shell of one tribble). Tribbles are
+// sorted back to front and shells drawn inner to outer, so alpha blending
+// composes correctly; cores and room are drawn first so shell fragments hidden
+// behind them die at the depth test. The shell count is chosen per tribble per
+// frame from its projected size (fur/fur_lod.h): no texture is rebuilt.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "fur/fur_bend.h"
+#include "fur/fur_lod.h"
+#include "gfx/gpu_mesh.h"
+#include "gfx/shader.h"
+#include "render/frame_view.h"
+
+namespace tribbles {
+
+class Settings;
+
+// The fur's proportions relative to a tribble's physics radius.
+struct FurShape {
+    float core_fraction = 0.70f;   // opaque core radius / radius
+    float depth_fraction = 0.34f;  // fur depth (root to longest tip) / radius
+};
+
+struct FurPassDesc {
+    std::string shader_dir;
+    FurShape shape;
+    FurBendParams bend;
+    FurLodParams lod;
+    float reference_shells = 32;  // opacity is matched to this many shells (fur/fur_lod.h)
+    float shadow_shells = 8;      // most shells drawn into the shadow map
+    bool instanced = true;        // false: one draw call per shell, as in 2007 (the benchmark's baseline)
+    bool cull = true;
+};
+
+FurPassDesc fur_pass_desc_from(const Settings& settings, const std::string& shader_dir);
+
+class FurPass {
+public:
+    bool init(const FurPassDesc& desc, std::string* error);
+    // Update side: culls, sorts, picks shell counts, fills the instance list.
+    void prepare(const FrameView& view);
+    // Main pass, after every opaque surface.
+    void draw(RenderCounters* counters);
+    // Shadow pass: shells write depth only where their alpha exceeds 0.1 (the
+    // seed's threshold), with at most `shadow_shells` shells per tribble.
+    void draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters);
+    const FurShape& shape() const { return desc_.shape; }
+
+private:
+    struct Visible {
+        float depth;     // view-space distance, for back-to-front order
+        int body;        // index into FrameView::bodies
+        float shells;    // real-valued shell count
+    };
+    // Instance records of one pass (20 floats each), reused frame to frame.
+    struct InstanceList {
+        std::vector<float> data;
+        int count = 0;
+    };
+    void fill_instances(const FrameView& view, bool shadow, InstanceList* out);
+    void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
+
+    FurPassDesc desc_;
+    gl::Program program_, depth_program_;
+    gl::GpuMesh shell_;
+    gl::Buffer instances_;
+    gl::Texture hair_;
+    int face_vertices_ = 0;
+    std::vector<Visible> visible_;
+    InstanceList main_, shadow_;
+};
+
+} // namespace tribbles
