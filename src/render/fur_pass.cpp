@@ -32,6 +32,7 @@ FurPassDesc fur_pass_desc_from(const Settings& s, const std::string& shader_dir)
     d.shadow_shells = s.get_float("fur.shadow_shells");
     d.instanced = s.get_bool("fur.instanced");
     d.cull = s.get_bool("cull.enabled");
+    d.enabled = s.get_bool("fur.enabled");
     d.bend.tremble = s.get_float("fur.tremble");
     return d;
 }
@@ -86,7 +87,13 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     return true;
 }
 
-void FurPass::prepare(const FrameView& view) { fill_instances(view, false, &main_); }
+void FurPass::prepare(const FrameView& view) {
+    if (!desc_.enabled) {
+        main_.count = 0;
+        return;
+    }
+    fill_instances(view, false, &main_);
+}
 
 void FurPass::fill_instances(const FrameView& view, bool shadow, InstanceList* out) {
     const Frustum frustum = Frustum::from_matrix(view.projection * view.view);
@@ -176,6 +183,7 @@ void FurPass::draw(RenderCounters* counters) {
 void FurPass::draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters) {
     // The light sees every tribble (culling against its own frustum is the
     // shadow pass's job), with the shadow pass's shell budget.
+    if (!desc_.enabled) return;
     fill_instances(view, true, &shadow_);
     if (shadow_.count > 0) {
         glEnable(GL_DEPTH_TEST);

@@ -34,6 +34,7 @@ struct FurPassDesc {
     float shadow_shells = 8;      // most shells drawn into the shadow map
     bool instanced = true;        // false: one draw call per shell, as in 2007 (the benchmark's baseline)
     bool cull = true;
+    bool enabled = true;          // fur.enabled
 };
 
 FurPassDesc fur_pass_desc_from(const Settings& settings, const std::string& shader_dir);

@@ -16,7 +16,7 @@ namespace tribbles::test {
 class RenderHarness {
 public:
     // `assignments`: "NAME=VALUE" tunables on top of the `high` preset.
-    explicit RenderHarness(int width, int height, std::initializer_list<const char*> assignments = {});
+    RenderHarness(int width, int height, std::initializer_list<const char*> assignments = {});
     bool ok() const { return ok_; }
     const std::string& error() const { return error_; }
     Settings& settings() { return settings_; }
