@@ -14,10 +14,20 @@ void register_tunables(Settings& s) {
     using K = TunableKind;
     const TunableDesc table[] = {
         // name              kind     min   max     low   med   high  ref
+        {"fur.enabled",      K::Bool, 0,    1,     {1,    1,    1,    1},
+         "draw fur shells at all (0: bare cores, to see what the fur costs)"},
         {"fur.shells",       K::Int,  1,    128,   {8,    16,   32,   128},
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {"fur.lod",          K::Bool, 0,    1,     {1,    1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},
+        {"fur.lod_shells_per_pixel", K::Float, 0.1, 4, {0.5,  0.75, 1,    4},
+         "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
+        {"fur.shadow_shells", K::Int, 1,    128,   {4,    6,    8,    128},
+         "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
+        {"fur.instanced",    K::Bool, 0,    1,     {1,    1,    1,    1},
+         "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
+        {"fur.tremble",      K::Float, 0,   0.5,   {0.12, 0.12, 0.12, 0.12},
+         "how far hair tips tremble on a full beat, in fur depths"},
         {"shadow.enabled",   K::Bool, 0,    1,     {1,    1,    1,    1},
          "render the shadow map (off: the pass costs nothing)"},
         {"shadow.size",      K::Int,  512,  4096,  {1024, 2048, 2048, 4096},

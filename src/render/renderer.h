@@ -1,6 +1,6 @@
-// Draws one frame: clears, then the passes in order (room, bodies), inside a
-// pair of GPU counter queries, and the overlay last. Later passes (shadow
-// map, fur) join here; each keeps its own GL objects and state.
+// Draws one frame: clears, then the passes in order (opaque bodies, room,
+// fur shells), inside a pair of GPU counter queries, and the overlay last.
+// Each pass keeps its own GL objects and sets its own state.
 #pragma once
 #include <string>
 
@@ -8,6 +8,7 @@
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
+#include "render/fur_pass.h"
 #include "render/room_pass.h"
 #include "scene/room.h"
 
@@ -37,6 +38,7 @@ private:
     FrameUniforms frame_uniforms_;
     RoomPass room_;
     BodyPass bodies_;
+    FurPass fur_;
     OverlayPass overlay_;
     bool has_overlay_ = false;
     gl::GpuCounters counters_;
