@@ -5,6 +5,7 @@ add_library(tribbles_core STATIC
   settings.cpp
   image.cpp
   image_compare.cpp
+  ssim.cpp
   json_writer.cpp
   data_paths.cpp
   summary_stats.cpp

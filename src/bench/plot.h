@@ -1,0 +1,31 @@
+// A scatter plot of run time against image error for the benchmark's rows,
+// drawn on the CPU into an Image (bench.png): one labelled point per row, the
+// Pareto front (rows no other row beats on both speed and accuracy) joined
+// and highlighted. Text comes from stb_easy_font.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "core/image.h"
+
+namespace tribbles {
+
+struct PlotPoint {
+    std::string label;
+    double x;   // ms per frame (lower is better)
+    double y;   // similarity, e.g. mean SSIM (higher is better)
+};
+
+struct PlotDesc {
+    int width = 960, height = 600;
+    std::string title = "run time against image error";
+    std::string x_label = "ms per frame (median)";
+    std::string y_label = "SSIM vs reference (mean)";
+};
+
+// Indices of the points on the Pareto front, fastest first.
+std::vector<int> pareto_front(const std::vector<PlotPoint>& points);
+
+Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& desc);
+
+} // namespace tribbles
