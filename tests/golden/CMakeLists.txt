@@ -84,3 +84,11 @@ add_test(NAME golden.overlay_headless_draws
 set_tests_properties(golden.overlay_headless.render PROPERTIES FIXTURES_SETUP overlay_frame LABELS golden)
 set_tests_properties(golden.overlay_headless_draws PROPERTIES FIXTURES_REQUIRED "overlay_frame;repeat_frames"
   LABELS golden)
+
+# Fur level of detail: on the flight path, LOD draws fewer shells per frame
+# than the same fixed ceiling without it.
+add_test(NAME golden.fur_lod_draws_fewer_shells COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DFIRST=--camera|flight|--size|320x180|--frames|40|--fps|8|--set|fur.lod=1"
+  "-DSECOND=--camera|flight|--size|320x180|--frames|40|--fps|8|--set|fur.lod=0"
+  -DKEY=render.shells_drawn -DOUT=${GOLDEN_OUT}/fur_lod -P ${GOLDEN_DIR}/compare_stats.cmake)
+set_tests_properties(golden.fur_lod_draws_fewer_shells PROPERTIES LABELS golden)
