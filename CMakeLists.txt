@@ -15,8 +15,12 @@ endif()
 option(TRIBBLES_BUILD_TESTS "Build the test suite" ON)
 option(TRIBBLES_DOUBLE_PRECISION "Link Bullet's double-precision libraries" OFF)
 option(TRIBBLES_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
+option(TRIBBLES_FUZZ "Build the libFuzzer targets (clang only)" OFF)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
+if(TRIBBLES_FUZZ) # coverage feedback from every library, not just the targets
+  add_compile_options(-fsanitize=fuzzer-no-link)
+endif()
 if(TRIBBLES_SANITIZE)
   add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_link_options(-fsanitize=address,undefined)
@@ -46,6 +50,10 @@ add_subdirectory(src)
 include(GNUInstallDirs)
 install(TARGETS tribbles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders assets DESTINATION ${CMAKE_INSTALL_DATADIR}/tribbles)
+
+if(TRIBBLES_FUZZ)
+  add_subdirectory(tests/fuzz)
+endif()
 
 if(TRIBBLES_BUILD_TESTS)
   enable_testing()

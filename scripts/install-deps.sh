@@ -6,7 +6,7 @@ set -euo pipefail
 packages=(build-essential cmake pkg-config
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev)
 if [ "${1:-}" = "--test" ]; then
-  packages+=(xvfb xdotool imagemagick)
+  packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev)
 fi
 missing=()
 for p in "${packages[@]}"; do

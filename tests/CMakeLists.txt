@@ -115,3 +115,10 @@ if(XVFB AND XDOTOOL AND IMPORT)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()
+
+# --- fuzzing: a bounded libFuzzer run of every target (skipped without clang)
+set(TRIBBLES_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs in the test suite")
+add_test(NAME fuzz.bounded_run
+  COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz
+          ${TRIBBLES_FUZZ_SECONDS})
+set_tests_properties(fuzz.bounded_run PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON)

@@ -1,5 +1,7 @@
 #include "app/options.h"
 
+#include "core/printable.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -103,7 +105,7 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
         }
         const auto f = value_flags.find(arg);
         if (f == value_flags.end()) {
-            *error = "unknown option '" + std::string(argv[i]) + "' (try --help)";
+            *error = "unknown option '" + printable(argv[i]) + "' (try --help)";
             return false;
         }
         if (!inline_value) {
@@ -114,7 +116,7 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
             value = argv[++i];
         }
         if (!f->second.parse(value)) {
-            *error = arg + ": '" + value + "' is not " + f->second.expected;
+            *error = arg + ": '" + printable(value) + "' is not " + f->second.expected;
             return false;
         }
         out_given |= arg == "--out";

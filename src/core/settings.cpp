@@ -1,5 +1,7 @@
 #include "core/settings.h"
 
+#include "core/printable.h"
+
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
@@ -92,18 +94,18 @@ static bool parse_number(std::string_view text, TunableKind kind, double* out) {
 bool Settings::set(std::string_view name, std::string_view text, std::string* error) {
     Entry* e = find(name);
     if (!e) {
-        *error = "unknown setting '" + std::string(name) + "' (--list-settings shows them all)";
+        *error = "unknown setting '" + printable(name) + "' (--list-settings shows them all)";
         return false;
     }
     const TunableDesc& d = e->desc;
     double v = 0;
     if (!parse_number(text, d.kind, &v)) {
         const char* want = d.kind == TunableKind::Bool ? "0 or 1" : d.kind == TunableKind::Int ? "an integer" : "a number";
-        *error = "setting " + std::string(name) + ": '" + std::string(text) + "' is not " + want;
+        *error = "setting " + std::string(name) + ": '" + printable(text) + "' is not " + want;
         return false;
     }
     if (v < d.min || v > d.max) {
-        *error = "setting " + std::string(name) + "=" + std::string(text) + " is out of range [" +
+        *error = "setting " + std::string(name) + "=" + printable(text) + " is out of range [" +
                  format_tunable_value(d.kind, d.min) + ", " + format_tunable_value(d.kind, d.max) + "]";
         return false;
     }
@@ -115,7 +117,7 @@ bool Settings::set(std::string_view name, std::string_view text, std::string* er
 bool Settings::set_assignment(std::string_view assignment, std::string* error) {
     const size_t eq = assignment.find('=');
     if (eq == std::string_view::npos || eq == 0) {
-        *error = "--set expects NAME=VALUE, got '" + std::string(assignment) + "'";
+        *error = "--set expects NAME=VALUE, got '" + printable(assignment) + "'";
         return false;
     }
     return set(assignment.substr(0, eq), assignment.substr(eq + 1), error);

@@ -132,3 +132,9 @@ TEST(Options, UsageListsEverySpecOption) {
                              "--fullscreen", "--screenshot", "--record", "--stats", "--beats", "--bench", "--out"})
         EXPECT_NE(usage.find(flag), std::string::npos) << flag;
 }
+
+TEST(Options, MessagesStayOnOneLineWhateverTheInput) {
+    // Found by tests/fuzz/fuzz_options: a newline inside an argument.
+    expect_rejected({"--camera\n"}, "unknown option '--camera\\x0a'");
+    expect_rejected({"--size", "3\n2"}, "'3\\x0a2'");
+}

@@ -98,3 +98,12 @@ TEST(Settings, OverrideClampsToRange) {
     s.override_value("fur.shells", 3.6);
     EXPECT_EQ(s.get_int("fur.shells"), 4);
 }
+
+TEST(Settings, QuotedValuesStayOnOneLine) {
+    Settings s = demo_settings();
+    std::string error;
+    EXPECT_FALSE(s.set_assignment("fur.shells=\x01\n", &error));
+    EXPECT_NE(error.find("'\\x01\\x0a'"), std::string::npos) << error;
+    EXPECT_FALSE(s.set_assignment("no\nsuch=1", &error));
+    EXPECT_EQ(error.find('\n'), std::string::npos) << error;
+}
