@@ -42,6 +42,7 @@ set(TRIBBLES_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 
 add_subdirectory(src)
+add_subdirectory(tools)
 
 include(GNUInstallDirs)
 install(TARGETS tribbles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

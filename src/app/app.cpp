@@ -13,6 +13,7 @@
 #include "app/hopping_spheres.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
+#include "audio/music.h"
 #include "camera/free_fly_camera.h"
 #include "core/fixed_step_clock.h"
 #include "core/image.h"
@@ -28,6 +29,8 @@ constexpr float kNear = 0.05f, kFar = 100.0f;
 // The first scene's light: a fixed late-afternoon direction until the light
 // issue makes it travel.
 const glm::vec3 kLightDirection = glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f));
+// The project's own track (tools/music_generator), played when no --music is given.
+constexpr const char* kDefaultTrack = "music/tribble_groove.ogg";
 
 struct App {
     App(const Options& o, const Settings& s, const DataPaths& p) : options(o), settings(s), paths(p) {}
@@ -41,6 +44,7 @@ struct App {
     HoppingSpheres bodies;
     FreeFlyCamera camera;
     Renderer renderer;
+    audio::Music music;
     FixedStepClock clock{120, 16};
     InputFrame input;
     FrameView view;
@@ -73,6 +77,16 @@ bool App::init(std::string* error) {
     rd.wait_for_counters = platform->headless();
     if (!renderer.init(rd, error)) return false;
 
+    audio::MusicDesc md;
+    md.path = options.no_music ? std::string() : !options.music.empty() ? options.music : paths.assets() + "/" + kDefaultTrack;
+    md.open_device = !platform->headless(); // headless beats follow the virtual clock: reproducible
+    md.loop = settings.get_bool("music.loop");
+    md.use_cache = settings.get_bool("music.cache");
+    md.player.buffers = settings.get_int("music.buffers");
+    md.player.buffer_ms = settings.get_int("music.buffer_ms");
+    music.init(md);
+    info.sections.push_back({"audio", [this](JsonWriter& j) { music.write_stats(j); }});
+
     clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
     bodies.init(options.seed, options.tribbles, room);
     view.bodies.reserve(std::size_t(options.tribbles));
@@ -93,6 +107,7 @@ bool App::init(std::string* error) {
 void App::update(double dt) {
     const int steps = clock.advance(dt);
     for (int i = 0; i < steps; ++i) bodies.step(clock.step_seconds());
+    music.update(dt); // the beat at the position the listener hears now
 
     if (platform->mouse_captured() || platform->headless()) camera.update(fly_controls_from_input(input), dt);
 
@@ -106,7 +121,7 @@ void App::update(double dt) {
     view.light_color = glm::vec3(1.7f, 1.6f, 1.45f);
     view.ambient_color = glm::vec3(0.16f, 0.18f, 0.24f);
     view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
-    view.beat = 0.0f;
+    view.beat = music.beat();
     bodies.interpolate(clock.alpha(), &view.bodies);
 }
 
@@ -171,6 +186,7 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         const double dt = app.platform->headless() ? 1.0 / options.fps : frame_start - app.last_seconds;
         app.last_seconds = frame_start;
         app.update(dt);
+        if (app.music.finished()) break; // music.loop=0: the demo ends with the track
 
         if (app.view.width == 0 || app.view.height == 0) { // minimised: draw nothing
             app.platform->wait_events(0.1);

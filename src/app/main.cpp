@@ -7,6 +7,8 @@
 #include "app/app.h"
 #include "app/options.h"
 #include "app/tunables.h"
+#include "audio/beat_cache.h"
+#include "audio/track_analysis.h"
 #include "core/data_paths.h"
 
 using namespace tribbles;
@@ -21,8 +23,6 @@ int bad_usage(const std::string& message) {
 // Features whose issues have not landed yet: reported, not silently ignored.
 const char* unavailable_feature(const Options& o) {
     if (o.bench) return "--bench";
-    if (!o.beats_path.empty()) return "--beats";
-    if (!o.music.empty()) return "--music";
     if (o.camera != CameraMode::Free) return "--camera flight/follow";
     return nullptr;
 }
@@ -63,6 +63,10 @@ int main(int argc, char** argv) {
     if (options.list_settings) {
         std::fputs(settings.describe().c_str(), stdout);
         return 0;
+    }
+    if (!options.beats_path.empty()) {
+        const std::string cache = settings.get_bool("music.cache") ? audio::beat_cache_dir() : std::string();
+        return audio::print_beat_times(options.beats_path, cache, stdout);
     }
     if (const char* feature = unavailable_feature(options))
         return bad_usage(std::string(feature) + " is not available yet");

@@ -1,0 +1,25 @@
+# Music. tribbles_synth: the synthesiser of the default track and of the
+# beat-tracking test tracks (pure). tribbles_audio: Ogg/Vorbis behind a
+# header guard, beat analysis (pure), OpenAL playback, the demo's Music.
+add_library(tribbles_synth STATIC
+  synth/track_synth.cpp
+  synth/test_tracks.cpp
+  synth/default_track.cpp)
+target_link_libraries(tribbles_synth PUBLIC tribbles_core)
+
+add_library(tribbles_audio STATIC
+  analysis/real_fft.cpp
+  analysis/onset_envelope.cpp
+  analysis/beat_tracker.cpp
+  analysis/beat_track.cpp
+  analysis/beat_analyzer.cpp
+  analysis/beat_eval.cpp
+  ogg/vorbis_headers.cpp
+  ogg/ogg_guard.cpp
+  vorbis_reader.cpp
+  track_analysis.cpp
+  beat_cache.cpp
+  audio_device.cpp
+  music_player.cpp
+  music.cpp)
+target_link_libraries(tribbles_audio PUBLIC tribbles_core PRIVATE PkgConfig::STB OpenAL::OpenAL)

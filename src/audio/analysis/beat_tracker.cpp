@@ -1,0 +1,306 @@
+#include "audio/analysis/beat_tracker.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tribbles::audio {
+namespace {
+
+// How strongly the tracker holds beat spacing to the period: the cost of a
+// step d is kTightness * log(d / period)^2 against onsets of unit RMS. A
+// half-beat phase jump then costs about as much as 16-50 beats of onsets
+// gained, so the path keeps its phase through an intro or a break.
+constexpr double kTightness = 300;
+// A backbeat: in the median bar, the snare beats clear the two others by
+// this share of the stronger snare beat ...
+constexpr double kBackbeatContrast = 0.2;
+// ... and by this many RMS of the snare envelope (hi-hat flicker between
+// silences is not a backbeat) ...
+constexpr double kBackbeatMinimum = 1.0;
+// ... while the snare beats are not also the ones with more kick and bass
+// (at twice the tempo the "other beats" are off-beats, weaker in all bands).
+constexpr double kBackbeatLowBias = 0.25;
+// Bars this far below the loud parts of the piece are not judged.
+constexpr float kQuietBarDb = 12;
+// Period candidates: this many autocorrelation peaks, each with its octaves.
+constexpr int kPeakCandidates = 4;
+
+// Autocorrelation r[l] = mean of o[i] o[i+l], lags 0..max_lag.
+std::vector<double> autocorrelation(const std::vector<float>& o, int max_lag) {
+    const int n = int(o.size());
+    std::vector<double> r(std::size_t(max_lag + 1), 0.0);
+    for (int l = 0; l <= max_lag && l < n; ++l) {
+        // Four partial sums: a reduction the compiler can vectorise.
+        double s[4] = {0, 0, 0, 0};
+        const float* a = o.data();
+        const float* b = o.data() + l;
+        const int m = n - l;
+        int i = 0;
+        for (; i + 4 <= m; i += 4)
+            for (int k = 0; k < 4; ++k) s[k] += double(a[i + k]) * b[i + k];
+        for (; i < m; ++i) s[0] += double(a[i]) * b[i];
+        r[std::size_t(l)] = (s[0] + s[1] + s[2] + s[3]) / m;
+    }
+    return r;
+}
+
+// Listeners tap most readily near 120 BPM (Moelants 2002): a log-normal
+// weight, one octave wide, that ranks tempo octaves when nothing else does.
+double tempo_prior(double period, double frame_rate) {
+    const double octaves = std::log2(period / (frame_rate * 0.5));
+    return std::exp(-0.5 * octaves * octaves);
+}
+
+// Fractional position of the peak of r near `lag` (+-radius): a parabola
+// through the largest sample and its neighbours.
+double refine_peak(const std::vector<double>& r, double lag, int radius) {
+    const int c = int(std::lround(lag));
+    int best = std::clamp(c, 1, int(r.size()) - 2);
+    for (int l = c - radius; l <= c + radius; ++l)
+        if (l > 0 && l + 1 < int(r.size()) && r[std::size_t(l)] > r[std::size_t(best)]) best = l;
+    const double a = r[std::size_t(best - 1)], b = r[std::size_t(best)], d = r[std::size_t(best + 1)];
+    const double curvature = a - 2 * b + d;
+    return curvature < 0 ? best + std::clamp(0.5 * (a - d) / curvature, -0.5, 0.5) : best;
+}
+
+// Moves each beat to the onset peak within +-radius frames, to sub-frame
+// precision (a parabola through the peak and its neighbours).
+void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int radius) {
+    const int n = int(o.size());
+    for (double& b : beats) {
+        const int c = int(std::lround(b));
+        int j = std::clamp(c, 0, n - 1);
+        for (int k = c - radius; k <= c + radius; ++k)
+            if (k >= 0 && k < n && o[std::size_t(k)] > o[std::size_t(j)]) j = k;
+        if (j <= 0 || j + 1 >= n || o[std::size_t(j)] <= 0) continue; // no onset here: keep the grid
+        const double a = o[std::size_t(j - 1)], v = o[std::size_t(j)], d = o[std::size_t(j + 1)];
+        const double curvature = a - 2 * v + d;
+        b = curvature < 0 ? j + std::clamp(0.5 * (a - d) / curvature, -0.5, 0.5) : j;
+    }
+}
+
+// The dynamic-programming path: beat frames maximising the onset strength
+// at the beats minus the spacing cost, from the first to the last clear onset.
+std::vector<double> dp_path(const std::vector<float>& o, double period) {
+    const int n = int(o.size());
+    std::vector<double> beats;
+    if (n == 0 || period < 2) return beats;
+    // Where the music is: from the first to the last clear onset (one RMS
+    // above zero). Beats are not invented in the silence around it.
+    int first = 0, last = n - 1;
+    while (first < n && o[std::size_t(first)] < 1.0f) ++first;
+    while (last > first && o[std::size_t(last)] < 1.0f) --last;
+    if (first >= n) return beats;
+
+    const int lo = std::max(1, int(std::floor(period / 2))), hi = int(std::ceil(2 * period));
+    std::vector<double> cost(std::size_t(hi + 1), 0.0);
+    for (int d = lo; d <= hi; ++d) cost[std::size_t(d)] = kTightness * std::pow(std::log(d / period), 2);
+    std::vector<double> score(std::size_t(n), 0.0);
+    std::vector<int> back(std::size_t(n), -1);
+    const int start = std::max(0, first - int(period / 2));
+    const int stop = std::min(n - 1, last + int(period / 2));
+    for (int i = start; i <= stop; ++i) {
+        double best = 0; // a path may start at any frame
+        int arg = -1;
+        for (int d = lo; d <= hi && i - d >= start; ++d) {
+            const double v = score[std::size_t(i - d)] - cost[std::size_t(d)];
+            if (v > best) best = v, arg = i - d;
+        }
+        score[std::size_t(i)] = o[std::size_t(i)] + best;
+        back[std::size_t(i)] = arg;
+    }
+    // The path ends on the best-scoring frame within half a beat of the last onset.
+    int end = stop;
+    for (int i = std::max(start, last - int(period / 2)); i <= stop; ++i)
+        if (score[std::size_t(i)] > score[std::size_t(end)]) end = i;
+    for (int i = end; i >= 0; i = back[std::size_t(i)]) beats.push_back(i);
+    std::reverse(beats.begin(), beats.end());
+    return beats;
+}
+
+// The beats moved later by `fraction` of each beat interval (one more,
+// extrapolated, before the first).
+std::vector<double> shift_beats(const std::vector<double>& beats, double period, double fraction) {
+    std::vector<double> out;
+    if (beats.empty() || fraction == 0) return beats;
+    const double before = beats.front() - (1 - fraction) * period;
+    if (before >= 0) out.push_back(before);
+    for (std::size_t k = 0; k + 1 < beats.size(); ++k) out.push_back(beats[k] + fraction * (beats[k + 1] - beats[k]));
+    return out;
+}
+
+// The envelope's peak (+-1 frame) at a beat.
+float peak_at(const std::vector<float>& x, double beat) {
+    const int i = int(std::lround(beat));
+    float peak = 0;
+    for (int d = -1; d <= 1; ++d)
+        if (i + d >= 0 && i + d < int(x.size())) peak = std::max(peak, x[std::size_t(i + d)]);
+    return peak;
+}
+
+// Backbeat of one bar (4 beats from `first`): how far the weaker of the two
+// snare beats stands above the stronger of the two others, in units of the
+// snare envelope's RMS; 0 unless that is a clear share of the snare beats.
+double bar_backbeat(const OnsetSet& env, const std::vector<double>& beats, std::size_t first) {
+    double s[4], l[4];
+    for (std::size_t k = 0; k < 4; ++k) {
+        s[k] = peak_at(*env.snare, beats[first + k]);
+        l[k] = peak_at(*env.low, beats[first + k]);
+    }
+    double best = 0;
+    for (int parity = 0; parity < 2; ++parity) { // snares on beats {1,3} or {0,2} of the four
+        const int p0 = 1 - parity, p1 = 3 - parity, q0 = parity, q1 = parity + 2;
+        const double snare_high = std::max(s[p0], s[p1]);
+        if (snare_high <= 0) continue;
+        const double lp = l[p0] + l[p1], lq = l[q0] + l[q1];
+        if (lp + lq > 0 && (lp - lq) / (lp + lq) > kBackbeatLowBias) continue;
+        const double lead = std::min(s[p0], s[p1]) - std::max(s[q0], s[q1]);
+        if (lead < kBackbeatContrast * snare_high) continue;
+        // Kick and bass on the other beats (1 and 3) confirm the phase.
+        best = std::max(best, lead + 0.5 * std::max(0.0, lq - lp));
+    }
+    return best;
+}
+
+} // namespace
+
+std::vector<float> normalise_onsets(const std::vector<float>& flux, double frame_rate) {
+    const std::size_t n = flux.size();
+    std::vector<float> out(n, 0.0f);
+    if (n == 0) return out;
+    std::vector<double> prefix(n + 1, 0.0);
+    for (std::size_t i = 0; i < n; ++i) prefix[i + 1] = prefix[i] + flux[i];
+    const std::size_t half = std::size_t(std::max(1.0, 0.25 * frame_rate));
+    double sum2 = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        const std::size_t a = i > half ? i - half : 0, b = std::min(n, i + half + 1);
+        const double mean = (prefix[b] - prefix[a]) / double(b - a);
+        out[i] = float(std::max(0.0, flux[i] - mean));
+        sum2 += double(out[i]) * out[i];
+    }
+    const double rms = std::sqrt(sum2 / double(n));
+    if (rms > 0)
+        for (float& v : out) v = float(v / rms);
+    return out;
+}
+
+double backbeat_strength(const OnsetSet& env, const std::vector<double>& beats) {
+    // Bars are judged one by one, so a fill or a beat the tracker skipped
+    // (which shifts the count) only costs its own bars, and only where the
+    // band plays: bars more than kQuietBarDb below the loud parts (an intro,
+    // a break) are left out, their quiet hi-hats and pads would count as
+    // much as the drums (the envelopes are loudness-normalised). The median
+    // says what most of the piece does.
+    const std::vector<float>& level = *env.level_db;
+    std::vector<float> sorted(level);
+    const std::size_t loud_rank = sorted.size() * 9 / 10;
+    if (sorted.empty()) return 0;
+    std::nth_element(sorted.begin(), sorted.begin() + loud_rank, sorted.end());
+    const float loud = sorted[loud_rank];
+    std::vector<double> bars;
+    for (std::size_t first = 0; first + 4 <= beats.size(); first += 4) {
+        const std::size_t a = std::size_t(std::max(0.0, beats[first])), b = std::min(level.size(), std::size_t(beats[first + 3]) + 1);
+        float bar_level = -1000;
+        for (std::size_t i = a; i < b; ++i) bar_level = std::max(bar_level, level[i]);
+        if (bar_level < loud - kQuietBarDb) continue;
+        bars.push_back(bar_backbeat(env, beats, first));
+    }
+    if (bars.size() < 3) return 0;
+    std::nth_element(bars.begin(), bars.begin() + bars.size() / 2, bars.end());
+    const double median = bars[bars.size() / 2];
+    return median >= kBackbeatMinimum ? median : 0;
+}
+
+Meter estimate_meter(const OnsetSet& env) {
+    const std::vector<float>& o = *env.all;
+    const double rate = env.frame_rate;
+    const double lo = rate * 60.0 / kMaxBpm, hi = rate * 60.0 / kMinBpm;
+    const std::vector<double> r = autocorrelation(o, int(std::ceil(4 * hi)) + 2);
+    Meter m;
+    m.period = rate * 0.5;
+    if (r[0] <= 0) { // no onsets at all
+        m.bpm = 120;
+        return m;
+    }
+    // 1. Candidate periods: the strongest autocorrelation peaks under the
+    //    tempo prior, each refined to sub-frame precision on its fourth
+    //    multiple (where a lag error is a quarter as large).
+    std::vector<std::pair<double, double>> peaks; // (score, period)
+    for (int c = std::max(2, int(std::ceil(lo))); c <= int(hi); ++c)
+        if (r[std::size_t(c)] >= r[std::size_t(c - 1)] && r[std::size_t(c)] > r[std::size_t(c + 1)])
+            peaks.push_back({r[std::size_t(c)] * tempo_prior(c, rate), double(c)});
+    if (peaks.empty()) peaks.push_back({0.0, rate * 0.5});
+    std::sort(peaks.begin(), peaks.end(), [](auto& a, auto& b) { return a.first > b.first; });
+    peaks.resize(std::min<std::size_t>(peaks.size(), kPeakCandidates));
+    for (auto& p : peaks) {
+        const double four = refine_peak(r, 4 * p.second, 3) / 4;
+        if (std::fabs(four - p.second) < 1.0) p.second = four;
+    }
+    m.period = peaks.front().second;
+
+    // 2. The metrical level and phase. Autocorrelation cannot tell 70 from
+    //    140 BPM, or 90 from 180: every multiple of the beat repeats too; and
+    //    off-beat bass or hi-hats can outweigh the beats in the onsets. In
+    //    rock, pop, funk, hip-hop and dance music the snare or clap marks
+    //    beats 2 and 4, so among the candidates and their octaves, at both
+    //    phases, the beat sequence with the clearest backbeat is the one a
+    //    drummer would count (Goto, "An audio-based real-time beat tracking
+    //    system for music with or without drum-sounds", J. New Music
+    //    Research 2001, used the same cue). Without one, the prior's choice
+    //    stands.
+    struct Level {
+        double period, phase, backbeat;
+    };
+    std::vector<Level> levels;
+    const double first = peaks.front().second;
+    std::vector<double> candidates;
+    // The strongest peak with its octaves and its 3:2 relatives (dotted
+    // and triplet rhythms put autocorrelation peaks at 2/3 or 3/4 of the
+    // beat), the other peaks with their octaves.
+    for (double f : {1.0, 0.5, 2.0, 1.5, 2.0 / 3.0, 0.75, 4.0 / 3.0, 3.0, 1.0 / 3.0}) candidates.push_back(first * f);
+    for (std::size_t i = 1; i < peaks.size(); ++i)
+        for (double f : {1.0, 0.5, 2.0}) candidates.push_back(peaks[i].second * f);
+    std::vector<double> tried;
+    for (double period : candidates) {
+        if (period < lo * 0.97 || period > hi * 1.03) continue;
+        bool seen = false;
+        for (double t : tried) seen |= std::fabs(t / period - 1) < 0.03;
+        if (seen) continue;
+        tried.push_back(period);
+        const std::vector<double> path = dp_path(o, period);
+        // The path may sit on any 16th of the beat when syncopation and
+        // off-beat parts outweigh the beats: try all four.
+        for (double phase : {0.0, 0.25, 0.5, 0.75}) {
+            const double b = backbeat_strength(env, shift_beats(path, period, phase));
+            if (b > 0) levels.push_back({period, phase, b});
+        }
+    }
+    // The clearest backbeat wins; but a backbeat recurs at three times its
+    // period (snares on beats 2 and 4 of 12 fall on "beats" 1 and 3 of 4),
+    // so a level a third as long with at least half the clarity is the beat.
+    const Level* best = nullptr;
+    for (const Level& l : levels)
+        if (!best || l.backbeat > best->backbeat) best = &l;
+    if (best) {
+        const Level* third = nullptr;
+        for (const Level& l : levels)
+            if (std::fabs(l.period * 3 / best->period - 1) < 0.03 && l.backbeat >= 0.5 * best->backbeat &&
+                (!third || l.backbeat > third->backbeat))
+                third = &l;
+        if (third) best = third;
+        m.period = best->period;
+        m.phase = best->phase;
+        m.backbeat = best->backbeat;
+    }
+    m.bpm = 60.0 * rate / m.period;
+    return m;
+}
+
+std::vector<double> track_beats(const std::vector<float>& o, double period, double phase) {
+    std::vector<double> beats = shift_beats(dp_path(o, period), period, phase);
+    // The grid's frames are whole; the onsets are not.
+    snap_to_peaks(o, beats, phase != 0 ? 2 : 1);
+    return beats;
+}
+
+} // namespace tribbles::audio

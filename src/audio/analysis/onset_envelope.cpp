@@ -1,0 +1,167 @@
+#include "audio/analysis/onset_envelope.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tribbles::audio {
+namespace {
+
+constexpr double kAnalysisRate = 11025; // Hz, the rate the input is decimated towards
+constexpr double kFrameRate = 86.13;    // frames per second (11.6 ms: a hop of 128 at 11025 Hz)
+constexpr int kBands = 24;
+// The analysis window: 46 ms at 11025 Hz (512 samples), never above 60 ms
+// (sharp enough in time for +-70 ms beats, fine enough in frequency to
+// separate kick from bass).
+constexpr double kMaxWindowSeconds = 0.06;
+constexpr double kLowHz = 30, kHighHz = 5000;
+constexpr double kSnareLowHz = 1000; // snare and clap bands: 1 kHz up
+constexpr double kBassHighHz = 200;  // kick and bass bands: up to 200 Hz
+// Added to the loudness reference: -70 dB below a full-scale sine, so digital
+// silence and codec noise divide by something and produce no flux.
+constexpr float kMagnitudeFloor = 3e-4f;
+// Where in its frame an onset is when the flux peaks, as a fraction of the
+// window after the window's centre: the flux of a hit peaks in the first
+// frames whose window holds most of its attack, while the hit still sits in
+// the window's later half. Measured with synthesised drum hits
+// (tests/unit/beat_analysis_test.cpp checks it).
+constexpr double kOnsetPositionInWindow = 0.0;
+
+double mel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
+
+// The largest power of two not above n.
+int power_of_two_below(double n) {
+    int p = 1;
+    while (p * 2 <= n) p <<= 1;
+    return p;
+}
+
+} // namespace
+
+OnsetEnvelope::OnsetEnvelope(int sample_rate)
+    : decimation_(std::max(1, int(sample_rate / kAnalysisRate + 0.5))),
+      rate_(double(sample_rate) / decimation_),
+      hop_(std::max(1, int(rate_ / kFrameRate + 0.5))),
+      fft_size_(power_of_two_below(kMaxWindowSeconds * rate_)),
+      fft_(fft_size_) {
+    const int d = decimation_;
+    const float norm = 1.0f / float(d * d);
+    for (int j = 0; j < 2 * d - 1; ++j) fir_.push_back(float(d - std::abs(j - (d - 1))) * norm);
+    history_.assign(2 * fir_.size(), 0.0f); // written twice: a contiguous window without modulo
+
+    ring_.assign(std::size_t(fft_size_), 0.0f);
+    frame_.resize(std::size_t(fft_size_));
+    window_.resize(std::size_t(fft_size_));
+    const double pi = 3.14159265358979323846;
+    for (int i = 0; i < fft_size_; ++i) window_[std::size_t(i)] = float(0.5 - 0.5 * std::cos(2 * pi * (i + 0.5) / fft_size_));
+    spectrum_re_.resize(std::size_t(fft_size_ / 2 + 1));
+    spectrum_im_.resize(std::size_t(fft_size_ / 2 + 1));
+
+    // Mel-spaced bands from 30 Hz to 5 kHz (or Nyquist); bands too narrow to
+    // hold a bin are dropped, so every band holds at least one.
+    const double nyquist = rate_ / 2, high = std::min(kHighHz, nyquist * 0.98);
+    const double mel_lo = mel(kLowHz), mel_hi = mel(high);
+    bin_band_.assign(spectrum_re_.size(), -1);
+    int last_raw = -1;
+    for (std::size_t k = 1; k < spectrum_re_.size(); ++k) {
+        const double hz = double(k) * rate_ / fft_size_;
+        if (hz < kLowHz || hz > high) continue;
+        const int raw = std::min(kBands - 1, int(kBands * (mel(hz) - mel_lo) / (mel_hi - mel_lo)));
+        if (raw != last_raw) ++band_count_;
+        last_raw = raw;
+        bin_band_[k] = band_count_ - 1;
+    }
+    band_power_.assign(std::size_t(band_count_), 0.0f);
+    band_mag_.assign(std::size_t(band_count_), 0.0f);
+    prev_mag_.assign(std::size_t(band_count_), 0.0f);
+    band_bins_.assign(std::size_t(band_count_), 0);
+    band_is_snare_.assign(std::size_t(band_count_), 0);
+    band_is_low_.assign(std::size_t(band_count_), 0);
+    for (std::size_t k = 0; k < bin_band_.size(); ++k) {
+        const int b = bin_band_[k];
+        if (b < 0) continue;
+        ++band_bins_[std::size_t(b)];
+        const double hz = double(k) * rate_ / fft_size_;
+        if (hz >= kSnareLowHz) band_is_snare_[std::size_t(b)] = 1;
+        if (hz < kBassHighHz) band_is_low_[std::size_t(b)] = 1;
+    }
+    for (std::size_t b = 0; b < band_is_snare_.size(); ++b) {
+        snare_band_count_ += band_is_snare_[b];
+        low_band_count_ += band_is_low_[b];
+    }
+    reference_release_ = float(std::exp(-1.0 / frame_rate()));
+}
+
+double OnsetEnvelope::frame_time(double frame) const {
+    // Frame n is analysed once (n + 1) hops of decimated samples are in; its
+    // window ends there. Decimated sample m stands for input time m / rate_
+    // (the triangle filter is centred on it).
+    const double window_end = (frame + 1) * hop_;
+    const double centre = window_end - fft_size_ / 2.0;
+    return (centre + kOnsetPositionInWindow * fft_size_) / rate_;
+}
+
+void OnsetEnvelope::push(const float* mono, int count) {
+    const int taps = int(fir_.size());
+    for (int i = 0; i < count; ++i) {
+        history_[std::size_t(history_pos_)] = mono[i];
+        history_[std::size_t(history_pos_ + taps)] = mono[i];
+        history_pos_ = history_pos_ + 1 == taps ? 0 : history_pos_ + 1;
+        if (++phase_ < decimation_) continue;
+        phase_ = 0;
+        // history_[history_pos_ .. + taps) holds the last `taps` samples, oldest first.
+        const float* h = history_.data() + history_pos_;
+        float y = 0;
+        for (int j = 0; j < taps; ++j) y += fir_[std::size_t(j)] * h[j];
+        ring_[std::size_t(ring_pos_)] = y;
+        ring_pos_ = ring_pos_ + 1 == fft_size_ ? 0 : ring_pos_ + 1;
+        if (++since_frame_ == hop_) {
+            since_frame_ = 0;
+            analyse_frame();
+        }
+    }
+}
+
+void OnsetEnvelope::analyse_frame() {
+    const std::size_t n = std::size_t(fft_size_);
+    const std::size_t split = n - std::size_t(ring_pos_); // ring_pos_ is the oldest sample
+    for (std::size_t i = 0; i < split; ++i) frame_[i] = window_[i] * ring_[std::size_t(ring_pos_) + i];
+    for (std::size_t i = split; i < n; ++i) frame_[i] = window_[i] * ring_[i - split];
+    fft_.forward(frame_.data(), spectrum_re_.data(), spectrum_im_.data());
+
+    // A full-scale sine under the Hann window peaks at |X| = N/4: scale so it reads 1.
+    const float scale = 16.0f / float(fft_size_) / float(fft_size_);
+    std::fill(band_power_.begin(), band_power_.end(), 0.0f);
+    float total = 0;
+    for (std::size_t k = 1; k < spectrum_re_.size(); ++k) {
+        const float p = (spectrum_re_[k] * spectrum_re_[k] + spectrum_im_[k] * spectrum_im_[k]) * scale;
+        total += p;
+        const int b = bin_band_[k];
+        if (b >= 0) band_power_[std::size_t(b)] += p;
+    }
+    // The loudness the flux is measured against: a peak follower of the mean
+    // band power that falls by 1/e in a second, so a quiet intro is judged
+    // against itself within a bar, not against the chorus.
+    float mean_power = 0;
+    for (std::size_t b = 0; b < band_power_.size(); ++b) mean_power += band_power_[b] / float(band_bins_[b]);
+    mean_power /= float(band_count_);
+    reference_ = std::max(mean_power, reference_ * reference_release_);
+    const float norm = 1.0f / (std::sqrt(reference_) + kMagnitudeFloor);
+    float flux = 0, snare = 0, low = 0;
+    for (std::size_t b = 0; b < band_power_.size(); ++b) {
+        band_mag_[b] = std::sqrt(band_power_[b] / float(band_bins_[b]));
+        const float rise = std::max(0.0f, band_mag_[b] - prev_mag_[b]);
+        flux += rise;
+        if (band_is_snare_[b]) snare += rise;
+        if (band_is_low_[b]) low += rise;
+    }
+    band_mag_.swap(prev_mag_);
+    // Until the window is full, it fills with the music's start: that is not
+    // an onset (noise from the first sample would be one).
+    if (flux_.size() < std::size_t(fft_size_ / hop_)) flux = snare = low = 0;
+    flux_.push_back(flux * norm / float(band_count_));
+    snare_.push_back(snare * norm / float(std::max(1, snare_band_count_)));
+    low_.push_back(low * norm / float(std::max(1, low_band_count_)));
+    level_.push_back(10.0f * std::log10(total + 1e-12f));
+}
+
+} // namespace tribbles::audio

@@ -1,0 +1,23 @@
+// Beat analysis is done once per track: its result is kept in a small file
+// (~12 bytes a beat) named after the content fingerprint of the OGG file
+// (every page's CRC, from the guard's pass) and the analysis version, in
+// $TRIBBLES_CACHE_DIR, else $XDG_CACHE_HOME/tribbles, else ~/.cache/tribbles.
+// The values are stored bit for bit, so a cached run behaves exactly like a
+// fresh one. Anything odd in a cache file (size, version, non-finite or
+// unordered values) and it is ignored; failing to write one is not an error.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "audio/analysis/beat_track.h"
+
+namespace tribbles::audio {
+
+// Bump when the analysis changes what it yields.
+constexpr std::uint32_t kAnalysisVersion = 1;
+
+std::string beat_cache_dir(); // empty: nowhere to cache
+bool load_cached_beats(const std::string& dir, std::uint64_t fingerprint, BeatTrack* track);
+bool store_cached_beats(const std::string& dir, std::uint64_t fingerprint, const BeatTrack& track);
+
+} // namespace tribbles::audio

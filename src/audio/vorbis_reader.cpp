@@ -1,0 +1,55 @@
+#include "audio/vorbis_reader.h"
+
+#include "stb/stb_vorbis.h"
+
+namespace tribbles::audio {
+
+VorbisReader::~VorbisReader() { close(); }
+
+void VorbisReader::close() {
+    if (decoder_) stb_vorbis_close(decoder_);
+    decoder_ = nullptr;
+}
+
+bool VorbisReader::open(const std::string& path, std::string* error) {
+    close();
+    error_.clear();
+    path_ = path;
+    std::FILE* file = open_ogg_vorbis_file(path, &info_, error);
+    if (!file) return false;
+    int code = 0;
+    decoder_ = stb_vorbis_open_file(file, /*close_handle_on_close=*/1, &code, nullptr);
+    if (!decoder_) {
+        std::fclose(file);
+        *error = path + ": the Vorbis decoder refused it (stb_vorbis error " + std::to_string(code) + ")";
+        return false;
+    }
+    return true;
+}
+
+void VorbisReader::note_error() {
+    const int code = stb_vorbis_get_error(decoder_);
+    // At the end of the data stb_vorbis reports an unexpected end of file;
+    // everything else means the audio packets are damaged.
+    if (code != VORBIS__no_error && code != VORBIS_unexpected_eof && error_.empty())
+        error_ = path_ + ": damaged audio data (stb_vorbis error " + std::to_string(code) + ")";
+}
+
+int VorbisReader::read_planar(float*** channels) {
+    if (!decoder_) return 0;
+    int file_channels = 0;
+    const int n = stb_vorbis_get_frame_float(decoder_, &file_channels, channels);
+    if (n <= 0) note_error();
+    return n > 0 ? n : 0;
+}
+
+int VorbisReader::read_s16(std::int16_t* out, int out_channels, int max_frames) {
+    if (!decoder_) return 0;
+    const int n = stb_vorbis_get_samples_short_interleaved(decoder_, out_channels, out, max_frames * out_channels);
+    if (n <= 0) note_error();
+    return n > 0 ? n : 0;
+}
+
+bool VorbisReader::rewind() { return decoder_ && stb_vorbis_seek_start(decoder_) != 0; }
+
+} // namespace tribbles::audio
