@@ -13,9 +13,27 @@ add_executable(tribbles_unit_tests
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
   unit/shader_log_test.cpp
-  unit/closed_bspline_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
+  unit/closed_bspline_test.cpp
+  unit/beat_analysis_test.cpp
+  unit/ogg_guard_test.cpp
+  unit/music_test.cpp
+  tools/ogg_craft.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_synth GTest::gtest_main)
+target_include_directories(tribbles_unit_tests PRIVATE tools)
+target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  TRIBBLES_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out")
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Playback through OpenAL Soft's wave backend: OpenAL reads ALSOFT_CONF.
+set(PLAYBACK_WAV ${CMAKE_CURRENT_BINARY_DIR}/out/playback.wav)
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/out/alsoft_wave.conf "[general]\ndrivers=wave\n[wave]\nfile=${PLAYBACK_WAV}\n")
+add_executable(tribbles_playback_test audio/playback_test.cpp)
+target_link_libraries(tribbles_playback_test PRIVATE tribbles_audio GTest::gtest_main)
+target_compile_definitions(tribbles_playback_test PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  TRIBBLES_TEST_WAV="${PLAYBACK_WAV}")
+add_test(NAME audio.playback_reaches_the_device COMMAND tribbles_playback_test)
+set_tests_properties(audio.playback_reaches_the_device PROPERTIES LABELS audio TIMEOUT 60
+  ENVIRONMENT "ALSOFT_CONF=${CMAKE_CURRENT_BINARY_DIR}/out/alsoft_wave.conf")
 
 add_executable(image_tool tools/image_tool.cpp)
 target_link_libraries(image_tool PRIVATE tribbles_core)
@@ -85,6 +103,38 @@ add_test(NAME cli.no_link_time_gl_symbols
   COMMAND sh -c "! nm -D --undefined-only '${TRIBBLES_EXE}' | grep -E ' gl[A-Z]'")
 set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
+# --- music: --beats, bad music files, headless beat on the virtual clock ------
+set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)
+set(BAD_MUSIC ${TEST_OUT}/bad_music)
+add_executable(make_bad_music tools/make_bad_music.cpp tools/ogg_craft.cpp)
+target_link_libraries(make_bad_music PRIVATE tribbles_audio)
+target_include_directories(make_bad_music PRIVATE tools)
+add_executable(beat_score tools/beat_score.cpp)
+target_link_libraries(beat_score PRIVATE tribbles_audio)
+add_test(NAME music.bad_files.setup COMMAND make_bad_music ${DEFAULT_TRACK} ${BAD_MUSIC})
+set_tests_properties(music.bad_files.setup PROPERTIES FIXTURES_SETUP bad_music LABELS music)
+add_test(NAME music.beats_of_the_default_track COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  -DSCORE=$<TARGET_FILE:beat_score> -DTRACK=${DEFAULT_TRACK}
+  -DTRUTH=${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.beats.txt -DOUT=${TEST_OUT}/default_track.beats.txt
+  -DMIN_F=0.9 -P ${CMAKE_CURRENT_SOURCE_DIR}/audio/beats_match.cmake)
+# Every bad file: --beats exits 1 with one line; the demo says one line and goes on (exit 0).
+set(cache_env "ENV=TRIBBLES_CACHE_DIR=${TEST_OUT}/cache")
+foreach(bad missing a_directory empty random truncated corrupted absurd_header crafted_comment)
+  add_test(NAME music.beats_refuses_${bad} COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${TRIBBLES_EXE};--beats;${BAD_MUSIC}/${bad}.ogg" -DEXIT=1 "-DSTDERR=^tribbles: .*${bad}" -DONE_LINE=ON
+    "-D${cache_env}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
+  add_test(NAME music.demo_survives_${bad} COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${TRIBBLES_EXE};--headless;--frames;3;--size;64x36;--music;${BAD_MUSIC}/${bad}.ogg" -DEXIT=0
+    "-DSTDERR=music: .*${bad}.*without music" -DONE_LINE=ON "-D${cache_env}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
+  set_tests_properties(music.beats_refuses_${bad} music.demo_survives_${bad} PROPERTIES FIXTURES_REQUIRED bad_music)
+endforeach()
+add_test(NAME music.headless_beat_is_reproducible COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  -DOUT=${TEST_OUT}/music_stats -P ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_stats.cmake)
+file(MAKE_DIRECTORY ${TEST_OUT}/music_stats)
+get_property(music_tests DIRECTORY PROPERTY TESTS)
+list(FILTER music_tests INCLUDE REGEX "^music\\.")
+set_tests_properties(${music_tests} PROPERTIES LABELS music)
+
 # --- headless frames: golden images, determinism, stats ----------------------
 add_subdirectory(golden)
 
@@ -96,6 +146,11 @@ if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.keys_mouse_escape
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window)
   set_tests_properties(window.keys_mouse_escape PROPERTIES LABELS window TIMEOUT 120 RUN_SERIAL ON)
+  add_executable(wav_level tools/wav_level.cpp)
+  add_test(NAME window.music_plays
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
+            ${TEST_OUT}/window_music)
+  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()

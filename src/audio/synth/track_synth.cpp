@@ -60,7 +60,7 @@ struct TrackSynth::Voice {
     Event e;
     std::int64_t age = 0, length = 0; // samples played / to play
     double phase = 0;
-    float sweep = 1, lp = 0, hp_in = 0, hp_out = 0, hp2_in = 0, hp2_out = 0;
+    float sweep = 1, env1 = 1, env2 = 1, lp = 0, hp_in = 0, hp_out = 0, hp2_in = 0, hp2_out = 0;
     float rot_c[3] = {1, 1, 1}, rot_s[3] = {0, 0, 0}; // phasors of the harmonics
     std::uint64_t rng = 0;
 };
@@ -201,9 +201,9 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
     // Per-sample factors of exponential decays and one-pole filters.
     auto decay = [rate](float seconds) { return std::exp(-1.0f / (seconds * rate)); };
     auto pole = [rate](float hz) { return std::exp(-6.2831853f * hz / rate); };
-    // Envelopes are products of exponentials, advanced by multiplication;
-    // e_k(age) = exp(-age / (tau_k rate)) starts from the voice's age.
-    auto env_at = [&](float tau) { return std::exp(-float(v.age) / (tau * rate)); };
+    // Envelopes are exponentials advanced by one multiplication a sample,
+    // kept in the voice (env1, env2) so the output does not depend on how
+    // the track is cut into blocks.
     const float gain_l = v.e.velocity * std::cos(v.e.pan * 1.5707963f);
     const float gain_r = v.e.velocity * std::sin(v.e.pan * 1.5707963f);
     auto out = [&](int i, float s) {
@@ -215,7 +215,8 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
         // A sine swept down from ~155 Hz to 45 Hz (the sweep is the "thump"),
         // with a 2 ms click of noise on top.
         const float k_sweep = decay(0.035f), k_body = decay(0.28f), k_click = decay(0.002f);
-        float body = env_at(0.28f), click = env_at(0.002f);
+        float& body = v.env1;
+        float& click = v.env2;
         for (int i = 0; i < n; ++i, ++v.age) {
             v.sweep *= k_sweep;
             v.phase += kTwoPi * (45.0 + 110.0 * v.sweep) / rate;
@@ -229,7 +230,8 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
     case Part::Snare: {
         // A 185 Hz drum tone and high-passed noise (the snares), decaying apart.
         const float k_tone = decay(0.07f), k_noise = decay(0.13f), a = pole(1600.0f);
-        float tone = env_at(0.07f), hiss = env_at(0.13f);
+        float& tone = v.env1;
+        float& hiss = v.env2;
         for (int i = 0; i < n; ++i, ++v.age) {
             const float x = noise();
             v.hp_out = a * (v.hp_out + x - v.hp_in);
@@ -246,7 +248,7 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
         // White noise through two one-pole high-passes at ~6 kHz: cymbal hiss.
         const float tau = v.e.part == Part::ClosedHat ? 0.03f : 0.2f;
         const float k = decay(tau), a = pole(6000.0f);
-        float env = env_at(tau);
+        float& env = v.env1;
         for (int i = 0; i < n; ++i, ++v.age) {
             const float x = noise();
             v.hp_out = a * (v.hp_out + x - v.hp_in);
@@ -262,7 +264,7 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
         // A sawtooth through a low-pass whose cutoff falls after the attack
         // (the "pluck" of a synth bass).
         const float k_cut = decay(0.06f), hold = v.e.duration;
-        float cut_env = env_at(0.06f);
+        float& cut_env = v.env1;
         for (int i = 0; i < n; ++i, ++v.age) {
             const float t = float(v.age) / rate;
             v.phase += v.e.freq / rate;
@@ -289,7 +291,7 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
         }
         const bool chord = v.e.part == Part::Chord;
         const float k = chord ? decay(0.3f) : decay(0.22f), hold = v.e.duration;
-        float env = chord ? env_at(0.3f) : env_at(0.22f);
+        float& env = v.env1;
         for (int i = 0; i < n; ++i, ++v.age) {
             const float t = float(v.age) / rate;
             float sum = 0;
@@ -309,12 +311,15 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
             }
             out(i, amp * sum);
             env *= k;
-        }
-        // Rounding drifts the phasors' magnitude: renormalise once per block.
-        for (int h = 0; h < 3; ++h) {
-            const float m = std::sqrt(v.rot_c[h] * v.rot_c[h] + v.rot_s[h] * v.rot_s[h]);
-            v.rot_c[h] /= m;
-            v.rot_s[h] /= m;
+            // Rounding drifts the phasors' magnitude: renormalise every 512
+            // samples of the voice's life (not per block, so the output does
+            // not depend on how the caller cuts the track into blocks).
+            if ((v.age & 511) == 511)
+                for (int h = 0; h < 3; ++h) {
+                    const float m = std::sqrt(v.rot_c[h] * v.rot_c[h] + v.rot_s[h] * v.rot_s[h]);
+                    v.rot_c[h] /= m;
+                    v.rot_s[h] /= m;
+                }
         }
         break;
     }
@@ -330,16 +335,14 @@ int TrackSynth::render(float* out, int frames) {
         std::fill(left_.begin(), left_.begin() + n, 0.0f);
         std::fill(right_.begin(), right_.begin() + n, 0.0f);
         const std::int64_t block_end = position_ + n;
-        // Voices start at their exact sample: split the block at each start.
-        while (next_event_ < events_.size() && events_[next_event_].start < block_end) {
-            start_voice(events_[next_event_]);
-            Voice& v = voices_.back();
+        while (next_event_ < events_.size() && events_[next_event_].start < block_end) start_voice(events_[next_event_++]);
+        // Every voice from its exact first sample, always in the order they
+        // started: the sums, and so the output, are the same however the
+        // caller cuts the track into blocks.
+        for (Voice& v : voices_) {
             const int offset = int(std::max<std::int64_t>(0, v.e.start - position_));
             render_voice(v, left_.data() + offset, right_.data() + offset, n - offset);
-            ++next_event_;
         }
-        for (Voice& v : voices_) // voices started in earlier blocks
-            if (v.e.start < position_) render_voice(v, left_.data(), right_.data(), n);
         voices_.erase(std::remove_if(voices_.begin(), voices_.end(), [](const Voice& v) { return v.age >= v.length; }),
                       voices_.end());
         for (int i = 0; i < n; ++i) {

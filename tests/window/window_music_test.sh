@@ -1,0 +1,40 @@
+#!/usr/bin/env bash
+# The windowed demo plays the default track through OpenAL: with OpenAL
+# Soft's wave backend the music written must be audible and the stats must
+# say the beat followed the device's clock. Then, with ALSA as the only
+# backend and no sound card, exactly one line says there is no audio device.
+# Usage: window_music_test.sh TRIBBLES WAV_LEVEL OUT_DIR
+set -euo pipefail
+tribbles=$1
+wav_level=$2
+out=$3
+mkdir -p "$out"
+rm -f "$out/music.json" "$out/music.wav"
+export TRIBBLES_CACHE_DIR="$out/cache"
+
+exec 3< <(Xvfb -displayfd 1 -screen 0 1280x720x24 -nolisten tcp 2>/dev/null)
+read -r -t 20 display <&3 || { echo "Xvfb did not start"; exit 1; }
+xvfb_pid=$(pgrep -n Xvfb)
+trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
+export DISPLAY=:$display
+
+printf '[general]\ndrivers=wave\n[wave]\nfile=%s\n' "$out/music.wav" > "$out/wave.conf"
+ALSOFT_CONF="$out/wave.conf" "$tribbles" --size 320x180 --frames 300 --stats "$out/music.json" 2> "$out/music.err"
+[ ! -s "$out/music.err" ] || { echo "stderr not empty:"; cat "$out/music.err"; exit 1; }
+"$wav_level" "$out/music.wav" 0.02
+cmake -DOUT="$out/music.json" \
+  "-DEXPECT=platform=^window$;audio.clock=^device$;audio.device=.;audio.beats>100;audio.beat_max>0.1;audio.underruns=^0$" \
+  -P "$(dirname "$0")/../golden/check_stats.cmake"
+
+# No sound card: one line, then silence on the demo clock (exit 0).
+if grep -q '^ *[0-9]' /proc/asound/cards 2>/dev/null; then
+  echo "a sound card is present: the no-device check is skipped"
+  exit 0
+fi
+printf '[general]\ndrivers=alsa\n' > "$out/alsa.conf"
+ALSOFT_CONF="$out/alsa.conf" "$tribbles" --size 320x180 --frames 10 --stats "$out/nodevice.json" 2> "$out/nodevice.err"
+cat "$out/nodevice.err"
+[ "$(wc -l < "$out/nodevice.err")" -eq 1 ] || { echo "expected exactly one line on stderr"; exit 1; }
+grep -q "no audio device" "$out/nodevice.err"
+cmake -DOUT="$out/nodevice.json" "-DEXPECT=audio.clock=^demo$;audio.beats>100" \
+  -P "$(dirname "$0")/../golden/check_stats.cmake"
