@@ -4,7 +4,8 @@
 # through sudo.
 set -euo pipefail
 packages=(build-essential cmake pkg-config
-          libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev)
+          libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
+          libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick)
 fi

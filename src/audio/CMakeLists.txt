@@ -23,3 +23,8 @@ add_library(tribbles_audio STATIC
   music_player.cpp
   music.cpp)
 target_link_libraries(tribbles_audio PUBLIC tribbles_core PRIVATE PkgConfig::STB OpenAL::OpenAL)
+
+# The music benchmark (bench.json's "music" section): accuracy and speed of
+# the analysis, peak memory, aubio for comparison.
+add_library(tribbles_music_bench STATIC bench/music_bench.cpp)
+target_link_libraries(tribbles_music_bench PUBLIC tribbles_audio tribbles_synth)

@@ -7,9 +7,10 @@ namespace tribbles::audio {
 namespace {
 
 // How strongly the tracker holds beat spacing to the period: the cost of a
-// step d is kTightness * log(d / period)^2 against onsets of unit RMS. A
-// half-beat phase jump then costs about as much as 16-50 beats of onsets
-// gained, so the path keeps its phase through an intro or a break.
+// step d is kTightness * log(d / period)^2 against onsets of unit RMS (a
+// drum hit is 4-8). A half-beat phase jump then costs what the onsets of
+// about ten beats bring, so the path keeps its phase through an intro or a
+// break instead of hopping onto a run of off-beat accents.
 constexpr double kTightness = 300;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...

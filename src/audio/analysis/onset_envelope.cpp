@@ -19,12 +19,6 @@ constexpr double kBassHighHz = 200;  // kick and bass bands: up to 200 Hz
 // Added to the loudness reference: -70 dB below a full-scale sine, so digital
 // silence and codec noise divide by something and produce no flux.
 constexpr float kMagnitudeFloor = 3e-4f;
-// Where in its frame an onset is when the flux peaks, as a fraction of the
-// window after the window's centre: the flux of a hit peaks in the first
-// frames whose window holds most of its attack, while the hit still sits in
-// the window's later half. Measured with synthesised drum hits
-// (tests/unit/beat_analysis_test.cpp checks it).
-constexpr double kOnsetPositionInWindow = 0.0;
 
 double mel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 
@@ -94,10 +88,12 @@ OnsetEnvelope::OnsetEnvelope(int sample_rate)
 double OnsetEnvelope::frame_time(double frame) const {
     // Frame n is analysed once (n + 1) hops of decimated samples are in; its
     // window ends there. Decimated sample m stands for input time m / rate_
-    // (the triangle filter is centred on it).
+    // (the triangle filter is centred on it). The flux of a hit peaks in the
+    // frame whose window is centred on it: the Hann-weighted magnitude then
+    // rises fastest (measured with synthesised drum hits at six sample rates,
+    // tests/unit/beat_analysis_test.cpp: mean error under 8 ms).
     const double window_end = (frame + 1) * hop_;
-    const double centre = window_end - fft_size_ / 2.0;
-    return (centre + kOnsetPositionInWindow * fft_size_) / rate_;
+    return (window_end - fft_size_ / 2.0) / rate_;
 }
 
 void OnsetEnvelope::push(const float* mono, int count) {

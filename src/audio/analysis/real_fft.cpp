@@ -40,7 +40,25 @@ void RealFft::forward(const float* in, float* re, float* im) {
     }
     const float* twr = twiddle_re_.data();
     const float* twi = twiddle_im_.data();
-    for (int len = 2; len <= half_; len <<= 1) {
+    int len = 2;
+    if (half_ >= 4) {
+        // The first two stages as one radix-4 pass: their twiddles are 1 and
+        // -i, so no multiplications, and no loop of one or two butterflies.
+        for (int s = 0; s < half_; s += 4) {
+            const float ar = zr[s] + zr[s + 1], ai = zi[s] + zi[s + 1];
+            const float br = zr[s] - zr[s + 1], bi = zi[s] - zi[s + 1];
+            const float cr = zr[s + 2] + zr[s + 3], ci = zi[s + 2] + zi[s + 3];
+            const float dr = zr[s + 2] - zr[s + 3], di = zi[s + 2] - zi[s + 3];
+            zr[s] = ar + cr, zi[s] = ai + ci;
+            zr[s + 2] = ar - cr, zi[s + 2] = ai - ci;
+            zr[s + 1] = br + di, zi[s + 1] = bi - dr; // b + (-i) d
+            zr[s + 3] = br - di, zi[s + 3] = bi + dr;
+        }
+        twr += 1 + 2;
+        twi += 1 + 2;
+        len = 8;
+    }
+    for (; len <= half_; len <<= 1) {
         const int h = len / 2;
         for (int start = 0; start < half_; start += len) {
             float* ar = zr + start;

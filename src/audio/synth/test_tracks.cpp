@@ -1,5 +1,7 @@
 #include "audio/synth/test_tracks.h"
 
+#include "core/rng.h"
+
 namespace tribbles::synth {
 
 std::vector<TestTrack> beat_test_tracks(double seconds) {
@@ -136,6 +138,48 @@ std::vector<TestTrack> beat_test_tracks(double seconds) {
         s.humanize_ms = 15;
         s.noise_db = -24;
         s.sample_rate = 32000;
+    }
+    return t;
+}
+
+std::vector<TestTrack> random_test_tracks(int count, std::uint64_t seed, double seconds) {
+    static const char* const kicks[] = {"9.......9.......", "9...9...9...9...", "9.....6.9.......", "9..6..7...6.7...",
+                                        "9.........6.....", "9.......7.5.....", "9..9......9....."};
+    static const char* const snares[] = {"....9.......9...", "....9.......9..3", "....9..3.3..9...", "....8.......8.4."};
+    static const char* const hats[] = {"6.4.6.4.6.4.6.4.", "6363636363636363", "..8...8...8...8.", "5...5...5...5...", "",
+                                       "5.5.5.5.5.5.5.5."};
+    static const char* const basses[] = {"7.5.....7.5.....", "7.7.7.7.7.7.7.7.", "..7...7...7...7.",
+                                         "8..6..5.8..6.5..", "7...7...7...7...", "7.....6.7......."};
+    static const char* const chords[] = {"5...............", "..5...5...5...5.", "5.......5.......", "..5.....5...5...", ""};
+    static const char* const leads[] = {"", "", "..4..4....4..4..", "...4..4....4..4."};
+    static const int rates[] = {22050, 32000, 44100, 48000};
+    Rng rng(seed);
+    std::vector<TestTrack> t;
+    for (int i = 0; i < count; ++i) {
+        TrackSpec s;
+        s.name = "random_" + std::to_string(i);
+        s.bpm = 70 + 110 * rng.uniform_double();
+        s.seconds = seconds;
+        s.seed = seed * 1000 + std::uint64_t(i);
+        s.groove.kick = kicks[rng.below(7)];
+        s.groove.snare = snares[rng.below(4)];
+        const std::string h = hats[rng.below(6)];
+        if (h.size() > 2 && h[2] == '8') s.groove.open_hat = h, s.groove.closed_hat = "";
+        else s.groove.closed_hat = h;
+        s.groove.bass = basses[rng.below(6)];
+        s.groove.chords = chords[rng.below(5)];
+        s.groove.lead = leads[rng.below(4)];
+        s.swing = rng.below(3) == 0 ? 1.0 / 6.0 : 0.0;
+        s.noise_db = rng.below(3) == 0 ? -30 + 14 * rng.uniform_double() : -300;
+        if (rng.below(4) == 0) {
+            s.intro_beats = 8 + 4 * int(rng.below(3));
+            s.intro_db = -30 + 20 * rng.uniform_double();
+            s.intro_without_drums = rng.below(2) != 0;
+        }
+        s.humanize_ms = 2 + 13 * rng.uniform_double();
+        s.sample_rate = rates[rng.below(4)];
+        s.channels = 1 + int(rng.below(2));
+        t.push_back({s, "random groove"});
     }
     return t;
 }

@@ -16,4 +16,9 @@ struct TestTrack {
 
 std::vector<TestTrack> beat_test_tracks(double seconds = 30);
 
+// Grooves drawn at random (tempo 70-180, kick, snare, hat, bass, chord and
+// lead patterns from small vocabularies, swing, noise, intros, sample rates):
+// a check that the analysis is not tuned to the fixed list above.
+std::vector<TestTrack> random_test_tracks(int count, std::uint64_t seed, double seconds = 30);
+
 } // namespace tribbles::synth
