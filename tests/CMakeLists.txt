@@ -27,8 +27,9 @@ gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOU
 # Playback through OpenAL Soft's wave backend: OpenAL reads ALSOFT_CONF.
 set(PLAYBACK_WAV ${CMAKE_CURRENT_BINARY_DIR}/out/playback.wav)
 file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/out/alsoft_wave.conf "[general]\ndrivers=wave\n[wave]\nfile=${PLAYBACK_WAV}\n")
-add_executable(tribbles_playback_test audio/playback_test.cpp)
+add_executable(tribbles_playback_test audio/playback_test.cpp tools/ogg_craft.cpp)
 target_link_libraries(tribbles_playback_test PRIVATE tribbles_audio GTest::gtest_main)
+target_include_directories(tribbles_playback_test PRIVATE tools)
 target_compile_definitions(tribbles_playback_test PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   TRIBBLES_TEST_WAV="${PLAYBACK_WAV}")
 add_test(NAME audio.playback_reaches_the_device COMMAND tribbles_playback_test)

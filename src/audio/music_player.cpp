@@ -18,7 +18,7 @@ bool MusicPlayer::start(VorbisReader* reader, const AudioDevice* device, const M
     reader_ = reader;
     device_ = device;
     desc_ = desc;
-    desc_.buffers = std::clamp(desc_.buffers, 2, int(queued_frames_.size()));
+    desc_.buffers = std::clamp(desc_.buffers, 2, kMaxBuffers);
     desc_.buffer_ms = std::clamp(desc_.buffer_ms, 5, 1000);
     out_channels_ = reader->channels() >= 2 ? 2 : 1;
     format_ = out_channels_ == 2 ? AL_FORMAT_STEREO16 : AL_FORMAT_MONO16;
@@ -46,15 +46,8 @@ bool MusicPlayer::start(VorbisReader* reader, const AudioDevice* device, const M
     queue_head_ = queue_count_ = 0;
     end_of_track_ = finished_ = false;
     underruns_ = 0;
-    for (unsigned b : buffers_) {
-        const std::int64_t start = decoded_;
-        const int n = fill(b);
-        if (n == 0) break;
-        alSourceQueueBuffers(source_, 1, &b);
-        const int slot = (queue_head_ + queue_count_++) % int(queued_frames_.size());
-        queued_start_[std::size_t(slot)] = start;
-        queued_frames_[std::size_t(slot)] = n;
-    }
+    for (unsigned b : buffers_)
+        if (!refill(b)) break;
     alSourcePlay(source_);
     if (alGetError() != AL_NO_ERROR || queue_count_ == 0) {
         *error = "OpenAL could not start the music";
@@ -85,6 +78,16 @@ int MusicPlayer::fill(unsigned buffer) {
     return frames;
 }
 
+bool MusicPlayer::refill(unsigned buffer) {
+    const std::int64_t start = decoded_;
+    const int n = fill(buffer);
+    if (n == 0) return false;
+    alSourceQueueBuffers(source_, 1, &buffer);
+    const int slot = (queue_head_ + queue_count_++) % kMaxBuffers;
+    queued_start_[std::size_t(slot)] = start;
+    return true;
+}
+
 void MusicPlayer::update() {
     if (!source_) return;
     ALint processed = 0;
@@ -92,16 +95,9 @@ void MusicPlayer::update() {
     while (processed-- > 0 && queue_count_ > 0) {
         ALuint b = 0;
         alSourceUnqueueBuffers(source_, 1, &b);
-        queue_head_ = (queue_head_ + 1) % int(queued_frames_.size());
+        queue_head_ = (queue_head_ + 1) % kMaxBuffers;
         --queue_count_;
-        if (end_of_track_) continue;
-        const std::int64_t start = decoded_;
-        const int n = fill(b);
-        if (n == 0) continue;
-        alSourceQueueBuffers(source_, 1, &b);
-        const int slot = (queue_head_ + queue_count_++) % int(queued_frames_.size());
-        queued_start_[std::size_t(slot)] = start;
-        queued_frames_[std::size_t(slot)] = n;
+        if (!end_of_track_) refill(b);
     }
     ALint state = 0;
     alGetSourcei(source_, AL_SOURCE_STATE, &state);

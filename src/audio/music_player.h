@@ -42,7 +42,8 @@ public:
     int underruns() const { return underruns_; }
 
 private:
-    int fill(unsigned buffer); // decodes into one buffer; frames written
+    int fill(unsigned buffer);   // decodes into one buffer; frames written
+    bool refill(unsigned buffer); // fills and queues it; false at the end of the track
 
     VorbisReader* reader_ = nullptr;
     const AudioDevice* device_ = nullptr;
@@ -50,9 +51,9 @@ private:
     unsigned source_ = 0;
     std::vector<unsigned> buffers_;
     std::vector<std::int16_t> pcm_;
-    // Track frames held by each queued buffer, oldest first (a ring).
-    std::array<std::int64_t, 16> queued_frames_{};
-    std::array<std::int64_t, 16> queued_start_{};
+    // Where in the (looped) track each queued buffer starts, oldest first: a ring.
+    static constexpr int kMaxBuffers = 16;
+    std::array<std::int64_t, kMaxBuffers> queued_start_{};
     int queue_head_ = 0, queue_count_ = 0;
     std::int64_t decoded_ = 0;       // track frames decoded into buffers so far, this loop
     std::int64_t track_frames_ = -1; // known after the first loop

@@ -18,6 +18,7 @@
 #include "audio/audio_device.h"
 #include "audio/music_player.h"
 #include "audio/vorbis_reader.h"
+#include "ogg_craft.h"
 
 using namespace tribbles::audio;
 
@@ -162,4 +163,70 @@ TEST(Playback, ReachesTheDeviceInSyncWithTheTrack) {
     }
     std::printf("  device output = the track delayed by %.1f ms, correlation %.4f\n", 1000.0 * double(exact) / rate, best);
     EXPECT_GT(best, 0.95) << "the audio written is not the track";
+}
+
+// Looping: a short track (the default track's first pages) plays on past its
+// end without a gap, and the heard position wraps to its start.
+TEST(Playback, LoopsSeamlessly) {
+    using namespace tribbles::testing;
+    const std::string short_path = std::string(TRIBBLES_TEST_WAV) + ".short.ogg";
+    ASSERT_TRUE(write_bytes(short_path, assemble(split(read_bytes(kTrack)), 8)));
+    std::vector<float> track;
+    {
+        VorbisReader reader;
+        std::string error;
+        ASSERT_TRUE(reader.open(short_path, &error)) << error;
+        std::vector<std::int16_t> pcm(2 * 4096);
+        while (const int n = reader.read_s16(pcm.data(), 2, 4096))
+            for (int i = 0; i < n; ++i) track.push_back((pcm[std::size_t(2 * i)] + pcm[std::size_t(2 * i + 1)]) / 65536.0f);
+    }
+    const double duration = double(track.size()) / 44100;
+    ASSERT_GT(duration, 1.0);
+    ASSERT_LT(duration, 4.0);
+    const std::string wav = TRIBBLES_TEST_WAV;
+    std::remove(wav.c_str());
+    double last_heard = 0;
+    bool wrapped = false;
+    {
+        AudioDevice device;
+        std::string error;
+        ASSERT_TRUE(device.open(&error)) << error;
+        VorbisReader reader;
+        ASSERT_TRUE(reader.open(short_path, &error)) << error;
+        MusicPlayer player;
+        MusicPlayerDesc desc;
+        desc.loop = true;
+        ASSERT_TRUE(player.start(&reader, &device, desc, &error)) << error;
+        const auto start = std::chrono::steady_clock::now();
+        for (double wall = 0; wall < duration + 1.0;) {
+            std::this_thread::sleep_for(std::chrono::milliseconds(15));
+            player.update();
+            const double heard = player.heard_seconds();
+            EXPECT_LT(heard, duration + 1e-6);
+            if (heard < last_heard - duration / 2) wrapped = true;
+            last_heard = heard;
+            EXPECT_FALSE(player.finished());
+            wall = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+        }
+        player.stop();
+    }
+    EXPECT_TRUE(wrapped) << "the heard position never went back to the start";
+    std::vector<float> out;
+    int rate = 0;
+    ASSERT_TRUE(read_wav(wav, &out, &rate));
+    // Find where the music starts in the output, then compare the output one
+    // track length later with the track's beginning: the loop's second pass.
+    const std::size_t window = std::size_t(rate) / 2;
+    std::size_t lag = 0;
+    double best = -1;
+    for (std::size_t l = 0; l < std::size_t(rate) / 4 && l + window < out.size(); ++l) {
+        const double c = correlation(out, track, l, window);
+        if (c > best) best = c, lag = l;
+    }
+    ASSERT_GT(best, 0.95);
+    const std::size_t second = lag + track.size();
+    ASSERT_LT(second + window, out.size());
+    const double again = correlation(out, track, second, window);
+    std::printf("  the second pass repeats the track from its first sample: correlation %.4f\n", again);
+    EXPECT_GT(again, 0.95) << "the loop's second pass does not repeat the track from its first sample";
 }

@@ -88,10 +88,6 @@ bool check_ogg_vorbis_stream(std::FILE* f, const std::string& path, OggFileInfo*
     if (st.st_size == 0) return fail("is empty");
     *info = OggFileInfo{};
     info->file_bytes = std::uint64_t(st.st_size);
-    struct Borrowed {
-        std::FILE* f;
-        std::FILE* get() const { return f; }
-    } file{f};
 
     HeaderPackets headers;
     std::vector<std::uint8_t> buffer(64 * 1024);
@@ -101,8 +97,8 @@ bool check_ogg_vorbis_stream(std::FILE* f, const std::string& path, OggFileInfo*
     bool ended = false;
     std::uint64_t fingerprint = 0xcbf29ce484222325ull;
     for (std::uint64_t page = 0;; ++page) {
-        const std::size_t got = std::fread(header, 1, kPageHeaderBytes, file.get());
-        if (got == 0 && std::feof(file.get())) break;
+        const std::size_t got = std::fread(header, 1, kPageHeaderBytes, f);
+        if (got == 0 && std::feof(f)) break;
         if (page == 0 && (got < 4 || std::memcmp(header, "OggS", 4) != 0)) return fail("is not an OGG file");
         const std::string where = " (page " + std::to_string(page) + " at byte " + std::to_string(offset) + ")";
         if (ended) return fail("has data after the end of its stream" + where + ": chained streams are not supported");
@@ -113,7 +109,7 @@ bool check_ogg_vorbis_stream(std::FILE* f, const std::string& path, OggFileInfo*
         const std::int64_t granule = std::int64_t(std::uint64_t(le32(header + 6)) | std::uint64_t(le32(header + 10)) << 32);
         const std::uint32_t page_serial = le32(header + 14), sequence = le32(header + 18), stored_crc = le32(header + 22);
         const int segments = header[26];
-        if (std::fread(header + kPageHeaderBytes, 1, std::size_t(segments), file.get()) != std::size_t(segments))
+        if (std::fread(header + kPageHeaderBytes, 1, std::size_t(segments), f) != std::size_t(segments))
             return fail("is truncated" + where);
         std::size_t body = 0;
         for (int s = 0; s < segments; ++s) body += header[kPageHeaderBytes + s];
@@ -138,7 +134,7 @@ bool check_ogg_vorbis_stream(std::FILE* f, const std::string& path, OggFileInfo*
         std::vector<std::uint8_t> page_body;
         for (std::size_t left = body; left > 0;) {
             const std::size_t n = std::min(left, buffer.size());
-            if (std::fread(buffer.data(), 1, n, file.get()) != n) return fail("is truncated" + where);
+            if (std::fread(buffer.data(), 1, n, f) != n) return fail("is truncated" + where);
             crc = ogg_crc(crc, buffer.data(), n);
             if (in_headers) page_body.insert(page_body.end(), buffer.begin(), buffer.begin() + std::ptrdiff_t(n));
             left -= n;
