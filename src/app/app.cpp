@@ -78,7 +78,7 @@ bool App::init(std::string* error) {
     if (!renderer.init(rd, error)) return false;
 
     audio::MusicDesc md;
-    md.path = options.no_music ? std::string() : !options.music.empty() ? options.music : paths.assets() + "/" + kDefaultTrack;
+    if (!options.no_music) md.path = options.music.empty() ? paths.assets() + "/" + kDefaultTrack : options.music;
     md.open_device = !platform->headless(); // headless beats follow the virtual clock: reproducible
     md.loop = settings.get_bool("music.loop");
     md.use_cache = settings.get_bool("music.cache");
