@@ -92,3 +92,19 @@ add_test(NAME golden.fur_lod_draws_fewer_shells COMMAND ${CMAKE_COMMAND} -DTRIBB
   "-DSECOND=--camera|flight|--size|320x180|--frames|40|--fps|8|--set|fur.lod=0"
   -DKEY=render.shells_drawn -DOUT=${GOLDEN_OUT}/fur_lod -P ${GOLDEN_DIR}/compare_stats.cmake)
 set_tests_properties(golden.fur_lod_draws_fewer_shells PROPERTIES LABELS golden)
+
+# Music moves the fur: ten seconds into the default track (virtual clock at
+# 10 fps), a close follow view differs from the same run without music, and
+# two runs with music give identical pixels.
+set(music_args --headless --camera follow --size 256x144 --fps 10 --frames 100)
+add_test(NAME golden.music_fur.render_a COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_a.png)
+add_test(NAME golden.music_fur.render_b COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_b.png)
+add_test(NAME golden.music_fur.render_silent COMMAND ${TRIBBLES_EXE} ${music_args} --no-music
+  --screenshot ${GOLDEN_OUT}/music_silent.png)
+add_test(NAME golden.music_fur_is_reproducible COMMAND image_tool identical ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_b.png)
+add_test(NAME golden.music_moves_the_fur COMMAND image_tool differ ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_silent.png)
+set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
+  PROPERTIES FIXTURES_SETUP music_frames ENVIRONMENT TRIBBLES_CACHE_DIR=${TEST_OUT}/cache)
+set_tests_properties(golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES FIXTURES_REQUIRED music_frames)
+set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
+  golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES LABELS "golden;music")

@@ -1,6 +1,7 @@
 // Test helper: compares PNGs for the golden-image tests.
 //   image_tool compare GOLDEN ACTUAL DIFF [MIN_PSNR MAX_FRACTION_OFF THRESHOLD]
 //   image_tool identical A B
+//   image_tool differ A B          (the opposite: some pixel differs)
 //   image_tool not-blank IMAGE [WIDTHxHEIGHT]
 // Exit 0 when the check holds, 1 when it does not, 2 on bad usage.
 #include <cstdio>
@@ -52,6 +53,12 @@ int identical(int argc, char** argv) {
     return same ? 0 : 1;
 }
 
+int differ(int argc, char** argv) {
+    const int r = identical(argc, argv);
+    if (r == 0) std::printf("%s and %s are identical\n", argv[2], argv[3]);
+    return r == 2 ? 2 : 1 - r;
+}
+
 int not_blank(int argc, char** argv) {
     Image img;
     if (argc < 3 || !load(argv[2], &img)) return argc < 3 ? 2 : 1;
@@ -76,7 +83,8 @@ int main(int argc, char** argv) {
     int r = 2;
     if (cmd == "compare") r = compare(argc, argv);
     else if (cmd == "identical") r = identical(argc, argv);
+    else if (cmd == "differ") r = differ(argc, argv);
     else if (cmd == "not-blank") r = not_blank(argc, argv);
-    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|not-blank ...\n");
+    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|differ|not-blank ...\n");
     return r;
 }
