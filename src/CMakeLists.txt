@@ -2,6 +2,7 @@
 # Libraries without GL (core, camera, scene, ...) are what the unit tests link.
 add_subdirectory(core)
 add_subdirectory(scene)
+add_subdirectory(physics)
 add_subdirectory(camera)
 add_subdirectory(gfx)
 add_subdirectory(platform)

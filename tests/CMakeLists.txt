@@ -13,9 +13,17 @@ add_executable(tribbles_unit_tests
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
   unit/shader_log_test.cpp
-  unit/closed_bspline_test.cpp)
+  unit/closed_bspline_test.cpp
+  unit/physics_parts_test.cpp
+  unit/physics_world_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
+target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_DOUBLE=$<BOOL:${TRIBBLES_DOUBLE_PRECISION}>)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
+
+# Physics under stress: long simulated runs, one ctest each so -j spreads them.
+add_executable(tribbles_physics_tests unit/physics_stress_test.cpp)
+target_link_libraries(tribbles_physics_tests PRIVATE tribbles_physics PkgConfig::BULLET GTest::gtest_main)
+gtest_discover_tests(tribbles_physics_tests PROPERTIES LABELS physics TIMEOUT 300 DISCOVERY_TIMEOUT 60)
 
 add_executable(image_tool tools/image_tool.cpp)
 target_link_libraries(image_tool PRIVATE tribbles_core)
@@ -99,3 +107,15 @@ if(XVFB AND XDOTOOL AND IMPORT)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()
+if(XVFB AND XDOTOOL)
+  add_test(NAME window.stop_continue_term
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall
+            ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake)
+  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
+endif()
+
+# The physics benchmark runs (a smoke test: its numbers are not asserted) and
+# writes the JSON the bench issue reads.
+add_test(NAME physics.bench_smoke COMMAND sh -c
+  "'$<TARGET_FILE:tribbles-physics-bench>' --quick --out '${TEST_OUT}' >/dev/null && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/physics_bench.json' '-DEXPECT=physics.precision=^(float|double)$;physics.step_cost.1.tribbles=^64$;physics.step_cost.1.ms_median>0;physics.time_step.1.hz=^120$;physics.time_step.3.projection=^(false|OFF)$;physics.time_step.4.hz=^1000$;physics.time_step.1.nan_count=^0$' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+set_tests_properties(physics.bench_smoke PROPERTIES LABELS physics)

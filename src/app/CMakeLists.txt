@@ -5,10 +5,9 @@ add_library(tribbles_app STATIC
   tunables.cpp
   run_stats.cpp
   quit_signal.cpp
-  hopping_spheres.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
-  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene)
+  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene tribbles_physics)
 
 add_executable(tribbles main.cpp)
 target_link_libraries(tribbles PRIVATE tribbles_app)

@@ -5,18 +5,19 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <memory>
 
 #include <glm/ext/matrix_clip_space.hpp>
 
-#include "app/hopping_spheres.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
 #include "camera/free_fly_camera.h"
 #include "core/fixed_step_clock.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
+#include "physics/physics_world.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
@@ -38,7 +39,7 @@ struct App {
 
     std::unique_ptr<Platform> platform;
     Room room;
-    HoppingSpheres bodies;
+    PhysicsWorld physics;
     FreeFlyCamera camera;
     Renderer renderer;
     FixedStepClock clock{120, 16};
@@ -49,6 +50,7 @@ struct App {
     Image pixels;
     std::uint64_t frame = 0;
     double last_seconds = 0;
+    int most_steps_in_a_frame = 0;
 
     bool init(std::string* error);
     void update(double dt);
@@ -74,8 +76,10 @@ bool App::init(std::string* error) {
     if (!renderer.init(rd, error)) return false;
 
     clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
-    bodies.init(options.seed, options.tribbles, room);
-    view.bodies.reserve(std::size_t(options.tribbles));
+    PhysicsDesc physics_desc = physics_desc_from_settings(settings, options.seed, options.tribbles, room);
+    physics_desc.keep_clear.push_back(camera_keep_clear(camera.position, camera.forward()));
+    if (!physics.init(physics_desc, error)) return false;
+    view.bodies.reserve(std::size_t(physics.body_count()));
 
     info.width = options.width;
     info.height = options.height;
@@ -85,6 +89,11 @@ bool App::init(std::string* error) {
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
     info.camera_modes = {camera_mode_name(options.camera)};
+    info.sections.push_back({"physics", [this](JsonWriter& j) {
+        physics.write_stats(j);
+        j.value("dropped_s", clock.dropped_seconds());
+        j.value("max_steps_per_frame", most_steps_in_a_frame);
+    }});
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
     return true;
@@ -92,7 +101,12 @@ bool App::init(std::string* error) {
 
 void App::update(double dt) {
     const int steps = clock.advance(dt);
-    for (int i = 0; i < steps; ++i) bodies.step(clock.step_seconds());
+    most_steps_in_a_frame = std::max(most_steps_in_a_frame, steps);
+    // Strong beats make the tribbles jump harder (0 until the music issue
+    // samples its beat energy here).
+    view.beat = 0.0f;
+    physics.set_beat_energy(view.beat);
+    for (int i = 0; i < steps; ++i) physics.step();
 
     if (platform->mouse_captured() || platform->headless()) camera.update(fly_controls_from_input(input), dt);
 
@@ -106,8 +120,7 @@ void App::update(double dt) {
     view.light_color = glm::vec3(1.7f, 1.6f, 1.45f);
     view.ambient_color = glm::vec3(0.16f, 0.18f, 0.24f);
     view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
-    view.beat = 0.0f;
-    bodies.interpolate(clock.alpha(), &view.bodies);
+    physics.interpolate(clock.alpha(), &view.bodies);
 }
 
 bool App::frame_outputs(bool last_frame, std::string* error) {
