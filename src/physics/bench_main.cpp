@@ -1,6 +1,9 @@
 // tribbles-physics-bench: runs the physics benchmark of this build (float or
 // double Bullet), prints the table and writes DIR/physics_bench.json as
-// {"physics": {...}}. --quick shortens every run (a smoke test, not numbers).
+// {"physics": {...}} (DIR is created if missing). --quick shortens every run (a smoke test, not numbers).
+#include <sys/stat.h>
+
+#include <cerrno>
 #include <cstdio>
 #include <cstring>
 #include <string>
@@ -35,6 +38,10 @@ int main(int argc, char** argv) {
     j.begin_object().begin_object("physics");
     write_physics_bench(j, result);
     j.end_object().end_object();
+    if (::mkdir(out_dir.c_str(), 0777) != 0 && errno != EEXIST) {
+        std::fprintf(stderr, "tribbles-physics-bench: cannot create %s\n", out_dir.c_str());
+        return 1;
+    }
     const std::string path = out_dir + "/physics_bench.json";
     FILE* f = std::fopen(path.c_str(), "wb");
     const bool written = f && std::fwrite(j.str().data(), 1, j.str().size(), f) == j.str().size();

@@ -25,25 +25,37 @@ struct CostRun {
     double median = 0, p95 = 0, awake = 0;
 };
 
-CostRun time_steps(const PhysicsDesc& desc, const PhysicsBenchOptions& o) {
-    PhysicsWorld world;
-    std::string error;
-    world.init(desc, &error);
-    const int warmup = int(std::lround(o.warmup_s * desc.hz)), measured = int(std::lround(o.measure_s * desc.hz));
-    for (int i = 0; i < warmup; ++i) world.step();
-    const PhysicsStats before = world.stats();
-    std::vector<double> ms(std::size_t(std::max(1, measured)));
-    for (int i = 0; i < measured; ++i) {
-        const auto t0 = Clock::now();
-        world.step();
-        ms[std::size_t(i)] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
-    }
+CostRun summarize_steps(std::vector<double>& ms, double awake_sum, int steps) {
     std::sort(ms.begin(), ms.end());
     CostRun r;
     r.median = ms[ms.size() / 2];
     r.p95 = ms[std::min(ms.size() - 1, std::size_t(std::ceil(0.95 * double(ms.size()))) - 1)];
-    r.awake = measured ? (world.stats().awake_sum - before.awake_sum) / measured : 0;
+    r.awake = steps ? awake_sum / steps : 0;
     return r;
+}
+
+// The same crowd with sleeping on and off, stepped in lockstep: one step of
+// each in turn, so both see the same machine load and the ratio holds even
+// when other work comes and goes.
+void time_steps(std::uint64_t seed, int tribbles, const PhysicsBenchOptions& o, CostRun* sleeping, CostRun* awake) {
+    PhysicsWorld worlds[2];
+    std::string error;
+    for (int k = 0; k < 2; ++k) worlds[k].init(crowd_desc(seed, tribbles, k == 0), &error);
+    const double hz = 1.0 / worlds[0].step_seconds();
+    const int warmup = int(std::lround(o.warmup_s * hz)), measured = std::max(1, int(std::lround(o.measure_s * hz)));
+    for (int i = 0; i < warmup; ++i) worlds[0].step(), worlds[1].step();
+    double awake_before[2] = {worlds[0].stats().awake_sum, worlds[1].stats().awake_sum};
+    std::vector<double> ms[2];
+    for (auto& m : ms) m.resize(std::size_t(measured));
+    for (int i = 0; i < measured; ++i) {
+        for (int k = 0; k < 2; ++k) {
+            const auto t0 = Clock::now();
+            worlds[k].step();
+            ms[k][std::size_t(i)] = std::chrono::duration<double, std::milli>(Clock::now() - t0).count();
+        }
+    }
+    *sleeping = summarize_steps(ms[0], worlds[0].stats().awake_sum - awake_before[0], measured);
+    *awake = summarize_steps(ms[1], worlds[1].stats().awake_sum - awake_before[1], measured);
 }
 
 // The accuracy scene: a floor of tribbles, each thrown once at 0.2 s with its
@@ -123,8 +135,8 @@ PhysicsBenchResult run_physics_bench(const PhysicsBenchOptions& o, void (*progre
     result.error_tribbles = o.error_tribbles;
     char line[200];
     for (int n : o.counts) {
-        const CostRun sleeping = time_steps(crowd_desc(o.seed, n, true), o);
-        const CostRun awake = time_steps(crowd_desc(o.seed, n, false), o);
+        CostRun sleeping, awake;
+        time_steps(o.seed, n, o, &sleeping, &awake);
         StepCostRow row;
         row.tribbles = n;
         row.ms_median = sleeping.median;
