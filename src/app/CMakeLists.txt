@@ -6,10 +6,9 @@ add_library(tribbles_app STATIC
   run_stats.cpp
   quit_signal.cpp
   controls.cpp
-  hopping_spheres.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
-  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene tribbles_audio)
+  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene tribbles_audio tribbles_physics)
 
 add_executable(tribbles main.cpp)
 target_link_libraries(tribbles PRIVATE tribbles_app)

@@ -6,6 +6,7 @@
 
 #include <sys/stat.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <ctime>
 #include <memory>
@@ -13,7 +14,6 @@
 #include <glm/ext/matrix_clip_space.hpp>
 
 #include "app/controls.h"
-#include "app/hopping_spheres.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
 #include "audio/music.h"
@@ -21,6 +21,7 @@
 #include "core/fixed_step_clock.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
+#include "physics/physics_world.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
@@ -44,7 +45,7 @@ struct App {
 
     std::unique_ptr<Platform> platform;
     Room room;
-    HoppingSpheres bodies;
+    PhysicsWorld physics;
     CameraRig camera{room, options.camera};
     Renderer renderer;
     audio::Music music;
@@ -56,6 +57,7 @@ struct App {
     Image pixels;
     std::uint64_t frame = 0;
     double last_seconds = 0;
+    int most_steps_in_a_frame = 0;
 
     // Overlay: allowed by overlay.enabled (window) / overlay.headless; O
     // hides it, H or F1 shows the key help.
@@ -101,8 +103,10 @@ bool App::init(std::string* error) {
     info.sections.push_back({"audio", [this](JsonWriter& j) { music.write_stats(j); }});
 
     clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
-    bodies.init(options.seed, options.tribbles, room);
-    view.bodies.reserve(std::size_t(options.tribbles));
+    PhysicsDesc physics_desc = physics_desc_from_settings(settings, options.seed, options.tribbles, room);
+    physics_desc.keep_clear.push_back(camera_keep_clear(camera.pose().position, pose_forward(camera.pose())));
+    if (!physics.init(physics_desc, error)) return false;
+    view.bodies.reserve(std::size_t(physics.body_count()));
     camera.blend_seconds = settings.get_float("camera.blend_seconds");
     view.overlay.help_lines = kKeyHelp;
     view.overlay.help_count = kKeyHelpCount;
@@ -114,6 +118,11 @@ bool App::init(std::string* error) {
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
+    info.sections.push_back({"physics", [this](JsonWriter& j) {
+        physics.write_stats(j);
+        j.value("dropped_s", clock.dropped_seconds());
+        j.value("max_steps_per_frame", most_steps_in_a_frame);
+    }});
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
     return true;
@@ -131,10 +140,13 @@ void App::handle_keys() {
 
 void App::update(double dt) {
     const int steps = clock.advance(dt);
-    for (int i = 0; i < steps; ++i) bodies.step(clock.step_seconds());
-    music.update(dt); // the beat at the position the listener hears now
+    most_steps_in_a_frame = std::max(most_steps_in_a_frame, steps);
+    // The beat the listener hears now; strong beats make the tribbles jump harder.
+    music.update(dt);
+    physics.set_beat_energy(music.beat());
+    for (int i = 0; i < steps; ++i) physics.step();
     view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
-    bodies.interpolate(clock.alpha(), &view.bodies);
+    physics.interpolate(clock.alpha(), &view.bodies);
 
     // Every mode runs on the demo clock; the mouse only moves while captured
     // (the platform reports no movement otherwise).

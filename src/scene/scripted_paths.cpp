@@ -48,7 +48,7 @@ PathMotion camera_flight_motion(const Room& room) {
     return m;
 }
 
-PathMotion special_tribble_motion(const Room& room, float radius) {
+std::vector<glm::vec3> special_tribble_points(const Room& room, float radius) {
     // A four-petal rosette around the middle: it sweeps through the crowd
     // instead of circling one spot, and turns gently (radius of curvature far
     // above its own size) so it pushes others rather than spinning in place.
@@ -59,7 +59,11 @@ PathMotion special_tribble_motion(const Room& room, float radius) {
         const float r = (i % 2 == 0) ? 4.6f : 3.6f;
         points.push_back(in_room(room, r * std::cos(a), radius, r * std::sin(a)));
     }
-    PathMotion m{ClosedBSpline(std::move(points)), 1.0, 0.0};
+    return points;
+}
+
+PathMotion special_tribble_motion(const Room& room, float radius) {
+    PathMotion m{ClosedBSpline(special_tribble_points(room, radius)), 1.0, 0.0};
     m.speed = m.path.length() / kFlightPeriodSeconds; // one lap per flight, ~0.65 m/s
     // Where it is at t = 0, chosen together with the flight: the flight looks
     // at it, and with this phase it is never nearer the eye than 3.4 m and

@@ -37,5 +37,7 @@ PathMotion camera_flight_motion(const Room& room);
 // laid out for.
 constexpr float kSpecialTribbleRadius = 0.55f;
 PathMotion special_tribble_motion(const Room& room, float radius = kSpecialTribbleRadius);
+// Its control points (what physics moves the kinematic body along).
+std::vector<glm::vec3> special_tribble_points(const Room& room, float radius = kSpecialTribbleRadius);
 
 } // namespace tribbles
