@@ -6,8 +6,10 @@
 // The depth-only variant writes depth where alpha exceeds 0.1 (the seed's
 // threshold), so fur casts shadows without holes.
 #include "frame.glsl"
+#ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"
 #include "shadow.glsl"
+#endif
 
 uniform sampler2DArray u_hair;
 

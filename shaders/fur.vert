@@ -20,7 +20,7 @@ uniform float u_max_bend;      // cap on |bend|
 uniform float u_tremble;       // tip tremble at beat 1, in fur depths
 uniform float u_max_inward;    // largest inward radial bend (shells stay nested)
 #ifdef FUR_DEPTH_ONLY
-uniform mat4 u_light_view_projection;
+uniform mat4 u_caster_view_projection; // the light's, for the shadow map
 #endif
 
 out vec3 v_hair_uvw;     // hair layout coordinate: uv and face layer
@@ -62,7 +62,7 @@ void main() {
     v_fade = i_color_fade.a;
     v_exponent = i_alpha.x;
 #ifdef FUR_DEPTH_ONLY
-    gl_Position = u_light_view_projection * vec4(v_world, 1.0);
+    gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
 #else
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif

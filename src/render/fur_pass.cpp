@@ -192,7 +192,7 @@ void FurPass::draw_depth(const FrameView& view, const glm::mat4& light_view_proj
         glDisable(GL_BLEND);
         glDisable(GL_CULL_FACE); // a shell's far side casts too
         glUseProgram(depth_program_.get());
-        glUniformMatrix4fv(gl::uniform(depth_program_, "u_light_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
+        glUniformMatrix4fv(gl::uniform(depth_program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
         draw_instances(depth_program_, shadow_, counters);
     }
 }
