@@ -122,6 +122,10 @@ set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 # --- music: --beats, bad music files, headless beat on the virtual clock ------
 set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)
 set(BAD_MUSIC ${TEST_OUT}/bad_music)
+# Rewrites tests/fuzz/corpus/fuzz_ogg from the default track (run by hand).
+add_executable(make_ogg_corpus fuzz/make_ogg_corpus.cpp tools/ogg_craft.cpp)
+target_link_libraries(make_ogg_corpus PRIVATE tribbles_audio)
+target_include_directories(make_ogg_corpus PRIVATE tools)
 add_executable(make_bad_music tools/make_bad_music.cpp tools/ogg_craft.cpp)
 target_link_libraries(make_bad_music PRIVATE tribbles_audio)
 target_include_directories(make_bad_music PRIVATE tools)

@@ -1,6 +1,8 @@
 #include "audio/vorbis_reader.h"
 
-#include "stb/stb_vorbis.h"
+// Debian builds stb_vorbis into libstb.so; only its declarations are wanted here.
+#define STB_VORBIS_HEADER_ONLY
+#include <stb_vorbis.h>
 
 namespace tribbles::audio {
 

@@ -11,3 +11,7 @@ function(fuzz_target name)
 endfunction()
 
 fuzz_target(fuzz_options tribbles_app)
+fuzz_target(fuzz_ogg tribbles_audio)
+target_sources(fuzz_ogg PRIVATE stb_vorbis_instrumented.c)
+target_link_libraries(fuzz_ogg PRIVATE PkgConfig::STB)
+set_source_files_properties(stb_vorbis_instrumented.c PROPERTIES COMPILE_OPTIONS "-w")
