@@ -3,6 +3,7 @@
 add_subdirectory(core)
 add_subdirectory(scene)
 add_subdirectory(camera)
+add_subdirectory(light)
 add_subdirectory(gfx)
 add_subdirectory(platform)
 add_subdirectory(render)

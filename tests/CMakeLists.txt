@@ -13,8 +13,11 @@ add_executable(tribbles_unit_tests
   unit/free_fly_camera_test.cpp
   unit/mesh_data_test.cpp
   unit/shader_log_test.cpp
-  unit/closed_bspline_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app GTest::gtest_main)
+  unit/closed_bspline_test.cpp
+  unit/light_path_test.cpp
+  unit/light_basis_test.cpp
+  unit/shadow_frustum_test.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(image_tool tools/image_tool.cpp)
