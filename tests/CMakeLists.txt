@@ -16,8 +16,9 @@ add_executable(tribbles_unit_tests
   unit/closed_bspline_test.cpp
   unit/light_path_test.cpp
   unit/light_basis_test.cpp
-  unit/shadow_frustum_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
+  unit/shadow_frustum_test.cpp
+  unit/sine_relief_test.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material GTest::gtest_main)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
 
 add_executable(image_tool tools/image_tool.cpp)
