@@ -1,6 +1,8 @@
 #version 330 core
+// Tribble bodies: per-pixel Blinn-Phong under the shadow-mapped light.
 #include "frame.glsl"
 #include "lighting.glsl"
+#include "shadow.glsl"
 
 in vec3 v_world;
 in vec3 v_normal;
@@ -8,6 +10,9 @@ in vec3 v_color;
 out vec4 o_color;
 
 void main() {
-    vec3 color = shade_blinn_phong(v_color, normalize(v_normal), v_world, 0.35, 30.0, 1.0);
+    vec3 n = normalize(v_normal);
+    // The side turned away gets no direct light: no need to ask the shadow map.
+    float lit = dot(n, u_light_direction.xyz) > 0.0 ? light_visibility(v_world, n) : 0.0;
+    vec3 color = shade_blinn_phong(v_color, n, v_world, 0.35, 30.0, lit);
     o_color = vec4(encode_display(color), 1.0);
 }

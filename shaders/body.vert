@@ -2,18 +2,15 @@
 // Tribble bodies: one instanced unit sphere, placed by per-instance position,
 // radius and orientation quaternion.
 #include "frame.glsl"
+#include "instance.glsl"
 
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;
-layout(location = 4) in vec4 i_position_radius;
-layout(location = 5) in vec4 i_orientation; // xyzw quaternion, model to world
 layout(location = 6) in vec4 i_color;
 
 out vec3 v_world;
 out vec3 v_normal;
 out vec3 v_color;
-
-vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 
 void main() {
     vec3 n = rotate(i_orientation, a_normal);

@@ -1,23 +1,76 @@
 #version 330 core
-// Floor and walls: a soft tile pattern (floor) and plaster (walls), lit per pixel.
+// Floor and walls, normal-mapped with the sine relief (material/sine_relief.h)
+// and lit per pixel under the shadow-mapped light. The floor is one relief
+// tile per metre; the walls use the same map as staggered bricks.
 #include "frame.glsl"
 #include "lighting.glsl"
+#include "shadow.glsl"
 
 in vec3 v_world;
 in vec3 v_normal;
+in vec4 v_tangent;
 in vec2 v_uv;
 out vec4 o_color;
 
+uniform sampler2D u_relief;  // rgb: tangent-space normal, a: height / max height; mipmapped
+
+// Brick courses on the walls: periods per metre along u and v, relief depth
+// relative to the floor's.
+const vec2 kBrickScale = vec2(2.0, 4.0);
+const float kBrickDepth = 0.6;
+
+float hash(vec2 cell) { return fract(sin(dot(cell, vec2(127.1, 311.7))) * 43758.5453); }
+
 void main() {
-    vec3 n = normalize(v_normal);
-    bool floor_face = n.y > 0.5 && v_world.y < 0.01;
-    // Tile grout: a thin line every metre, widened by the pixel footprint so it
-    // fades instead of flickering in the distance.
-    vec2 cell = abs(fract(v_uv) - 0.5);
-    vec2 width = fwidth(v_uv) * 1.5 + 0.01;
-    float grout = max(smoothstep(0.5 - width.x, 0.5, cell.x), smoothstep(0.5 - width.y, 0.5, cell.y));
-    vec3 tile = vec3(0.55, 0.50, 0.44), grout_color = vec3(0.30, 0.28, 0.25);
-    vec3 albedo = floor_face ? mix(tile, grout_color, grout) : vec3(0.62, 0.60, 0.66);
-    vec3 color = shade_blinn_phong(albedo, n, v_world, floor_face ? 0.25 : 0.08, floor_face ? 40.0 : 12.0, 1.0);
+    vec3 n_geo = normalize(v_normal);
+    bool floor_face = n_geo.y > 0.5 && v_world.y < 0.01;
+
+    // Relief coordinates: metres on the floor, staggered bricks on the walls.
+    // Derivatives come from the unstaggered coordinates, so the half-brick
+    // jump between courses does not throw the mip level off.
+    vec2 scale = floor_face ? vec2(1.0) : kBrickScale;
+    vec2 uv = v_uv * scale;
+    vec2 cell = floor(uv);
+    if (!floor_face) uv.x += 0.5 * mod(cell.y, 2.0);
+    cell = floor(uv);
+    vec4 relief = textureGrad(u_relief, uv, dFdx(v_uv * scale), dFdy(v_uv * scale));
+
+    // The stored normal is for slopes per uv unit; stretch it to slopes per
+    // metre of this surface (bricks are smaller, so steeper) and its depth.
+    vec3 t_map = relief.rgb * 2.0 - 1.0;
+    float filtered_length = length(t_map); // < 1 where the mip level averaged bumps away
+    float depth = floor_face ? 1.0 : kBrickDepth;
+    vec3 n_ts = normalize(vec3(t_map.xy * scale * depth, max(t_map.z, 1e-3)));
+    vec3 t = normalize(v_tangent.xyz - n_geo * dot(v_tangent.xyz, n_geo));
+    vec3 b = cross(n_geo, t) * v_tangent.w;
+    vec3 n = normalize(t * n_ts.x + b * n_ts.y + n_geo * n_ts.z);
+
+    // Materials: warm stone tiles with grout in the grooves; pale bricks.
+    float height = relief.a;
+    float variation = hash(cell + (floor_face ? vec2(0.0) : vec2(37.0, 11.0)));
+    vec3 albedo;
+    float specular, shininess;
+    if (floor_face) {
+        vec3 tile = mix(vec3(0.52, 0.45, 0.38), vec3(0.62, 0.55, 0.46), variation);
+        albedo = mix(vec3(0.24, 0.22, 0.20), tile, smoothstep(0.15, 0.5, height));
+        specular = 0.35 * smoothstep(0.3, 0.7, height);
+        shininess = 60.0;
+    } else {
+        vec3 brick = mix(vec3(0.66, 0.60, 0.56), vec3(0.74, 0.69, 0.64), variation);
+        albedo = mix(vec3(0.36, 0.34, 0.33), brick, smoothstep(0.15, 0.5, height));
+        specular = 0.08;
+        shininess = 16.0;
+    }
+    // Toksvig: where mipmapping shortened the averaged normal the bumps are
+    // below a pixel, so widen the highlight instead of letting it sparkle.
+    float toksvig = filtered_length / mix(shininess, 1.0, filtered_length);
+    specular *= (1.0 + toksvig * shininess) / (1.0 + shininess);
+    shininess *= toksvig;
+
+    // Surfaces turned away from the light get none, whatever their bumps say;
+    // grooves get less sky (the relief's height as a cavity term).
+    float facing = clamp(dot(n_geo, u_light_direction.xyz) * 20.0, 0.0, 1.0);
+    float lit = facing > 0.0 ? light_visibility(v_world, n_geo) * facing : 0.0;
+    vec3 color = shade_blinn_phong(albedo * mix(0.7, 1.0, height), n, v_world, specular, shininess, lit);
     o_color = vec4(encode_display(color), 1.0);
 }

@@ -103,3 +103,8 @@ if(XVFB AND XDOTOOL AND IMPORT)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()
+
+# --- shadows rendered in-process (OSMesa) against a CPU ray caster ----------
+add_executable(tribbles_render_tests render/shadow_render_test.cpp)
+target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
+gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)

@@ -8,7 +8,7 @@ add_library(tribbles_app STATIC
   hopping_spheres.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
-  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene)
+  tribbles_core tribbles_camera tribbles_light tribbles_render tribbles_platform tribbles_scene)
 
 add_executable(tribbles main.cpp)
 target_link_libraries(tribbles PRIVATE tribbles_app)

@@ -1,5 +1,5 @@
 // The frame loop: poll input -> advance the clock -> step the simulation at a
-// fixed rate -> move the camera -> draw -> present -> outputs. Update never
+// fixed rate -> move the light and the camera -> draw -> present -> outputs. Update never
 // draws and draw never updates: everything draw needs is in FrameView.
 #include "app/app.h"
 
@@ -17,6 +17,7 @@
 #include "core/fixed_step_clock.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
+#include "light/light_path.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
@@ -25,9 +26,15 @@ namespace {
 
 constexpr float kFovY = 1.0472f; // 60 degrees
 constexpr float kNear = 0.05f, kFar = 100.0f;
-// The first scene's light: a fixed late-afternoon direction until the light
-// issue makes it travel.
-const glm::vec3 kLightDirection = glm::normalize(glm::vec3(0.45f, 0.8f, 0.35f));
+
+LightPathDesc light_desc_from(const Settings& s) {
+    LightPathDesc d;
+    d.loops_per_minute = s.get("light.speed");
+    d.pinned = s.get_bool("light.pin");
+    d.pinned_azimuth_deg = s.get_float("light.azimuth");
+    d.pinned_elevation_deg = s.get_float("light.elevation");
+    return d;
+}
 
 struct App {
     App(const Options& o, const Settings& s, const DataPaths& p) : options(o), settings(s), paths(p) {}
@@ -40,6 +47,7 @@ struct App {
     Room room;
     HoppingSpheres bodies;
     FreeFlyCamera camera;
+    LightPath light;
     Renderer renderer;
     FixedStepClock clock{120, 16};
     InputFrame input;
@@ -76,6 +84,7 @@ bool App::init(std::string* error) {
     clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
     bodies.init(options.seed, options.tribbles, room);
     view.bodies.reserve(std::size_t(options.tribbles));
+    light.configure(light_desc_from(settings));
 
     info.width = options.width;
     info.height = options.height;
@@ -85,6 +94,26 @@ bool App::init(std::string* error) {
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
     info.camera_modes = {camera_mode_name(options.camera)};
+    info.sections.emplace_back("shadow", [this](JsonWriter& j) {
+        const ShadowStats& s = renderer.shadow_stats();
+        const double renders = s.renders ? double(s.renders) : 1.0;
+        j.value("enabled", settings.get_bool("shadow.enabled"))
+            .value("size", settings.get_int("shadow.size"))
+            .value("pcf", settings.get_int("shadow.pcf"))
+            .value("frames", (long long)s.frames)
+            .value("renders", (long long)s.renders)
+            .value("cached", (long long)s.cached)
+            .value("nothing_visible", (long long)s.nothing_visible)
+            .value("casters_drawn", s.casters_drawn / renders)
+            .value("casters_culled", s.casters_culled / renders)
+            .value("texel_mm", s.texel_mm / renders);
+    });
+    info.sections.emplace_back("light", [this](JsonWriter& j) {
+        j.begin_array("direction");
+        for (int i = 0; i < 3; ++i) j.value("", double(view.light_direction[i]));
+        j.end_array();
+        j.value("pinned", light.desc().pinned).value("loops_per_minute", light.desc().loops_per_minute);
+    });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
     return true;
@@ -102,10 +131,12 @@ void App::update(double dt) {
     const float aspect = view.height > 0 ? float(view.width) / float(view.height) : 1.0f;
     view.projection = glm::perspective(kFovY, aspect, kNear, kFar);
     view.eye = camera.position;
-    view.light_direction = kLightDirection;
-    view.light_color = glm::vec3(1.7f, 1.6f, 1.45f);
-    view.ambient_color = glm::vec3(0.16f, 0.18f, 0.24f);
     view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
+    const LightSample sun = light.at(view.time);
+    view.light_direction = sun.direction;
+    view.light_marker = sun.marker;
+    view.light_color = sun.color;
+    view.ambient_color = sun.ambient;
     view.beat = 0.0f;
     bodies.interpolate(clock.alpha(), &view.bodies);
 }

@@ -4,5 +4,9 @@ add_library(tribbles_render STATIC
   renderer.cpp
   frame_uniforms.cpp
   room_pass.cpp
-  body_pass.cpp)
-target_link_libraries(tribbles_render PUBLIC tribbles_gfx tribbles_camera tribbles_scene tribbles_core)
+  body_pass.cpp
+  shadow_pass.cpp
+  light_marker_pass.cpp
+  sky_pass.cpp)
+target_link_libraries(tribbles_render PUBLIC
+  tribbles_gfx tribbles_camera tribbles_scene tribbles_core tribbles_light tribbles_material)

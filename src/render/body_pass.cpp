@@ -1,5 +1,7 @@
 #include "render/body_pass.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
 #include "camera/frustum.h"
 #include "render/frame_uniforms.h"
 
@@ -16,6 +18,9 @@ bool BodyPass::init(const std::string& shader_dir, bool cull_enabled, std::strin
     program = gl::build_program({shader_dir, "body", {}}, error);
     if (!program) return false;
     FrameUniforms::attach(program);
+    depth_program = gl::build_program({shader_dir, "shadow_body", {}}, error);
+    if (!depth_program) return false;
+    depth_matrix = gl::uniform(depth_program, "u_caster_view_projection");
     sphere = gl::upload_mesh(make_cube_sphere(kSphereSubdivisions), "body sphere");
     glBindVertexArray(sphere.vao.get());
     instances = gl::make_buffer(GL_ARRAY_BUFFER, "body instances");
@@ -30,13 +35,12 @@ bool BodyPass::init(const std::string& shader_dir, bool cull_enabled, std::strin
     return true;
 }
 
-void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
-    const Frustum frustum = Frustum::from_matrix(view.projection * view.view);
+int BodyPass::gather(const FrameView& view, const Frustum& frustum, bool use_frustum, int* culled) {
     staging.clear();
     int drawn = 0;
     for (const BodyInstance& b : view.bodies) {
-        if (cull && !frustum.intersects_sphere(b.position, b.radius)) {
-            counters->bodies_culled += 1;
+        if (use_frustum && !frustum.intersects_sphere(b.position, b.radius)) {
+            *culled += 1;
             continue;
         }
         const float data[kFloatsPerInstance] = {b.position.x,      b.position.y,      b.position.z,
@@ -46,6 +50,23 @@ void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
         staging.insert(staging.end(), data, data + kFloatsPerInstance);
         ++drawn;
     }
+    return drawn;
+}
+
+void BodyPass::draw_instances(int count, RenderCounters* counters) {
+    glBindBuffer(GL_ARRAY_BUFFER, instances.get());
+    // Orphan and refill: the driver hands out fresh storage instead of
+    // waiting for the previous draw to finish with the old one.
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging.size() * sizeof(float)), staging.data(), GL_STREAM_DRAW);
+    glBindVertexArray(sphere.vao.get());
+    glDrawElementsInstanced(GL_TRIANGLES, sphere.index_count, GL_UNSIGNED_INT, nullptr, count);
+    counters->draw_calls += 1;
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
+    const int drawn = gather(view, Frustum::from_matrix(view.projection * view.view), cull, &counters->bodies_culled);
     counters->bodies_drawn += drawn;
     if (drawn == 0) return;
 
@@ -56,15 +77,21 @@ void BodyPass::draw(const FrameView& view, RenderCounters* counters) {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glUseProgram(program.get());
-    glBindBuffer(GL_ARRAY_BUFFER, instances.get());
-    // Orphan and refill: the driver hands out fresh storage instead of
-    // waiting for last frame's draw to finish with the old one.
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging.size() * sizeof(float)), staging.data(), GL_STREAM_DRAW);
-    glBindVertexArray(sphere.vao.get());
-    glDrawElementsInstanced(GL_TRIANGLES, sphere.index_count, GL_UNSIGNED_INT, nullptr, drawn);
-    counters->draw_calls += 1;
-    glBindVertexArray(0);
-    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    draw_instances(drawn, counters);
+}
+
+int BodyPass::draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters,
+                         int* culled) {
+    // The light's frustum planes: its window holds what the camera sees and
+    // its far plane lies behind it, so a body outside cannot shade anything visible.
+    const int drawn = gather(view, Frustum::from_matrix(light_view_projection), cull, culled);
+    if (drawn == 0) return 0;
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glUseProgram(depth_program.get());
+    glUniformMatrix4fv(depth_matrix, 1, GL_FALSE, glm::value_ptr(light_view_projection));
+    draw_instances(drawn, counters);
+    return drawn;
 }
 
 } // namespace tribbles

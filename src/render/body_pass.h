@@ -1,8 +1,12 @@
 // Draws the tribbles' opaque bodies: one instanced draw of a cube-sphere for
-// every visible body, skipping those outside the view frustum.
+// every visible body, skipping those outside the view frustum; and the same
+// depth-only from the light into the shadow map, skipping those outside the
+// light's frustum.
 #pragma once
 #include <string>
 #include <vector>
+
+#include <glm/mat4x4.hpp>
 
 #include "gfx/gpu_mesh.h"
 #include "gfx/shader.h"
@@ -10,8 +14,11 @@
 
 namespace tribbles {
 
+struct Frustum;
+
 struct BodyPass {
-    gl::Program program;
+    gl::Program program, depth_program;
+    GLint depth_matrix = -1;        // u_caster_view_projection in depth_program
     gl::GpuMesh sphere;
     gl::Buffer instances;           // per-instance data, refilled each frame
     std::vector<float> staging;     // reused host copy (no per-frame allocation)
@@ -19,6 +26,15 @@ struct BodyPass {
 
     bool init(const std::string& shader_dir, bool cull_enabled, std::string* error);
     void draw(const FrameView& view, RenderCounters* counters);
+    // Into the bound shadow map (ShadowPass::begin): depth only, from the light.
+    // Returns how many bodies it drew; *culled gets how many it skipped.
+    int draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters,
+                   int* culled);
+
+private:
+    // Fills `staging` with the bodies inside `frustum` (all when !use_frustum).
+    int gather(const FrameView& view, const Frustum& frustum, bool use_frustum, int* culled);
+    void draw_instances(int count, RenderCounters* counters);
 };
 
 } // namespace tribbles

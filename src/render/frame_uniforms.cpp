@@ -4,6 +4,8 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
+#include "render/shadow_receiver.h"
+
 namespace tribbles {
 namespace {
 
@@ -40,6 +42,7 @@ void FrameUniforms::upload(const FrameView& v) {
 void FrameUniforms::attach(const gl::Program& program) {
     const GLuint index = glGetUniformBlockIndex(program.get(), "Frame");
     if (index != GL_INVALID_INDEX) glUniformBlockBinding(program.get(), index, kFrameBinding);
+    attach_shadow_receiver(program.get()); // programs that include shadow.glsl
 }
 
 } // namespace tribbles

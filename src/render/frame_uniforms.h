@@ -13,7 +13,8 @@ class FrameUniforms {
 public:
     void init();
     void upload(const FrameView& view);
-    // Connects a program's `Frame` block to the buffer's binding point.
+    // Connects a program's `Frame` block to the buffer's binding point, and
+    // its `Shadow` block and shadow sampler when it has them (shadow_receiver.h).
     static void attach(const gl::Program& program);
 
 private:

@@ -24,6 +24,7 @@ struct FrameView {
     glm::mat4 view{1}, projection{1};
     glm::vec3 eye{0};
     glm::vec3 light_direction{0, 1, 0}; // unit vector from surfaces toward the light
+    glm::vec3 light_marker{0, 8, 0};    // world position of the light's visible marker
     glm::vec3 light_color{1};
     glm::vec3 ambient_color{0.1f};
     double time = 0;                    // demo clock, seconds

@@ -1,5 +1,9 @@
 #include "render/renderer.h"
 
+#include <cmath>
+
+#include <glm/common.hpp>
+
 #include "core/settings.h"
 
 namespace tribbles {
@@ -17,12 +21,33 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     counters_.init(software);
     if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
     if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), error)) return false;
+    settings_ = desc.settings;
+    Aabb room_bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+    for (const Box& b : desc.room->boxes()) {
+        room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
+        room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
+    }
+    if (!shadow_.init(room_bounds, read_shadow_settings(*settings_), error)) return false;
+    if (!sky_.init(desc.shader_dir, error)) return false;
+    if (!marker_.init(desc.shader_dir, error)) return false;
     return true;
 }
 
 void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     counters_.begin_frame();
     frame_uniforms_.upload(view);
+
+    // Shadow map first: every caster draws itself depth-only from the light.
+    if (shadow_.begin(view, read_shadow_settings(*settings_))) {
+        const glm::mat4& light = shadow_.light_view_projection();
+        int culled = 0;
+        const int drawn = bodies_.draw_depth(view, light, counters, &culled);
+        room_.draw_depth(light, counters);
+        // fur joins here: fur_.draw_depth(view, light, counters)
+        shadow_.count_casters(drawn, culled);
+        shadow_.end();
+    }
+    shadow_.bind_for_receivers();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, view.width, view.height);
@@ -37,6 +62,8 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // fragments behind them fail the depth test instead of being shaded.
     bodies_.draw(view, counters);
     room_.draw(counters);
+    sky_.draw(counters); // where nothing opaque was drawn
+    marker_.draw(view, counters);
 
     counters_.end_frame();
 }

@@ -1,13 +1,17 @@
-// Draws one frame: clears, then the passes in order (room, bodies), inside a
-// pair of GPU counter queries. Later passes (shadow map, fur, overlay) join
-// here; each keeps its own GL objects and state.
+// Draws one frame: the shadow map from the light, then clears and draws the
+// main passes in order (bodies, room, sky, light marker), inside a pair of GPU
+// counter queries. Later passes (fur, overlay) join here; each keeps its own
+// GL objects and state.
 #pragma once
 #include <string>
 
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
+#include "render/light_marker_pass.h"
 #include "render/room_pass.h"
+#include "render/shadow_pass.h"
+#include "render/sky_pass.h"
 #include "scene/room.h"
 
 namespace tribbles {
@@ -30,11 +34,16 @@ public:
     const char* gl_renderer() const { return renderer_name_.c_str(); }
     bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
+    const ShadowStats& shadow_stats() const { return shadow_.stats(); }
 
 private:
     FrameUniforms frame_uniforms_;
     RoomPass room_;
     BodyPass bodies_;
+    ShadowPass shadow_;
+    SkyPass sky_;
+    LightMarkerPass marker_;
+    const Settings* settings_ = nullptr; // shadow.* are re-read every frame (benchmark rows switch them)
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;

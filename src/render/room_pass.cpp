@@ -1,19 +1,49 @@
 #include "render/room_pass.h"
 
+#include <glm/gtc/type_ptr.hpp>
+
+#include "material/sine_relief.h"
 #include "render/frame_uniforms.h"
 
 namespace tribbles {
 
-// Texture coordinates per metre: the floor pattern repeats every metre.
+// Texture coordinates per metre: one relief tile per metre of floor.
 constexpr float kUvPerMetre = 1.0f;
+// Texels per relief period: 2 mm on the floor, enough for the bevels to stay
+// crisp at the closest the camera gets.
+constexpr int kReliefSize = 512;
+constexpr GLint kReliefUnit = 0;
 
 bool RoomPass::init(const std::string& shader_dir, const Room& room, std::string* error) {
     program = gl::build_program({shader_dir, "room", {}}, error);
     if (!program) return false;
     FrameUniforms::attach(program);
+    glUseProgram(program.get());
+    glUniform1i(gl::uniform(program, "u_relief"), kReliefUnit);
+    glUseProgram(0);
+    depth_program = gl::build_program({shader_dir, "shadow_room", {}}, error);
+    if (!depth_program) return false;
+    depth_matrix = gl::uniform(depth_program, "u_caster_view_projection");
+
     MeshData data;
-    for (const Box& b : room.boxes()) append_box(data, b, kUvPerMetre);
+    const std::vector<Box> boxes = room.boxes();
+    for (const Box& b : boxes) {
+        append_box(data, b, kUvPerMetre);
+        if (&b == &boxes.front()) wall_first_index = GLsizei(data.indices.size());
+    }
     mesh = gl::upload_mesh(data, "room");
+
+    const Image image = make_sine_relief_image(SineRelief{}, kReliefSize);
+    relief = gl::make_texture(GL_TEXTURE_2D, "room relief (sine normal map)");
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.rgba.data());
+    glGenerateMipmap(GL_TEXTURE_2D);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_REPEAT);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_REPEAT);
+    glBindTexture(GL_TEXTURE_2D, 0);
     return true;
 }
 
@@ -25,8 +55,28 @@ void RoomPass::draw(RenderCounters* counters) const {
     glEnable(GL_CULL_FACE);
     glCullFace(GL_BACK);
     glUseProgram(program.get());
+    glActiveTexture(GL_TEXTURE0 + kReliefUnit);
+    glBindTexture(GL_TEXTURE_2D, relief.get());
     glBindVertexArray(mesh.vao.get());
     glDrawElements(GL_TRIANGLES, mesh.index_count, GL_UNSIGNED_INT, nullptr);
+    counters->draw_calls += 1;
+    glBindVertexArray(0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void RoomPass::draw_depth(const glm::mat4& light_view_projection, RenderCounters* counters) const {
+    // The walls' faces toward the light: a wall is a thick solid, so a
+    // receiver behind it, right down to the joints with the floor and the
+    // next wall, lies a wall's thickness behind the stored depth (no leaks).
+    // The floor slab is left out: it has nothing below it to shade, and from
+    // above it would fill the whole map.
+    glEnable(GL_CULL_FACE);
+    glCullFace(GL_BACK);
+    glUseProgram(depth_program.get());
+    glUniformMatrix4fv(depth_matrix, 1, GL_FALSE, glm::value_ptr(light_view_projection));
+    glBindVertexArray(mesh.vao.get());
+    glDrawElements(GL_TRIANGLES, mesh.index_count - wall_first_index, GL_UNSIGNED_INT,
+                   reinterpret_cast<void*>(std::size_t(wall_first_index) * sizeof(std::uint32_t)));
     counters->draw_calls += 1;
     glBindVertexArray(0);
 }

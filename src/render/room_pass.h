@@ -1,7 +1,10 @@
-// Draws the room's floor and walls with per-pixel Blinn-Phong lighting from
-// the directional light.
+// Draws the room's floor and walls, normal-mapped with the sine relief
+// generated at start-up (material/sine_relief.h, mipmapped), lit per pixel
+// under the shadow-mapped light; and draws the walls depth-only into the shadow map.
 #pragma once
 #include <string>
+
+#include <glm/mat4x4.hpp>
 
 #include "gfx/gpu_mesh.h"
 #include "gfx/shader.h"
@@ -11,11 +14,16 @@
 namespace tribbles {
 
 struct RoomPass {
-    gl::Program program;
+    gl::Program program, depth_program;
     gl::GpuMesh mesh;
+    gl::Texture relief;      // rgb: tangent-space normal, a: height
+    GLint depth_matrix = -1; // u_caster_view_projection in depth_program
+    GLsizei wall_first_index = 0; // the floor's indices come first; the walls cast
 
     bool init(const std::string& shader_dir, const Room& room, std::string* error);
     void draw(RenderCounters* counters) const;
+    // Into the bound shadow map (ShadowPass::begin): the walls, depth only.
+    void draw_depth(const glm::mat4& light_view_projection, RenderCounters* counters) const;
 };
 
 } // namespace tribbles

@@ -25,6 +25,38 @@ endfunction()
 
 golden_test(first_scene --size 320x180 --frames 30 --seed 1)
 golden_test(first_scene_crowd --size 256x144 --frames 90 --seed 7 --tribbles 60)
+# The room under a pinned light (light.pin: the path is ignored): straight
+# overhead, an evening sun, and grazing at 6 degrees.
+golden_test(light_zenith --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=0 --set light.elevation=90)
+golden_test(light_evening --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=300 --set light.elevation=25)
+golden_test(light_grazing --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=125 --set light.elevation=6)
+
+# Shadows on make a visibly darker frame than shadows off (same frame otherwise).
+foreach(on 0 1)
+  add_test(NAME golden.shadow_darker.render_${on} COMMAND ${TRIBBLES_EXE} --headless --no-music --size 320x180
+    --frames 30 --set shadow.enabled=${on} --screenshot ${GOLDEN_OUT}/shadow_enabled_${on}.png)
+  set_tests_properties(golden.shadow_darker.render_${on} PROPERTIES FIXTURES_SETUP shadow_frames LABELS golden)
+endforeach()
+add_test(NAME golden.shadow_darker COMMAND image_tool darker ${GOLDEN_OUT}/shadow_enabled_1.png
+  ${GOLDEN_OUT}/shadow_enabled_0.png 0.02)
+set_tests_properties(golden.shadow_darker PROPERTIES FIXTURES_REQUIRED shadow_frames LABELS golden)
+
+# shadow.enabled=0 renders no map; a pinned light over still casters renders
+# it once and keeps it (shadow.cache); the stats carry the shadow section.
+add_test(NAME golden.shadow_off_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--size;160x90;--frames;10;--set;shadow.enabled=0" -DOUT=${GOLDEN_OUT}/shadow_off.json
+  "-DEXPECT=shadow.enabled=OFF;shadow.renders=^0$;shadow.frames=^0$;gl_errors=^0$"
+  -P ${GOLDEN_DIR}/check_stats.cmake)
+add_test(NAME golden.shadow_cache_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--size;160x90;--frames;10;--tribbles;0;--set;light.pin=1;--set;shadow.cache=1"
+  -DOUT=${GOLDEN_OUT}/shadow_cache.json "-DEXPECT=shadow.renders=^1$;shadow.cached=^9$;light.pinned=ON"
+  -P ${GOLDEN_DIR}/check_stats.cmake)
+add_test(NAME golden.shadow_moving_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--size;160x90;--frames;10" -DOUT=${GOLDEN_OUT}/shadow_moving.json
+  "-DEXPECT=shadow.renders=^10$;shadow.casters_drawn>0;shadow.texel_mm>0;light.direction.1>0"
+  -P ${GOLDEN_DIR}/check_stats.cmake)
+set_tests_properties(golden.shadow_off_stats golden.shadow_cache_stats golden.shadow_moving_stats
+  PROPERTIES LABELS golden)
 
 # A headless frame is not blank, has the asked size, and two identical runs
 # give identical pixels.

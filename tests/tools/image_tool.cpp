@@ -2,6 +2,7 @@
 //   image_tool compare GOLDEN ACTUAL DIFF [MIN_PSNR MAX_FRACTION_OFF THRESHOLD]
 //   image_tool identical A B
 //   image_tool not-blank IMAGE [WIDTHxHEIGHT]
+//   image_tool darker DARK BRIGHT MIN_DIFFERENCE   (mean luminance, 0..1)
 // Exit 0 when the check holds, 1 when it does not, 2 on bad usage.
 #include <cstdio>
 #include <cstdlib>
@@ -69,6 +70,26 @@ int not_blank(int argc, char** argv) {
     return 0;
 }
 
+double mean_luminance(const Image& img) {
+    double sum = 0;
+    for (int y = 0; y < img.height; ++y)
+        for (int x = 0; x < img.width; ++x) {
+            const std::uint8_t* p = img.pixel(x, y);
+            sum += (0.2126 * p[0] + 0.7152 * p[1] + 0.0722 * p[2]) / 255.0;
+        }
+    return img.empty() ? 0 : sum / (double(img.width) * img.height);
+}
+
+int darker(int argc, char** argv) {
+    Image dark, bright;
+    if (argc < 5) return 2;
+    if (!load(argv[2], &dark) || !load(argv[3], &bright)) return 1;
+    const double a = mean_luminance(dark), b = mean_luminance(bright), need = std::atof(argv[4]);
+    std::printf("mean luminance %s %.4f, %s %.4f: darker by %.4f (need >= %.4f)\n", argv[2], a, argv[3], b, b - a,
+                need);
+    return b - a >= need ? 0 : 1;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -77,6 +98,7 @@ int main(int argc, char** argv) {
     if (cmd == "compare") r = compare(argc, argv);
     else if (cmd == "identical") r = identical(argc, argv);
     else if (cmd == "not-blank") r = not_blank(argc, argv);
-    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|not-blank ...\n");
+    else if (cmd == "darker") r = darker(argc, argv);
+    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|not-blank|darker ...\n");
     return r;
 }

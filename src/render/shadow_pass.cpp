@@ -1,0 +1,195 @@
+#include "render/shadow_pass.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <cstring>
+
+#include "core/settings.h"
+#include "render/shadow_receiver.h"
+
+namespace tribbles {
+namespace {
+
+struct alignas(16) ShadowBlock { // std140, matches `uniform Shadow` in shaders/shadow.glsl
+    glm::mat4 light_view_projection;
+    glm::vec4 map_info; // enabled, size, 1/size, kernel width
+    glm::vec4 bias;     // normal offset (metres)
+    glm::vec4 slope_u, slope_v; // light right / up scaled by window size over depth range
+};
+
+} // namespace
+
+ShadowSettings read_shadow_settings(const Settings& s) {
+    ShadowSettings r;
+    r.enabled = s.get_bool("shadow.enabled");
+    r.size = s.get_int("shadow.size");
+    r.pcf = s.get_int("shadow.pcf");
+    r.slope_bias = s.get_float("shadow.slope_bias");
+    r.constant_bias = s.get_float("shadow.constant_bias");
+    r.normal_bias = s.get_float("shadow.normal_bias");
+    r.cache = s.get_bool("shadow.cache");
+    return r;
+}
+
+void attach_shadow_receiver(GLuint program) {
+    const GLuint block = glGetUniformBlockIndex(program, "Shadow");
+    if (block != GL_INVALID_INDEX) glUniformBlockBinding(program, block, kShadowBinding);
+    const GLint sampler = glGetUniformLocation(program, "u_shadow_map");
+    if (sampler >= 0) {
+        glUseProgram(program);
+        glUniform1i(sampler, kShadowTextureUnit);
+        glUseProgram(0);
+    }
+}
+
+bool ShadowPass::init(const Aabb& room_bounds, const ShadowSettings& settings, std::string* error) {
+    room_ = room_bounds;
+    settings_ = settings;
+    uniforms_ = gl::make_buffer(GL_UNIFORM_BUFFER, "shadow uniforms");
+    glBufferData(GL_UNIFORM_BUFFER, sizeof(ShadowBlock), nullptr, GL_DYNAMIC_DRAW);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    return !settings.enabled || ensure_map(settings.size, error);
+}
+
+bool ShadowPass::ensure_map(int size, std::string* error) {
+    if (depth_ && size == map_size_) return true;
+    have_map_ = false;
+    depth_ = gl::make_texture(GL_TEXTURE_2D, "shadow map");
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    // Hardware comparison with bilinear filtering: each lookup is a 2x2 PCF.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
+    // Outside the fitted window nothing casts: the border reads as far away.
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+    const float border[4] = {1, 1, 1, 1};
+    glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+    glBindTexture(GL_TEXTURE_2D, 0);
+
+    if (!fbo_) fbo_ = gl::make_framebuffer("shadow map");
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_TEXTURE_2D, depth_.get(), 0);
+    glDrawBuffer(GL_NONE);
+    glReadBuffer(GL_NONE);
+    const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    if (status != GL_FRAMEBUFFER_COMPLETE) {
+        *error = "the shadow map framebuffer (" + std::to_string(size) + "x" + std::to_string(size) +
+                 " depth) is incomplete: status 0x" + std::to_string(status);
+        depth_.reset();
+        return false;
+    }
+    map_size_ = size;
+    return true;
+}
+
+bool ShadowPass::unchanged_since_last_render(const FrameView& view) {
+    // Everything the map's pixels depend on, compared exactly: the frustum,
+    // the caster-side bias, and every body's pose plus what bends its hair.
+    key_.clear();
+    const float* m = &frustum_.view_projection[0][0];
+    key_.insert(key_.end(), m, m + 16);
+    key_.insert(key_.end(), {settings_.slope_bias, settings_.constant_bias, float(map_size_), view.beat,
+                             view.gravity.x, view.gravity.y, view.gravity.z});
+    for (const BodyInstance& b : view.bodies)
+        key_.insert(key_.end(), {b.position.x, b.position.y, b.position.z, b.radius, b.orientation.x, b.orientation.y,
+                                 b.orientation.z, b.orientation.w, b.velocity_mean.x, b.velocity_mean.y,
+                                 b.velocity_mean.z});
+    const bool same = have_map_ && key_.size() == last_key_.size() &&
+                      std::memcmp(key_.data(), last_key_.data(), key_.size() * sizeof(float)) == 0;
+    std::swap(key_, last_key_);
+    return same;
+}
+
+bool ShadowPass::begin(const FrameView& view, const ShadowSettings& settings) {
+    settings_ = settings;
+    if (!settings.enabled) {
+        have_map_ = false;
+        return false;
+    }
+    ++stats_.frames;
+    std::string error;
+    if (!ensure_map(settings.size, &error)) {
+        std::fprintf(stderr, "tribbles: %s; shadows are off\n", error.c_str());
+        settings_.enabled = false;
+        return false;
+    }
+
+    spheres_.clear();
+    for (const BodyInstance& b : view.bodies) spheres_.push_back(glm::vec4(b.position, b.radius));
+    ShadowFitInput in;
+    in.direction_to_light = view.light_direction;
+    in.camera_view_projection = view.projection * view.view;
+    in.room = room_;
+    in.spheres = spheres_.data();
+    in.sphere_count = spheres_.size();
+    in.sphere_margin = caster_margin;
+    in.map_size = map_size_;
+    frustum_ = fit_shadow_frustum(in);
+    if (frustum_.empty) {
+        ++stats_.nothing_visible;
+        return false;
+    }
+    if (settings.cache && unchanged_since_last_render(view)) {
+        ++stats_.cached;
+        return false;
+    }
+    if (!settings.cache) have_map_ = false;
+
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
+    glViewport(0, 0, map_size_, map_size_);
+    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_BLEND);
+    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    glEnable(GL_DEPTH_TEST);
+    glDepthFunc(GL_LESS);
+    glDepthMask(GL_TRUE);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    // Slope-scaled bias: each caster's depth is pushed away from the light by
+    // its own depth slope (plus a little), so a lit surface that is its own
+    // caster does not shadow itself between texel centres.
+    glEnable(GL_POLYGON_OFFSET_FILL);
+    glPolygonOffset(settings.slope_bias, settings.constant_bias);
+    ++stats_.renders;
+    stats_.texel_mm += 1000.0 * std::max(frustum_.texel_size.x, frustum_.texel_size.y);
+    return true;
+}
+
+void ShadowPass::count_casters(int drawn, int culled) {
+    stats_.casters_drawn += drawn;
+    stats_.casters_culled += culled;
+}
+
+void ShadowPass::end() {
+    glDisable(GL_POLYGON_OFFSET_FILL);
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    have_map_ = settings_.cache;
+}
+
+void ShadowPass::bind_for_receivers() {
+    ShadowBlock b;
+    const bool on = settings_.enabled && depth_ && !frustum_.empty;
+    b.light_view_projection = frustum_.view_projection;
+    b.map_info = glm::vec4(on ? 1.0f : 0.0f, float(map_size_), map_size_ ? 1.0f / map_size_ : 0.0f,
+                           float(std::clamp(settings_.pcf, 1, 7)));
+    b.bias = glm::vec4(settings_.normal_bias * std::max(frustum_.texel_size.x, frustum_.texel_size.y), 0, 0, 0);
+    // Map depth is (near - z) / range and uv is (x - x0) / width, so a
+    // receiver plane with light-space normal n changes depth by
+    // (n.x width du + n.y height dv) / (n.z range).
+    const float range = std::max(frustum_.near_z - frustum_.far_z, 1e-3f);
+    b.slope_u = glm::vec4(frustum_.basis.right * (frustum_.window_size.x / range), 0);
+    b.slope_v = glm::vec4(frustum_.basis.up * (frustum_.window_size.y / range), 0);
+    glBindBuffer(GL_UNIFORM_BUFFER, uniforms_.get());
+    glBufferSubData(GL_UNIFORM_BUFFER, 0, sizeof b, &b);
+    glBindBuffer(GL_UNIFORM_BUFFER, 0);
+    glBindBufferBase(GL_UNIFORM_BUFFER, kShadowBinding, uniforms_.get());
+    glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
+    glBindTexture(GL_TEXTURE_2D, on ? depth_.get() : 0);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+} // namespace tribbles

@@ -1,0 +1,87 @@
+// The shadow-map pass: an FBO with a depth texture, rendered from the
+// directional light before the main pass. The light's orthographic frustum
+// is fitted to the frame (light/shadow_frustum.h); casters plug in with a
+// depth-only draw given the light's view-projection, between begin() and
+// end(). Receivers read the map through shaders/shadow.glsl.
+//
+//   if (shadow.begin(view, settings)) {
+//       bodies.draw_depth(view, shadow.light_view_projection(), counters);
+//       room.draw_depth(shadow.light_view_projection(), counters);
+//       shadow.end();
+//   }
+//   shadow.bind_for_receivers();
+//
+// Skips: with shadow.enabled=0 nothing is fitted, allocated or drawn and
+// receivers see full light; when the camera sees nothing there is nothing to
+// render; with shadow.cache=1 the map is kept when the fitted frustum, the
+// bias and every caster are exactly as they were last frame.
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "gfx/gl_handles.h"
+#include "light/shadow_frustum.h"
+#include "render/frame_view.h"
+
+namespace tribbles {
+
+class Settings;
+
+struct ShadowSettings {
+    bool enabled = true;        // shadow.enabled
+    int size = 2048;            // shadow.size, texels per side
+    int pcf = 3;                // shadow.pcf, filter box width in texels (1..7)
+    float slope_bias = 2.0f;    // shadow.slope_bias, glPolygonOffset factor in the caster pass
+    float constant_bias = 2.0f; // shadow.constant_bias, glPolygonOffset units
+    float normal_bias = 1.0f;   // shadow.normal_bias, receiver normal offset in texels
+    bool cache = true;          // shadow.cache
+};
+ShadowSettings read_shadow_settings(const Settings& settings);
+
+// Run totals for --stats.
+struct ShadowStats {
+    std::uint64_t frames = 0;          // frames with shadows on
+    std::uint64_t renders = 0;         // of those, frames the map was drawn
+    std::uint64_t cached = 0;          // ... kept from the frame before
+    std::uint64_t nothing_visible = 0; // ... skipped: no receiver in view
+    double casters_drawn = 0, casters_culled = 0; // bodies, summed over renders
+    double texel_mm = 0;               // shadow texel size, summed over renders
+};
+
+class ShadowPass {
+public:
+    // Allocates the map for `settings` (when enabled) and checks the FBO.
+    bool init(const Aabb& room_bounds, const ShadowSettings& settings, std::string* error);
+    // Fits the frustum; true when the map is to be drawn this frame: it is
+    // then the bound, cleared render target with depth-only state set.
+    bool begin(const FrameView& view, const ShadowSettings& settings);
+    void end();
+    // Casters report what they drew and skipped into the stats.
+    void count_casters(int drawn, int culled);
+    const glm::mat4& light_view_projection() const { return frustum_.view_projection; }
+    const ShadowFrustum& frustum() const { return frustum_; }
+    // Fills the Shadow block and binds the map for the main pass.
+    void bind_for_receivers();
+    const ShadowStats& stats() const { return stats_; }
+    // Radius added to every body for fitting and culling: hair reaches beyond the core.
+    float caster_margin = 0.15f;
+
+private:
+    bool ensure_map(int size, std::string* error);
+    bool unchanged_since_last_render(const FrameView& view);
+
+    gl::Framebuffer fbo_;
+    gl::Texture depth_;
+    gl::Buffer uniforms_;
+    int map_size_ = 0;
+    Aabb room_{};
+    ShadowSettings settings_;
+    ShadowFrustum frustum_;
+    std::vector<glm::vec4> spheres_;  // reused: bodies as fitting spheres
+    std::vector<float> key_, last_key_; // reused: what the last rendered map depended on
+    bool have_map_ = false;           // the texture holds a map drawn for last_key_
+    ShadowStats stats_;
+};
+
+} // namespace tribbles
