@@ -4,6 +4,11 @@
 // Include after frame.glsl (it reads u_light_direction). The block and the
 // sampler are wired by FrameUniforms::attach (render/shadow_receiver.h:
 // block binding 1, texture unit 7) and filled by render/shadow_pass.cpp.
+// Build receiving programs with shadow_receiver_defines() (SHADOW_PCF: the
+// filter width, 0 without shadows): the kernel is compiled for it, because
+// llvmpipe runs both sides of every branch and every loop to its longest
+// lane, so a filter sized by a uniform costs as much as the widest one and
+// shadows switched off by a uniform would still cost their lookup.
 //
 // Filter (`shadow.pcf` = k): the seed looked at the projected texel and its
 // 8 neighbours and shaded by how many were in shadow. This is that idea
@@ -12,17 +17,25 @@
 // how much of them the box covers. Hardware depth comparison with bilinear
 // filtering weighs two neighbouring texels per axis in one tap, so the box
 // costs ceil((k+1)/2)^2 taps: k = 1 is one tap (2x2 PCF), k = 3 four, k = 5 nine.
+#ifndef SHADOW_PCF
+#define SHADOW_PCF 3 // the seed's 3x3
+#endif
+
+#if SHADOW_PCF == 0
+float light_visibility(vec3 world_position, vec3 world_normal) { return 1.0; }
+#else
 layout(std140) uniform Shadow {
     mat4 u_light_view_projection; // world -> light clip space of the fitted orthographic frustum
-    vec4 u_shadow_map_info;       // x: 1 shadows on, 0 off (then everything is lit); y: map size in
-                                  // texels; z: 1 / size; w: filter box width k in texels (1..7)
+    vec4 u_shadow_map_info;       // x: 1 shadows on, 0 off this frame (everything lit); y: map
+                                  // size in texels; z: 1 / size
     vec4 u_shadow_bias;           // x: normal offset in metres where the light grazes the surface
     vec4 u_shadow_slope_u;        // xyz: light right * window width / depth range (receiver-plane bias)
     vec4 u_shadow_slope_v;        // xyz: light up * window height / depth range
 };
 uniform sampler2DShadow u_shadow_map; // depth, compare LEQUAL, bilinear, border 1 (outside: lit)
 
-const int kShadowMaxPairs = 4;     // (7 + 1) / 2
+const int kShadowWidth = SHADOW_PCF;       // filter box width in texels
+const int kShadowPairs = SHADOW_PCF / 2 + 1; // bilinear taps per axis
 const float kShadowMinCosine = 0.12; // receivers steeper than ~83 degrees to the light count as 83
 
 // Weight of texel n (0..k) of the footprint along one axis; f is the first's.
@@ -51,16 +64,16 @@ float light_visibility(vec3 world_position, vec3 world_normal) {
     // derivatives, so it may be called from any control flow.
     vec2 slope = vec2(dot(n, u_shadow_slope_u.xyz), dot(n, u_shadow_slope_v.xyz)) / max(n_dot_l, kShadowMinCosine);
 
-    int k = int(u_shadow_map_info.w);
+    const int k = kShadowWidth;
     float size = u_shadow_map_info.y, inv_size = u_shadow_map_info.z;
     vec2 lo = s.xy * size - 0.5 * float(k); // box start, texel units (texel i spans [i, i+1])
     vec2 first = floor(lo);
     vec2 f = 1.0 - (lo - first);
     // Per axis: pair m covers texels 2m and 2m+1; one bilinear tap at the
-    // position that weighs them a : b, carrying weight a + b.
-    vec2 tap[kShadowMaxPairs], weight[kShadowMaxPairs];
-    int pairs = k / 2 + 1;
-    for (int m = 0; m < pairs; ++m) {
+    // position that weighs them a : b, carrying weight a + b. Constant loop
+    // bounds: the compiler unrolls them and keeps the taps in registers.
+    vec2 tap[kShadowPairs], weight[kShadowPairs];
+    for (int m = 0; m < kShadowPairs; ++m) {
         vec2 a = shadow_texel_weight(2 * m, k, f), b = shadow_texel_weight(2 * m + 1, k, f);
         vec2 total = a + b;
         vec2 t = vec2(total.x > 0.0 ? b.x / total.x : 0.0, total.y > 0.0 ? b.y / total.y : 0.0);
@@ -68,9 +81,11 @@ float light_visibility(vec3 world_position, vec3 world_normal) {
         weight[m] = total;
     }
     float lit = 0.0;
-    for (int j = 0; j < pairs; ++j)
-        for (int i = 0; i < pairs; ++i)
-            lit += weight[i].x * weight[j].y *
-                   texture(u_shadow_map, vec3(tap[i].x, tap[j].y, depth + dot(slope, vec2(tap[i].x, tap[j].y) - s.xy)));
+    for (int j = 0; j < kShadowPairs; ++j)
+        for (int i = 0; i < kShadowPairs; ++i) {
+            vec2 uv = vec2(tap[i].x, tap[j].y);
+            lit += weight[i].x * weight[j].y * texture(u_shadow_map, vec3(uv, depth + dot(slope, uv - s.xy)));
+        }
     return lit / float(k * k);
 }
+#endif

@@ -19,12 +19,14 @@ struct Frustum;
 struct BodyPass {
     gl::Program program, depth_program;
     GLint depth_matrix = -1;        // u_caster_view_projection in depth_program
-    gl::GpuMesh sphere;
+    gl::GpuMesh sphere, shadow_sphere; // full detail; coarse for the shadow map
     gl::Buffer instances;           // per-instance data, refilled each frame
     std::vector<float> staging;     // reused host copy (no per-frame allocation)
     bool cull = true;               // cull.enabled
 
-    bool init(const std::string& shader_dir, bool cull_enabled, std::string* error);
+    // `receiver_defines`: shadow_receiver_defines() for the lit program.
+    bool init(const std::string& shader_dir, bool cull_enabled, const std::vector<std::string>& receiver_defines,
+              std::string* error);
     void draw(const FrameView& view, RenderCounters* counters);
     // Into the bound shadow map (ShadowPass::begin): depth only, from the light.
     // Returns how many bodies it drew; *culled gets how many it skipped.
@@ -34,7 +36,7 @@ struct BodyPass {
 private:
     // Fills `staging` with the bodies inside `frustum` (all when !use_frustum).
     int gather(const FrameView& view, const Frustum& frustum, bool use_frustum, int* culled);
-    void draw_instances(int count, RenderCounters* counters);
+    void draw_instances(const gl::GpuMesh& mesh, int count, RenderCounters* counters);
 };
 
 } // namespace tribbles

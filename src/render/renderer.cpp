@@ -5,6 +5,7 @@
 #include <glm/common.hpp>
 
 #include "core/settings.h"
+#include "render/shadow_receiver.h"
 
 namespace tribbles {
 
@@ -19,15 +20,17 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
                           renderer_name_.find("softpipe") != std::string::npos;
     counters_.init(software);
-    if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
-    if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), error)) return false;
     settings_ = desc.settings;
+    const ShadowSettings shadow = read_shadow_settings(*settings_);
+    const std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
+    if (!bodies_.init(desc.shader_dir, desc.settings->get_bool("cull.enabled"), receiver, error)) return false;
     Aabb room_bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
     for (const Box& b : desc.room->boxes()) {
         room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
         room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
     }
-    if (!shadow_.init(room_bounds, read_shadow_settings(*settings_), error)) return false;
+    if (!shadow_.init(room_bounds, shadow, error)) return false;
     if (!sky_.init(desc.shader_dir, error)) return false;
     if (!marker_.init(desc.shader_dir, error)) return false;
     return true;

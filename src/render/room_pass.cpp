@@ -14,8 +14,9 @@ constexpr float kUvPerMetre = 1.0f;
 constexpr int kReliefSize = 512;
 constexpr GLint kReliefUnit = 0;
 
-bool RoomPass::init(const std::string& shader_dir, const Room& room, std::string* error) {
-    program = gl::build_program({shader_dir, "room", {}}, error);
+bool RoomPass::init(const std::string& shader_dir, const Room& room, const std::vector<std::string>& receiver_defines,
+                    std::string* error) {
+    program = gl::build_program({shader_dir, "room", receiver_defines}, error);
     if (!program) return false;
     FrameUniforms::attach(program);
     glUseProgram(program.get());

@@ -3,6 +3,7 @@
 // under the shadow-mapped light; and draws the walls depth-only into the shadow map.
 #pragma once
 #include <string>
+#include <vector>
 
 #include <glm/mat4x4.hpp>
 
@@ -20,7 +21,9 @@ struct RoomPass {
     GLint depth_matrix = -1; // u_caster_view_projection in depth_program
     GLsizei wall_first_index = 0; // the floor's indices come first; the walls cast
 
-    bool init(const std::string& shader_dir, const Room& room, std::string* error);
+    // `receiver_defines`: shadow_receiver_defines() for the lit program.
+    bool init(const std::string& shader_dir, const Room& room, const std::vector<std::string>& receiver_defines,
+              std::string* error);
     void draw(RenderCounters* counters) const;
     // Into the bound shadow map (ShadowPass::begin): the walls, depth only.
     void draw_depth(const glm::mat4& light_view_projection, RenderCounters* counters) const;

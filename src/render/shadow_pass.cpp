@@ -12,7 +12,7 @@ namespace {
 
 struct alignas(16) ShadowBlock { // std140, matches `uniform Shadow` in shaders/shadow.glsl
     glm::mat4 light_view_projection;
-    glm::vec4 map_info; // enabled, size, 1/size, kernel width
+    glm::vec4 map_info; // on this frame, size, 1/size, unused
     glm::vec4 bias;     // normal offset (metres)
     glm::vec4 slope_u, slope_v; // light right / up scaled by window size over depth range
 };
@@ -42,9 +42,14 @@ void attach_shadow_receiver(GLuint program) {
     }
 }
 
+std::vector<std::string> shadow_receiver_defines(bool shadows_enabled, int pcf) {
+    return {"SHADOW_PCF " + std::to_string(shadows_enabled ? std::clamp(pcf, 1, 7) : 0)};
+}
+
 bool ShadowPass::init(const Aabb& room_bounds, const ShadowSettings& settings, std::string* error) {
     room_ = room_bounds;
     settings_ = settings;
+    receivers_have_shadows_ = settings.enabled;
     uniforms_ = gl::make_buffer(GL_UNIFORM_BUFFER, "shadow uniforms");
     glBufferData(GL_UNIFORM_BUFFER, sizeof(ShadowBlock), nullptr, GL_DYNAMIC_DRAW);
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
@@ -105,7 +110,9 @@ bool ShadowPass::unchanged_since_last_render(const FrameView& view) {
 
 bool ShadowPass::begin(const FrameView& view, const ShadowSettings& settings) {
     settings_ = settings;
-    if (!settings.enabled) {
+    // Receivers built without the lookup would never read the map.
+    settings_.enabled = settings.enabled && receivers_have_shadows_;
+    if (!settings_.enabled) {
         have_map_ = false;
         return false;
     }
@@ -174,8 +181,7 @@ void ShadowPass::bind_for_receivers() {
     ShadowBlock b;
     const bool on = settings_.enabled && depth_ && !frustum_.empty;
     b.light_view_projection = frustum_.view_projection;
-    b.map_info = glm::vec4(on ? 1.0f : 0.0f, float(map_size_), map_size_ ? 1.0f / map_size_ : 0.0f,
-                           float(std::clamp(settings_.pcf, 1, 7)));
+    b.map_info = glm::vec4(on ? 1.0f : 0.0f, float(map_size_), map_size_ ? 1.0f / map_size_ : 0.0f, 0.0f);
     b.bias = glm::vec4(settings_.normal_bias * std::max(frustum_.texel_size.x, frustum_.texel_size.y), 0, 0, 0);
     // Map depth is (near - z) / range and uv is (x - x0) / width, so a
     // receiver plane with light-space normal n changes depth by

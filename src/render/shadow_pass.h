@@ -11,10 +11,13 @@
 //   }
 //   shadow.bind_for_receivers();
 //
-// Skips: with shadow.enabled=0 nothing is fitted, allocated or drawn and
-// receivers see full light; when the camera sees nothing there is nothing to
-// render; with shadow.cache=1 the map is kept when the fitted frustum, the
-// bias and every caster are exactly as they were last frame.
+// Skips: with shadow.enabled=0 at init nothing is fitted, allocated or drawn
+// and receivers are built without the lookup (shadow_receiver.h); switched
+// off later, the pass is skipped and receivers see full light; when the
+// camera sees nothing there is nothing to render; with shadow.cache=1 the
+// map is kept when the fitted frustum, the bias and every caster are exactly
+// as they were last frame. shadow.size, the biases and the cache are read
+// every frame; shadow.pcf is compiled into the receivers at init.
 #pragma once
 #include <cstdint>
 #include <string>
@@ -31,7 +34,7 @@ class Settings;
 struct ShadowSettings {
     bool enabled = true;        // shadow.enabled
     int size = 2048;            // shadow.size, texels per side
-    int pcf = 3;                // shadow.pcf, filter box width in texels (1..7)
+    int pcf = 3;                // shadow.pcf, filter box width in texels (1..7), compiled into receivers
     float slope_bias = 2.0f;    // shadow.slope_bias, glPolygonOffset factor in the caster pass
     float constant_bias = 2.0f; // shadow.constant_bias, glPolygonOffset units
     float normal_bias = 1.0f;   // shadow.normal_bias, receiver normal offset in texels
@@ -81,6 +84,7 @@ private:
     std::vector<glm::vec4> spheres_;  // reused: bodies as fitting spheres
     std::vector<float> key_, last_key_; // reused: what the last rendered map depended on
     bool have_map_ = false;           // the texture holds a map drawn for last_key_
+    bool receivers_have_shadows_ = true; // receivers were built with the lookup
     ShadowStats stats_;
 };
 

@@ -110,6 +110,12 @@ protected:
         register_tunables(*settings_);
         settings_->apply_quality(Quality::High);
         room_ = new Room;
+        rebuild_renderer();
+    }
+    // A fresh renderer for the current settings (shadow.enabled and
+    // shadow.pcf are compiled into the receivers at init).
+    static void rebuild_renderer() {
+        std::string error;
         DataPaths paths;
         ASSERT_TRUE(find_data_paths("tribbles_render_tests", &paths, &error)) << error;
         RendererDesc rd;
@@ -117,6 +123,7 @@ protected:
         rd.room = room_;
         rd.settings = settings_;
         rd.wait_for_counters = true;
+        delete renderer_;
         renderer_ = new Renderer;
         ASSERT_TRUE(renderer_->init(rd, &error)) << error;
     }
@@ -348,6 +355,7 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
     const Camera cameras[] = {{{-5.0f, 7.5f, 7.5f}, {0.5f, 0.0f, -0.5f}}, {{4.5f, 1.6f, 4.5f}, {-1.0f, 0.5f, -1.5f}}};
     for (int pcf : {1, 3, 5}) {
         settings_->override_value("shadow.pcf", pcf);
+        rebuild_renderer();
         for (const Case& c : lights)
             for (const Camera& cam : cameras) {
                 FrameView v = make_view(cam.eye, cam.target, LightPath::from_angles(c.azimuth, c.elevation));
@@ -366,6 +374,8 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
                     << a.shadow_wrong << " of " << a.shadow_checked << " shadowed pixels show light";
             }
     }
+    settings_->override_value("shadow.pcf", 3);
+    rebuild_renderer();
 }
 
 TEST_F(ShadowRender, ShadowsDarkenTheFrame) {
@@ -390,6 +400,22 @@ TEST_F(ShadowRender, DisabledShadowsDrawNothing) {
     render(v, &on);
     EXPECT_EQ(renderer_->shadow_stats().renders, renders_before + 1);
     EXPECT_EQ(on.draw_calls, off.draw_calls + 2) << "the shadow pass adds the bodies' and the walls' depth draws";
+}
+
+TEST_F(ShadowRender, ShadowsOffAtInitBuildReceiversWithoutTheLookup) {
+    FrameView v = make_view({0, 2.4f, 5.6f}, {0, 0.8f, 0}, LightPath::from_angles(35, 45));
+    v.bodies = some_tribbles();
+    settings_->override_value("shadow.enabled", 0);
+    const Image runtime_off = render(v);
+    rebuild_renderer();
+    const Image built_off = render(v);
+    settings_->override_value("shadow.enabled", 1); // too late: nothing reads a map now
+    RenderCounters counters;
+    const Image asked_on = render(v, &counters);
+    EXPECT_EQ(renderer_->shadow_stats().renders, 0u);
+    EXPECT_EQ(built_off.rgba, runtime_off.rgba);
+    EXPECT_EQ(asked_on.rgba, runtime_off.rgba);
+    rebuild_renderer(); // back to shadows for the other tests
 }
 
 TEST_F(ShadowRender, CacheKeepsTheMapUntilSomethingMoves) {
