@@ -108,3 +108,7 @@ endif()
 add_executable(tribbles_render_tests render/shadow_render_test.cpp)
 target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
 gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# --- the shadow sweep for the benchmark (a program that reports; not a test) --
+add_executable(tribbles_shadow_bench bench/shadow_bench.cpp)
+target_link_libraries(tribbles_shadow_bench PRIVATE tribbles_app tribbles_light)

@@ -19,11 +19,13 @@ void register_tunables(Settings& s) {
         {"fur.lod",          K::Bool, 0,    1,     {1,    1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},
         {"shadow.enabled",   K::Bool, 0,    1,     {1,    1,    1,    1},
-         "render the shadow map (off: the pass costs nothing)"},
+         "render the shadow map (set at start-up; off: the pass and the lookups cost nothing)"},
+        // The knee (README, shadow sweep): 2048/3 is within 0.3 dB of 4096/3
+        // at two thirds of its cost; below 2048 the error grows fast.
         {"shadow.size",      K::Int,  512,  4096,  {1024, 2048, 2048, 4096},
          "shadow map resolution in texels per side: sharper shadows, more memory and fill"},
-        {"shadow.pcf",       K::Int,  1,    7,     {1,    3,    3,    5},
-         "shadow filter box width in texels: softer, smoother edges, (k/2+1)^2 lookups per pixel"},
+        {"shadow.pcf",       K::Int,  1,    7,     {1,    1,    3,    5},
+         "shadow filter box width in texels (set at start-up): softer edges, (k/2+1)^2 lookups per pixel"},
         {"shadow.slope_bias", K::Float, 0,  16,    {2,    2,    2,    2},
          "caster depth pushed back by its slope (glPolygonOffset factor): less acne, later contact"},
         {"shadow.constant_bias", K::Float, 0, 1000, {4,   4,    4,    4},

@@ -60,7 +60,7 @@ bool ShadowPass::ensure_map(int size, std::string* error) {
     if (depth_ && size == map_size_) return true;
     have_map_ = false;
     depth_ = gl::make_texture(GL_TEXTURE_2D, "shadow map");
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT24, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_INT, nullptr);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
     // Hardware comparison with bilinear filtering: each lookup is a 2x2 PCF.
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
@@ -81,8 +81,10 @@ bool ShadowPass::ensure_map(int size, std::string* error) {
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     if (status != GL_FRAMEBUFFER_COMPLETE) {
-        *error = "the shadow map framebuffer (" + std::to_string(size) + "x" + std::to_string(size) +
-                 " depth) is incomplete: status 0x" + std::to_string(status);
+        char text[128];
+        std::snprintf(text, sizeof text, "the %dx%d shadow map framebuffer is incomplete (status 0x%04x)", size, size,
+                      unsigned(status));
+        *error = text;
         depth_.reset();
         return false;
     }
@@ -92,7 +94,9 @@ bool ShadowPass::ensure_map(int size, std::string* error) {
 
 bool ShadowPass::unchanged_since_last_render(const FrameView& view) {
     // Everything the map's pixels depend on, compared exactly: the frustum,
-    // the caster-side bias, and every body's pose plus what bends its hair.
+    // the caster-side bias, and every body's pose plus what moves its hair
+    // (beat, gravity, mean velocity). A caster that animates on anything
+    // else (the clock) must add it here.
     key_.clear();
     const float* m = &frustum_.view_projection[0][0];
     key_.insert(key_.end(), m, m + 16);
@@ -118,9 +122,9 @@ bool ShadowPass::begin(const FrameView& view, const ShadowSettings& settings) {
     }
     ++stats_.frames;
     std::string error;
-    if (!ensure_map(settings.size, &error)) {
+    if (!ensure_map(settings.size, &error)) { // said once; the receivers then see full light
         std::fprintf(stderr, "tribbles: %s; shadows are off\n", error.c_str());
-        settings_.enabled = false;
+        settings_.enabled = receivers_have_shadows_ = false;
         return false;
     }
 
