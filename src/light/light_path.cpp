@@ -13,7 +13,7 @@ namespace {
 constexpr float kPi = 3.14159265358979f;
 // Where the light aims: the middle of the floor.
 const glm::vec3 kTarget(0.0f);
-// Start a little way down the first petal (elevation about 55 degrees) rather
+// Start a little way down the first petal (elevation about 58 degrees) rather
 // than overhead, so the first frames already show shadows with a direction.
 constexpr double kStartFraction = 0.05;
 

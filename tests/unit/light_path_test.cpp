@@ -142,3 +142,13 @@ TEST(LightPath, AbsurdInputStaysFinite) {
             ASSERT_NEAR(glm::length(s.direction), 1.0f, 1e-5f);
         }
 }
+
+TEST(LightPath, SpendsMostOfTheLoopWellAboveTheHorizon) {
+    // Grazing light is dramatic but darkens the room: a quarter of the loop
+    // or so, not more.
+    LightPath light;
+    int low = 0, samples = 0;
+    for (double t = 0; t < kLoop; t += 0.01, ++samples) low += light.at(t).elevation < glm::radians(15.0f);
+    EXPECT_GT(low, samples / 10);
+    EXPECT_LT(low, samples * 3 / 10);
+}
