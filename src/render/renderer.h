@@ -35,6 +35,7 @@ public:
     bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
+    const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
 
 private:
     FrameUniforms frame_uniforms_;

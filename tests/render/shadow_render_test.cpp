@@ -94,7 +94,8 @@ struct World {
 
 // --- rendering ---------------------------------------------------------------
 struct Renders {
-    Image on, off, dark; // shadows on, shadows off, no direct light
+    Image on, off, dark;   // shadows on, shadows off, no direct light
+    ShadowFrustum frustum; // the one the renderer fitted for `on`
 };
 
 class ShadowRender : public ::testing::Test {
@@ -149,6 +150,7 @@ protected:
         Renders r;
         settings_->override_value("shadow.enabled", 1);
         r.on = render(view);
+        r.frustum = renderer_->shadow_frustum();
         settings_->override_value("shadow.enabled", 0);
         r.off = render(view);
         view.light_color = glm::vec3(0);
@@ -288,25 +290,6 @@ Agreement check_against_ray_caster(const FrameView& v, const Renders& r, const W
     return a;
 }
 
-ShadowFrustum fit_like_the_renderer(const FrameView& v, const Room& room) {
-    Aabb bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
-    for (const Box& b : room.boxes()) {
-        bounds.min = glm::min(bounds.min, b.center - b.half_extents);
-        bounds.max = glm::max(bounds.max, b.center + b.half_extents);
-    }
-    std::vector<glm::vec4> spheres;
-    for (const BodyInstance& b : v.bodies) spheres.push_back(glm::vec4(b.position, b.radius));
-    ShadowFitInput in;
-    in.direction_to_light = v.light_direction;
-    in.camera_view_projection = v.projection * v.view;
-    in.room = bounds;
-    in.spheres = spheres.data();
-    in.sphere_count = spheres.size();
-    in.sphere_margin = 0.15f;
-    in.map_size = 2048;
-    return fit_shadow_frustum(in);
-}
-
 } // namespace
 
 TEST_F(ShadowRender, FloorUnderATribbleIsDarkerThanBesideIt) {
@@ -362,7 +345,7 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
                 v.bodies = some_tribbles();
                 const Renders r = render_three(v);
                 std::string worst;
-                const Agreement a = check_against_ray_caster(v, r, world_of(v), fit_like_the_renderer(v, *room_), pcf, &worst);
+                const Agreement a = check_against_ray_caster(v, r, world_of(v), r.frustum, pcf, &worst);
                 SCOPED_TRACE("pcf " + std::to_string(pcf) + ", light azimuth " + std::to_string(c.azimuth) +
                              " elevation " + std::to_string(c.elevation) + ", camera at " +
                              std::to_string(cam.eye.x) + "," + std::to_string(cam.eye.y) + ": " + worst);
