@@ -48,6 +48,23 @@ set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR})
 add_subdirectory(src)
 add_subdirectory(tools)
 
+# A sanitized build gives every executable the sanitizer defaults it needs
+# (tests/sanitizers/sanitizer_defaults.cpp: Mesa's own one-time allocations
+# are not leaks of ours).
+function(add_sanitizer_defaults dir)
+  get_property(targets DIRECTORY ${dir} PROPERTY BUILDSYSTEM_TARGETS)
+  foreach(t IN LISTS targets)
+    get_target_property(type ${t} TYPE)
+    if(type STREQUAL "EXECUTABLE")
+      target_sources(${t} PRIVATE ${PROJECT_SOURCE_DIR}/tests/sanitizers/sanitizer_defaults.cpp)
+    endif()
+  endforeach()
+  get_property(subdirs DIRECTORY ${dir} PROPERTY SUBDIRECTORIES)
+  foreach(sub IN LISTS subdirs)
+    add_sanitizer_defaults(${sub})
+  endforeach()
+endfunction()
+
 include(GNUInstallDirs)
 install(TARGETS tribbles RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY shaders assets DESTINATION ${CMAKE_INSTALL_DATADIR}/tribbles)
@@ -59,4 +76,8 @@ endif()
 if(TRIBBLES_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+if(TRIBBLES_SANITIZE)
+  add_sanitizer_defaults(${PROJECT_SOURCE_DIR})
 endif()

@@ -8,7 +8,6 @@
 #include "frame.glsl"
 #ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"
-#include "shadow.glsl"
 #endif
 
 uniform sampler2DArray u_hair;
@@ -21,6 +20,7 @@ in vec3 v_strand;
 in vec3 v_color;
 in float v_fade;
 in float v_exponent;
+in float v_shadow;       // from the shell vertices (fur.vert)
 #ifndef FUR_DEPTH_ONLY
 out vec4 o_color;
 #endif
@@ -46,7 +46,14 @@ float hair_alpha(vec4 hair, float h) {
 }
 
 void main() {
+#ifdef FUR_DEPTH_ONLY
+    // Two mip levels coarser: single hair tips are thinner than a shadow
+    // texel and would alias into speckles; the filtered texel's hair density
+    // against the 0.1 threshold gives the shadow a soft, solid rim instead.
+    vec4 hair = texture(u_hair, v_hair_uvw, 2.0);
+#else
     vec4 hair = texture(u_hair, v_hair_uvw);
+#endif
     float h = v_height;
     float a = hair_alpha(hair, h);
 #ifdef FUR_DEPTH_ONLY
@@ -74,7 +81,7 @@ void main() {
     float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
     // Hair on the side of the ball away from the light is in the ball's shade.
     float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
-    float lit = light_visibility(v_world, n) * facing * occlusion;
+    float lit = v_shadow * facing * occlusion;
     vec3 color = albedo * u_ambient.rgb * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit;
     o_color = vec4(encode_display(color), a);
 #endif

@@ -4,6 +4,12 @@
 // (gravity + motion, already in model space) and the beat's tremble, more the
 // farther out the shell: fur/fur_bend.cpp is the reference of this math.
 #include "frame.glsl"
+#ifndef FUR_DEPTH_ONLY
+// Fur is lit per fragment but shadowed per shell vertex: the lookup (k x k
+// taps) would otherwise run on every fragment of every shell, and a soft
+// fuzzy surface loses nothing by interpolating it.
+#include "shadow.glsl"
+#endif
 
 layout(location = 0) in vec3 a_position;     // unit sphere point = its normal
 layout(location = 3) in vec2 a_uv;           // position within the cube face, 0..1
@@ -31,6 +37,7 @@ out vec3 v_strand;       // world direction of the hair here
 out vec3 v_color;
 out float v_fade;
 out float v_exponent;
+out float v_shadow;      // light reaching this shell vertex, 0..1
 
 vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 
@@ -63,7 +70,9 @@ void main() {
     v_exponent = i_alpha.x;
 #ifdef FUR_DEPTH_ONLY
     gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
+    v_shadow = 1.0;
 #else
+    v_shadow = light_visibility(v_world, v_normal);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif
 }

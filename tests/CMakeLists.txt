@@ -26,8 +26,12 @@ add_executable(tribbles_unit_tests
   unit/music_test.cpp
   tools/ogg_craft.cpp
   unit/physics_parts_test.cpp
-  unit/physics_world_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB)
+  unit/physics_world_test.cpp
+  unit/light_path_test.cpp
+  unit/light_basis_test.cpp
+  unit/shadow_frustum_test.cpp
+  unit/sine_relief_test.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB)
 target_include_directories(tribbles_unit_tests PRIVATE tools)
 target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   TRIBBLES_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
@@ -202,3 +206,12 @@ add_test(NAME fuzz.bounded_run
   COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/run_fuzzers.sh ${PROJECT_SOURCE_DIR} ${CMAKE_BINARY_DIR}/fuzz
           ${TRIBBLES_FUZZ_SECONDS})
 set_tests_properties(fuzz.bounded_run PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON)
+
+# --- shadows rendered in-process (OSMesa) against a CPU ray caster ----------
+add_executable(tribbles_render_tests render/shadow_render_test.cpp)
+target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
+gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# --- the shadow sweep for the benchmark (a program that reports; not a test) --
+add_executable(tribbles_shadow_bench bench/shadow_bench.cpp)
+target_link_libraries(tribbles_shadow_bench PRIVATE tribbles_app tribbles_light tribbles_physics)

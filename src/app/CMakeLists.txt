@@ -8,7 +8,8 @@ add_library(tribbles_app STATIC
   controls.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
-  tribbles_core tribbles_camera tribbles_render tribbles_platform tribbles_scene tribbles_audio tribbles_physics)
+  tribbles_core tribbles_camera tribbles_light tribbles_render tribbles_platform tribbles_scene tribbles_audio
+  tribbles_physics)
 
 add_executable(tribbles main.cpp)
 target_link_libraries(tribbles PRIVATE tribbles_app)

@@ -7,6 +7,10 @@ add_library(tribbles_render STATIC
   body_pass.cpp
   fur_pass.cpp
   overlay_layout.cpp
-  overlay_pass.cpp)
-target_link_libraries(tribbles_render PUBLIC tribbles_gfx tribbles_camera tribbles_scene tribbles_fur tribbles_core
+  overlay_pass.cpp
+  shadow_pass.cpp
+  light_marker_pass.cpp
+  sky_pass.cpp)
+target_link_libraries(tribbles_render PUBLIC
+  tribbles_gfx tribbles_camera tribbles_scene tribbles_fur tribbles_core tribbles_light tribbles_material
   PRIVATE PkgConfig::STB) # stb_easy_font (header only)

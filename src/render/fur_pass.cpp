@@ -39,7 +39,7 @@ FurPassDesc fur_pass_desc_from(const Settings& s, const std::string& shader_dir)
 
 bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     desc_ = desc;
-    program_ = gl::build_program({desc.shader_dir, "fur", {}}, error);
+    program_ = gl::build_program({desc.shader_dir, "fur", desc.receiver_defines}, error);
     if (!program_) return false;
     depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
     if (!depth_program_) return false;
@@ -92,11 +92,12 @@ void FurPass::prepare(const FrameView& view) {
         main_.count = 0;
         return;
     }
-    fill_instances(view, false, &main_);
+    fill_instances(view, nullptr, &main_);
 }
 
-void FurPass::fill_instances(const FrameView& view, bool shadow, InstanceList* out) {
-    const Frustum frustum = Frustum::from_matrix(view.projection * view.view);
+void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out) {
+    const bool shadow = light_vp != nullptr;
+    const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
     const float focal = view.projection[1][1] * 0.5f * float(view.height);
     // Bound of a furry tribble: core + fur + the longest bend.
     const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + desc_.bend.max_bend);
@@ -105,7 +106,7 @@ void FurPass::fill_instances(const FrameView& view, bool shadow, InstanceList* o
     visible_.clear();
     for (int i = 0; i < int(view.bodies.size()); ++i) {
         const BodyInstance& b = view.bodies[std::size_t(i)];
-        if (!shadow && desc_.cull && !frustum.intersects_sphere(b.position, b.radius * bound)) continue;
+        if ((shadow || desc_.cull) && !frustum.intersects_sphere(b.position, b.radius * bound)) continue;
         const float depth = glm::dot(b.position - view.eye, forward);
         const float distance = std::max(glm::distance(b.position, view.eye) - b.radius * bound, 1e-3f);
         float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, desc_.lod);
@@ -181,16 +182,19 @@ void FurPass::draw(RenderCounters* counters) {
 }
 
 void FurPass::draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters) {
-    // The light sees every tribble (culling against its own frustum is the
-    // shadow pass's job), with the shadow pass's shell budget.
+    // Tribbles outside the light's frustum cast nothing onto what is seen;
+    // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.enabled) return;
-    fill_instances(view, true, &shadow_);
+    fill_instances(view, &light_view_projection, &shadow_);
     if (shadow_.count > 0) {
         glEnable(GL_DEPTH_TEST);
         glDepthFunc(GL_LESS);
         glDepthMask(GL_TRUE);
         glDisable(GL_BLEND);
-        glDisable(GL_CULL_FACE); // a shell's far side casts too
+        // Only the side facing the light: the far side of a closed shell lies
+        // in the core's own shadow, and drawing it doubled the pass's cost.
+        glEnable(GL_CULL_FACE);
+        glCullFace(GL_BACK);
         glUseProgram(depth_program_.get());
         glUniformMatrix4fv(gl::uniform(depth_program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
         draw_instances(depth_program_, shadow_, counters);

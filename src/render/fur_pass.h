@@ -35,6 +35,7 @@ struct FurPassDesc {
     bool instanced = true;        // false: one draw call per shell, as in 2007 (the benchmark's baseline)
     bool cull = true;
     bool enabled = true;          // fur.enabled
+    std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
 };
 
 FurPassDesc fur_pass_desc_from(const Settings& settings, const std::string& shader_dir);
@@ -62,7 +63,8 @@ private:
         std::vector<float> data;
         int count = 0;
     };
-    void fill_instances(const FrameView& view, bool shadow, InstanceList* out);
+    // shadow: cull against the light's frustum (light_vp) and cap the shell count.
+    void fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
 
     FurPassDesc desc_;

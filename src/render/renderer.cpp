@@ -1,6 +1,11 @@
 #include "render/renderer.h"
 
+#include <cmath>
+
+#include <glm/common.hpp>
+
 #include "core/settings.h"
+#include "render/shadow_receiver.h"
 
 namespace tribbles {
 
@@ -15,11 +20,23 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
                           renderer_name_.find("softpipe") != std::string::npos;
     counters_.init(software);
-    if (!room_.init(desc.shader_dir, *desc.room, error)) return false;
-    const FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
+    settings_ = desc.settings;
+    const ShadowSettings shadow = read_shadow_settings(*settings_);
+    const std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
+    FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
+    fur.receiver_defines = receiver;
     if (!fur_.init(fur, error)) return false;
     // Bodies are the fur's opaque cores.
-    if (!bodies_.init(desc.shader_dir, fur.cull, fur.shape.core_fraction, error)) return false;
+    if (!bodies_.init(desc.shader_dir, fur.cull, fur.shape.core_fraction, receiver, error)) return false;
+    Aabb room_bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+    for (const Box& b : desc.room->boxes()) {
+        room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
+        room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
+    }
+    if (!shadow_.init(room_bounds, shadow, error)) return false;
+    if (!sky_.init(desc.shader_dir, error)) return false;
+    if (!marker_.init(desc.shader_dir, error)) return false;
     if (desc.overlay && !overlay_.init(desc.shader_dir, error)) return false;
     has_overlay_ = desc.overlay;
     return true;
@@ -28,6 +45,18 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
 void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     counters_.begin_frame();
     frame_uniforms_.upload(view);
+
+    // Shadow map first: every caster draws itself depth-only from the light.
+    if (shadow_.begin(view, read_shadow_settings(*settings_))) {
+        const glm::mat4& light = shadow_.light_view_projection();
+        int culled = 0;
+        const int drawn = bodies_.draw_depth(view, light, counters, &culled);
+        room_.draw_depth(light, counters);
+        fur_.draw_depth(view, light, counters);
+        shadow_.count_casters(drawn, culled);
+        shadow_.end();
+    }
+    shadow_.bind_for_receivers();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, view.width, view.height);
@@ -42,6 +71,8 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // fragments behind them fail the depth test instead of being shaded.
     bodies_.draw(view, counters);
     room_.draw(counters);
+    sky_.draw(counters); // where nothing opaque was drawn
+    marker_.draw(view, counters);
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
     fur_.prepare(view);

@@ -1,6 +1,7 @@
-// Draws one frame: clears, then the passes in order (opaque bodies, room,
-// fur shells), inside a pair of GPU counter queries, and the overlay last.
-// Each pass keeps its own GL objects and sets its own state.
+// Draws one frame: the shadow map from the light (room, bodies and fur cast),
+// then clears and draws the main passes in order (opaque bodies, room, sky,
+// light marker, fur shells), inside a pair of GPU counter queries, and the
+// overlay last. Each pass keeps its own GL objects and sets its own state.
 #pragma once
 #include <string>
 
@@ -9,7 +10,10 @@
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
 #include "render/fur_pass.h"
+#include "render/light_marker_pass.h"
 #include "render/room_pass.h"
+#include "render/shadow_pass.h"
+#include "render/sky_pass.h"
 #include "scene/room.h"
 
 namespace tribbles {
@@ -33,6 +37,8 @@ public:
     const char* gl_renderer() const { return renderer_name_.c_str(); }
     bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
+    const ShadowStats& shadow_stats() const { return shadow_.stats(); }
+    const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
 
 private:
     FrameUniforms frame_uniforms_;
@@ -41,6 +47,10 @@ private:
     FurPass fur_;
     OverlayPass overlay_;
     bool has_overlay_ = false;
+    ShadowPass shadow_;
+    SkyPass sky_;
+    LightMarkerPass marker_;
+    const Settings* settings_ = nullptr; // shadow.* are re-read every frame (benchmark rows switch them)
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;
