@@ -6,6 +6,7 @@ add_library(tribbles_app STATIC
   run_stats.cpp
   quit_signal.cpp
   controls.cpp
+  demo_world.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
   tribbles_core tribbles_camera tribbles_light tribbles_render tribbles_platform tribbles_scene tribbles_audio

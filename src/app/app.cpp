@@ -11,53 +11,42 @@
 #include <ctime>
 #include <memory>
 
-#include <glm/ext/matrix_clip_space.hpp>
-
 #include "app/controls.h"
+#include "app/demo_world.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
-#include "audio/music.h"
-#include "camera/camera_rig.h"
-#include "core/fixed_step_clock.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
-#include "light/light_path.h"
-#include "physics/physics_world.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
 namespace tribbles {
 namespace {
 
-constexpr float kFovY = 1.0472f; // 60 degrees
-constexpr float kNear = 0.05f, kFar = 100.0f;
 // The project's own track (tools/music_generator), played when no --music is given.
 constexpr const char* kDefaultTrack = "music/tribble_groove.ogg";
 
-LightPathDesc light_desc_from(const Settings& s) {
-    LightPathDesc d;
-    d.loops_per_minute = s.get("light.speed");
-    d.pinned = s.get_bool("light.pin");
-    d.pinned_azimuth_deg = s.get_float("light.azimuth");
-    d.pinned_elevation_deg = s.get_float("light.elevation");
+DemoWorldDesc world_desc_from(const Options& o, const DataPaths& paths) {
+    DemoWorldDesc d;
+    d.seed = o.seed;
+    d.tribbles = o.tribbles;
+    d.camera = o.camera;
+    if (!o.no_music) d.music_path = o.music.empty() ? paths.assets() + "/" + kDefaultTrack : o.music;
+    d.open_audio_device = !o.headless; // headless beats follow the virtual clock: reproducible
     return d;
 }
 
 struct App {
-    App(const Options& o, const Settings& s, const DataPaths& p) : options(o), settings(s), paths(p) {}
+    App(const Options& o, const Settings& s, const DataPaths& p)
+        : options(o), settings(s), paths(p), world(world_desc_from(o, p)) {}
 
     const Options& options;
     const Settings& settings;
     const DataPaths& paths;
 
     std::unique_ptr<Platform> platform;
-    Room room;
-    PhysicsWorld physics;
-    CameraRig camera{room, options.camera};
-    LightPath light;
+    DemoWorld world;
     Renderer renderer;
-    audio::Music music;
-    FixedStepClock clock{120, 16};
     InputFrame input;
     FrameView view;
     RunStats stats;
@@ -65,7 +54,6 @@ struct App {
     Image pixels;
     std::uint64_t frame = 0;
     double last_seconds = 0;
-    int most_steps_in_a_frame = 0;
 
     // Overlay: allowed by overlay.enabled (window) / overlay.headless; O
     // hides it, H or F1 shows the key help.
@@ -93,32 +81,19 @@ bool App::init(std::string* error) {
 
     RendererDesc rd;
     rd.shader_dir = paths.shaders();
-    rd.room = &room;
+    rd.room = &world.room();
     rd.settings = &settings;
     rd.wait_for_counters = platform->headless();
     overlay_allowed = settings.get_bool(platform->headless() ? "overlay.headless" : "overlay.enabled");
     rd.overlay = overlay_allowed;
     if (!renderer.init(rd, error)) return false;
+    // The world (and its music) starts once the renderer is ready: a broken
+    // shader fails before any music is analysed or played.
+    if (!world.init(settings, error)) return false;
 
-    audio::MusicDesc md;
-    if (!options.no_music) md.path = options.music.empty() ? paths.assets() + "/" + kDefaultTrack : options.music;
-    md.open_device = !platform->headless(); // headless beats follow the virtual clock: reproducible
-    md.loop = settings.get_bool("music.loop");
-    md.use_cache = settings.get_bool("music.cache");
-    md.player.buffers = settings.get_int("music.buffers");
-    md.player.buffer_ms = settings.get_int("music.buffer_ms");
-    music.init(md);
-    info.sections.push_back({"audio", [this](JsonWriter& j) { music.write_stats(j); }});
-
-    clock = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
-    PhysicsDesc physics_desc = physics_desc_from_settings(settings, options.seed, options.tribbles, room);
-    physics_desc.keep_clear.push_back(camera_keep_clear(camera.pose().position, pose_forward(camera.pose())));
-    if (!physics.init(physics_desc, error)) return false;
-    view.bodies.reserve(std::size_t(physics.body_count()));
-    camera.blend_seconds = settings.get_float("camera.blend_seconds");
+    view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;
     view.overlay.help_count = kKeyHelpCount;
-    light.configure(light_desc_from(settings));
 
     info.width = options.width;
     info.height = options.height;
@@ -127,11 +102,7 @@ bool App::init(std::string* error) {
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
-    info.sections.push_back({"physics", [this](JsonWriter& j) {
-        physics.write_stats(j);
-        j.value("dropped_s", clock.dropped_seconds());
-        j.value("max_steps_per_frame", most_steps_in_a_frame);
-    }});
+    world.add_stats_sections(&info, &view);
     info.sections.emplace_back("shadow", [this](JsonWriter& j) {
         const ShadowStats& s = renderer.shadow_stats();
         const double renders = s.renders ? double(s.renders) : 1.0;
@@ -145,12 +116,6 @@ bool App::init(std::string* error) {
             .value("casters_drawn", s.casters_drawn / renders)
             .value("casters_culled", s.casters_culled / renders)
             .value("texel_mm", s.texel_mm / renders);
-    });
-    info.sections.emplace_back("light", [this](JsonWriter& j) {
-        j.begin_array("direction");
-        for (int i = 0; i < 3; ++i) j.value("", double(view.light_direction[i]));
-        j.end_array();
-        j.value("pinned", light.desc().pinned).value("loops_per_minute", light.desc().loops_per_minute);
     });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
@@ -168,39 +133,14 @@ void App::handle_keys() {
 }
 
 void App::update(double dt) {
-    const int steps = clock.advance(dt);
-    most_steps_in_a_frame = std::max(most_steps_in_a_frame, steps);
-    // The beat the listener hears now; strong beats make the tribbles jump harder.
-    music.update(dt);
-    physics.set_beat_energy(music.beat());
-    for (int i = 0; i < steps; ++i) physics.step();
-    view.time = clock.sim_time() + clock.alpha() * clock.step_seconds();
-    physics.interpolate(clock.alpha(), &view.bodies);
-
-    // Every mode runs on the demo clock; the mouse only moves while captured
-    // (the platform reports no movement otherwise).
-    camera.update(input, CameraWorld{view.time, &view.bodies}, dt);
-
-    // Size, projection and overlay follow the framebuffer every frame, so a
-    // resize or fullscreen switch needs nothing else.
-    view.width = platform->width();
-    view.height = platform->height();
-    view.view = camera.view_matrix();
-    const float aspect = view.height > 0 ? float(view.width) / float(view.height) : 1.0f;
-    view.projection = glm::perspective(kFovY, aspect, kNear, kFar);
-    view.eye = camera.pose().position;
-    const LightSample sun = light.at(view.time);
-    view.light_direction = sun.direction;
-    view.light_marker = sun.marker;
-    view.light_color = sun.color;
-    view.ambient_color = sun.ambient;
-    view.beat = music.beat();
+    world.update(dt, input, platform->width(), platform->height(), &view);
 
     OverlayView& o = view.overlay;
     o.visible = overlay_allowed && overlay_on;
     o.help = help_on;
     o.frame_ms = frame_rate.ms;
     o.fps = frame_rate.fps;
+    const CameraRig& camera = world.camera();
     o.camera_mode = camera_mode_name(camera.mode());
     o.follow_target = camera.mode() == CameraMode::Follow && camera.follow().has_target
                           ? int(camera.follow().target_id) : -1;
@@ -251,6 +191,7 @@ bool App::finish(std::string* error) {
     }
     if (!options.stats_path.empty()) {
         info.gl_errors = gl::error_count();
+        const CameraRig& camera = world.camera();
         const CameraPose pose = camera.pose();
         for (int i = 0; i < 3; ++i) info.camera_position[i] = pose.position[i];
         info.camera_yaw = pose.yaw;
@@ -285,7 +226,7 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         const double dt = app.platform->headless() ? 1.0 / options.fps : since_last;
         app.last_seconds = frame_start;
         app.update(dt);
-        if (app.music.finished()) break; // music.loop=0: the demo ends with the track
+        if (app.world.music_finished()) break; // music.loop=0: the demo ends with the track
 
         if (app.view.width == 0 || app.view.height == 0) { // minimised: draw nothing
             app.platform->wait_events(0.1);

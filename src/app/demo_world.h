@@ -1,0 +1,56 @@
+// The world the demo shows, without GL: Bullet physics, the music's beat, the
+// travelling light and the camera rig, advanced together on one fixed-step
+// clock and turned into a FrameView each frame. The app (window or headless)
+// and the benchmark both run it, so both see exactly the same frames.
+#pragma once
+#include <cstdint>
+#include <string>
+
+#include "app/run_stats.h"
+#include "audio/music.h"
+#include "camera/camera_rig.h"
+#include "core/fixed_step_clock.h"
+#include "core/settings.h"
+#include "light/light_path.h"
+#include "physics/physics_world.h"
+#include "render/frame_view.h"
+#include "scene/room.h"
+
+namespace tribbles {
+
+struct DemoWorldDesc {
+    std::uint64_t seed = 1;
+    int tribbles = 24;
+    CameraMode camera = CameraMode::Free;
+    std::string music_path;        // empty: silent
+    bool open_audio_device = false; // false: the beat follows the demo clock (reproducible)
+};
+
+class DemoWorld {
+public:
+    explicit DemoWorld(const DemoWorldDesc& desc) : desc_(desc), camera_(room_, desc.camera) {}
+
+    bool init(const Settings& settings, std::string* error);
+    // Advances the demo by dt seconds (real or virtual) and fills *view for a
+    // width x height framebuffer: bodies, camera, light, beat (not the overlay).
+    void update(double dt, const InputFrame& input, int width, int height, FrameView* view);
+    // The "physics", "audio" and "light" sections of --stats.
+    void add_stats_sections(RunInfo* info, const FrameView* last_view) const;
+
+    const Room& room() const { return room_; }
+    const CameraRig& camera() const { return camera_; }
+    int body_count() const { return physics_.body_count(); }
+    bool music_finished() const { return music_.finished(); }
+
+private:
+    DemoWorldDesc desc_;
+    Room room_;
+    PhysicsWorld physics_;
+    CameraRig camera_;
+    LightPath light_;
+    audio::Music music_;
+    FixedStepClock clock_{120, 16};
+    int most_steps_in_a_frame_ = 0;
+};
+
+} // namespace tribbles
