@@ -3,8 +3,8 @@
 // hair layout. A hair exists up to its own length; it tapers toward its tip,
 // its alpha falls and its colour brightens with height; roots are darker
 // (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal).
-// The depth-only variant writes depth where alpha exceeds 0.1 (the seed's
-// threshold), so fur casts shadows without holes.
+// The depth-only variant writes depth where the hair coverage exceeds 0.1
+// (the seed's threshold), so fur casts shadows without holes.
 #include "frame.glsl"
 #ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"
@@ -20,6 +20,7 @@ in vec3 v_strand;
 in vec3 v_color;
 in float v_fade;
 in float v_exponent;
+in float v_slab;
 in float v_shadow;       // from the shell vertices (fur.vert)
 #ifndef FUR_DEPTH_ONLY
 out vec4 o_color;
@@ -27,21 +28,25 @@ out vec4 o_color;
 
 const float kBristle = 0.3;       // how much hairs stretch and shrink on a full beat
 const float kTipAlpha = 0.4;      // opacity at the tips relative to the roots
-const float kRootShade = 0.3;     // light reaching the roots, relative to the tips
+const float kRootShade = 0.12;    // light reaching the roots, relative to the tips
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
 
 // The share of hairs under this (filtered) texel that reach height h, from the
 // mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
 // stand-in for the normal distribution's tail. One texel of a near tribble is
 // one hair with a crisp edge; a far, mipmapped texel is a soft haze of many.
-float hair_alpha(vec4 hair, float h) {
+float hair_coverage(vec4 hair, float h) {
     // Per-hair tremble: on a beat each hair stretches in its own phase.
     float stretch = 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
     float mean = hair.r * stretch;
     float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
-    float coverage = 1.0 / (1.0 + exp(1.702 * (h - mean) / spread));
-    float a = coverage * mix(1.0, kTipAlpha, h);
-    // Opacity matched to the reference shell count, faded in when partial.
+    return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);
+}
+
+// A shell's opacity: the coverage matched to the reference shell count,
+// faded in when partial.
+float hair_alpha(vec4 hair, float h) {
+    float a = hair_coverage(hair, h);
     return (1.0 - pow(1.0 - min(a, 0.999), v_exponent)) * v_fade;
 }
 
@@ -55,10 +60,15 @@ void main() {
     vec4 hair = texture(u_hair, v_hair_uvw);
 #endif
     float h = v_height;
-    float a = hair_alpha(hair, h);
 #ifdef FUR_DEPTH_ONLY
-    if (a <= 0.1) discard;
+    // Hair blocks the light where it is there, whatever the shell count: a
+    // shadow shell stands for the slab of fur below it and blocks where hair
+    // reaches into that slab. The coverage itself, not the count-matched
+    // opacity, meets the threshold, so more shadow shells only sample the
+    // hair finer and the shadow converges; few shells leave no holes.
+    if (hair_coverage(hair, max(h - v_slab, 0.0)) * v_fade <= 0.03) discard;
 #else
+    float a = hair_alpha(hair, h);
     if (a < 1.0 / 255.0) discard;
     vec3 n = normalize(v_normal);
     vec3 t = normalize(v_strand);

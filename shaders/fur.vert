@@ -17,7 +17,7 @@ layout(location = 4) in vec4 i_position_radius;
 layout(location = 5) in vec4 i_orientation;  // xyzw quaternion, model to world
 layout(location = 6) in vec4 i_bend_height;  // xyz bend in fur depths (model space), w shell height 0..1
 layout(location = 7) in vec4 i_color_fade;   // rgb base colour, a fade-in of this shell
-layout(location = 8) in vec4 i_alpha;        // x: opacity exponent (reference shells / shells)
+layout(location = 8) in vec4 i_alpha;        // x: opacity exponent (reference shells / shells), z: 1 / shells
 
 uniform int u_face_vertices;   // vertices per cube face: face = gl_VertexID / this
 uniform float u_core;          // core radius / radius
@@ -37,6 +37,7 @@ out vec3 v_strand;       // world direction of the hair here
 out vec3 v_color;
 out float v_fade;
 out float v_exponent;
+out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
 
 vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
@@ -68,11 +69,20 @@ void main() {
     v_color = i_color_fade.rgb;
     v_fade = i_color_fade.a;
     v_exponent = i_alpha.x;
+    v_slab = i_alpha.z;
 #ifdef FUR_DEPTH_ONLY
     gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
     v_shadow = 1.0;
 #else
-    v_shadow = light_visibility(v_world, v_normal);
+    // Fur does not shadow itself through the map: a shell's own hairs above
+    // it would, and how densely depends on how many shells the shadow pass
+    // drew (fur.shadow_shells), so 3 shells would darken the whole coat and
+    // 128 hardly at all. The lookup is lifted toward the light past the fur
+    // above this shell; self-shadowing is the analytic root occlusion
+    // (fur.frag), and the core and other tribbles still shadow it.
+    float above = radius * u_depth * (1.25 - h);
+    vec3 lifted = v_world + u_light_direction.xyz * (above / max(dot(v_normal, u_light_direction.xyz), 0.3));
+    v_shadow = light_visibility(lifted, v_normal);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif
 }

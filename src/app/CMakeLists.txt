@@ -13,5 +13,5 @@ target_link_libraries(tribbles_app PUBLIC
   tribbles_physics)
 
 add_executable(tribbles main.cpp)
-target_link_libraries(tribbles PRIVATE tribbles_app)
+target_link_libraries(tribbles PRIVATE tribbles_app tribbles_bench)
 target_compile_definitions(tribbles PRIVATE TRIBBLES_VERSION="${PROJECT_VERSION}")

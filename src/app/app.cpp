@@ -23,22 +23,9 @@
 namespace tribbles {
 namespace {
 
-// The project's own track (tools/music_generator), played when no --music is given.
-constexpr const char* kDefaultTrack = "music/tribble_groove.ogg";
-
-DemoWorldDesc world_desc_from(const Options& o, const DataPaths& paths) {
-    DemoWorldDesc d;
-    d.seed = o.seed;
-    d.tribbles = o.tribbles;
-    d.camera = o.camera;
-    if (!o.no_music) d.music_path = o.music.empty() ? paths.assets() + "/" + kDefaultTrack : o.music;
-    d.open_audio_device = !o.headless; // headless beats follow the virtual clock: reproducible
-    return d;
-}
-
 struct App {
     App(const Options& o, const Settings& s, const DataPaths& p)
-        : options(o), settings(s), paths(p), world(world_desc_from(o, p)) {}
+        : options(o), settings(s), paths(p), world(demo_world_desc(o, p)) {}
 
     const Options& options;
     const Settings& settings;

@@ -21,6 +21,18 @@ LightPathDesc light_desc_from(const Settings& s) {
 
 } // namespace
 
+DemoWorldDesc demo_world_desc(const Options& o, const DataPaths& paths) {
+    // The project's own track (tools/music_generator).
+    constexpr const char* kDefaultTrack = "music/tribble_groove.ogg";
+    DemoWorldDesc d;
+    d.seed = o.seed;
+    d.tribbles = o.tribbles;
+    d.camera = o.camera;
+    if (!o.no_music) d.music_path = o.music.empty() ? paths.assets() + "/" + kDefaultTrack : o.music;
+    d.open_audio_device = !o.headless;
+    return d;
+}
+
 bool DemoWorld::init(const Settings& settings, std::string* error) {
     audio::MusicDesc md;
     md.path = desc_.music_path;

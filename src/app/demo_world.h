@@ -6,9 +6,11 @@
 #include <cstdint>
 #include <string>
 
+#include "app/options.h"
 #include "app/run_stats.h"
 #include "audio/music.h"
 #include "camera/camera_rig.h"
+#include "core/data_paths.h"
 #include "core/fixed_step_clock.h"
 #include "core/settings.h"
 #include "light/light_path.h"
@@ -25,6 +27,10 @@ struct DemoWorldDesc {
     std::string music_path;        // empty: silent
     bool open_audio_device = false; // false: the beat follows the demo clock (reproducible)
 };
+
+// The world the command line asks for; the project's own track plays when no
+// --music is given. Headless beats follow the virtual clock: reproducible.
+DemoWorldDesc demo_world_desc(const Options& options, const DataPaths& paths);
 
 class DemoWorld {
 public:

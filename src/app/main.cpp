@@ -9,6 +9,7 @@
 #include "app/tunables.h"
 #include "audio/beat_cache.h"
 #include "audio/track_analysis.h"
+#include "bench/bench_command.h"
 #include "core/data_paths.h"
 
 using namespace tribbles;
@@ -18,12 +19,6 @@ namespace {
 int bad_usage(const std::string& message) {
     std::fprintf(stderr, "tribbles: %s\n", message.c_str());
     return 2;
-}
-
-// Features whose issues have not landed yet: reported, not silently ignored.
-const char* unavailable_feature(const Options& o) {
-    if (o.bench) return "--bench";
-    return nullptr;
 }
 
 // Fails early (before an hour of rendering) when an output cannot be written.
@@ -67,13 +62,11 @@ int main(int argc, char** argv) {
         const std::string cache = settings.get_bool("music.cache") ? audio::beat_cache_dir() : std::string();
         return audio::print_beat_times(options.beats_path, cache, stdout);
     }
-    if (const char* feature = unavailable_feature(options))
-        return bad_usage(std::string(feature) + " is not available yet");
-
     DataPaths paths;
     if (!find_data_paths(argv[0], &paths, &error) || !check_outputs(options, &error)) {
         std::fprintf(stderr, "tribbles: %s\n", error.c_str());
         return 1;
     }
+    if (options.bench) return run_bench_command(options, settings, paths);
     return run_demo(options, settings, paths);
 }

@@ -156,7 +156,8 @@ Furry balls bouncing to music: shell fur, shadow maps, normal maps, Bullet.
   --record DIR           write a PNG of every frame into DIR (progress on stderr)
   --stats PATH           write a JSON summary at exit (also on Esc, close, SIGINT/SIGTERM)
   --beats PATH           print the beat times detected in an OGG file and exit
-  --bench [--out DIR]    run the run-time-against-error benchmark (default DIR: bench)
+  --bench [--out DIR]    run the run-time-against-error benchmark (default DIR: bench;
+                         with --size default 640x360, --frames default 120)
 
 Keys: Esc quit, W/A/S/D move, Q up, E down, mouse look, Shift faster.
 Exit status: 0 success, 1 runtime failure, 2 bad command line.

@@ -22,7 +22,7 @@ void register_tunables(Settings& s) {
          "fewer shells for tribbles that cover fewer pixels"},
         {"fur.lod_shells_per_pixel", K::Float, 0.1, 4, {0.5,  0.75, 1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {"fur.shadow_shells", K::Int, 1,    128,   {1,    2,    3,    128},
+        {"fur.shadow_shells", K::Int, 1,    128,   {1,    2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
         {"fur.instanced",    K::Bool, 0,    1,     {1,    1,    1,    1},
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
@@ -34,7 +34,7 @@ void register_tunables(Settings& s) {
         // at two thirds of its cost; below 2048 the error grows fast.
         {"shadow.size",      K::Int,  512,  4096,  {1024, 2048, 2048, 4096},
          "shadow map resolution in texels per side: sharper shadows, more memory and fill"},
-        {"shadow.pcf",       K::Int,  1,    7,     {1,    1,    3,    5},
+        {"shadow.pcf",       K::Int,  1,    7,     {1,    1,    3,    7},
          "shadow filter box width in texels (set at start-up): softer edges, (k/2+1)^2 lookups per pixel"},
         {"shadow.slope_bias", K::Float, 0,  16,    {2,    2,    2,    2},
          "caster depth pushed back by its slope (glPolygonOffset factor): less acne, later contact"},
@@ -54,6 +54,8 @@ void register_tunables(Settings& s) {
          "pinned light's height above the horizon in degrees: 90 is straight overhead"},
         {"cull.enabled",     K::Bool, 0,    1,     {1,    1,    1,    0},
          "skip tribbles outside the view frustum"},
+        {"render.cores_first", K::Bool, 0,  1,     {1,    1,    1,    1},
+         "draw the opaque cores before the room, so the walls behind them fail the depth test unshaded"},
         {"physics.hz",       K::Int,  30,   1000,  {120,  120,  120,  120},
          "physics steps per simulated second: smaller steps, less penetration, more CPU"},
         {"physics.max_steps", K::Int, 1,    100,   {16,   16,   16,   16},
@@ -86,6 +88,10 @@ void register_tunables(Settings& s) {
          "the special tribble: a kinematic ball rolling along a closed B-spline through the crowd"},
         {"gl.debug",         K::Bool, 0,    1,     {kDebugBuild, kDebugBuild, kDebugBuild, kDebugBuild},
          "log OpenGL errors and warnings through KHR_debug as they happen"},
+        {"bench.physics",    K::Bool, 0,    1,     {1,    1,    1,    1},
+         "--bench also runs the physics benchmark (step cost, time-step error): about a minute"},
+        {"bench.music",      K::Bool, 0,    1,     {1,    1,    1,    1},
+         "--bench also runs the music benchmark (beat accuracy, analysis time): about a minute"},
     };
     for (const TunableDesc& d : table) s.add(d);
 }

@@ -1,5 +1,10 @@
 # The run-time-against-error benchmark (`tribbles --bench`) and its pieces.
 add_library(tribbles_bench STATIC
-  plot.cpp)
+  plot.cpp
+  bench_rows.cpp
+  render_bench.cpp
+  bench_report.cpp
+  bench_command.cpp)
 target_include_directories(tribbles_bench PUBLIC ${PROJECT_SOURCE_DIR}/src)
-target_link_libraries(tribbles_bench PUBLIC tribbles_core PRIVATE PkgConfig::STB)
+target_link_libraries(tribbles_bench PUBLIC tribbles_core tribbles_app tribbles_music_bench
+  PRIVATE PkgConfig::STB)

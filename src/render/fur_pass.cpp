@@ -129,7 +129,7 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
                 b.orientation.x, b.orientation.y, b.orientation.z, b.orientation.w,
                 bend.x, bend.y, bend.z, shell_height(s, v.shells),
                 b.color.r, b.color.g, b.color.b, shell_fade(s, v.shells),
-                exponent, float(b.id % 1024u), 0, 0};
+                exponent, float(b.id % 1024u), 1.0f / v.shells, 0};
             out->data.insert(out->data.end(), data, data + kFloatsPerInstance);
         }
         out->count += n;

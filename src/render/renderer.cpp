@@ -21,6 +21,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
                           renderer_name_.find("softpipe") != std::string::npos;
     counters_.init(software);
     settings_ = desc.settings;
+    cores_first_ = settings_->get_bool("render.cores_first");
     const ShadowSettings shadow = read_shadow_settings(*settings_);
     const std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
     if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
@@ -43,6 +44,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
 }
 
 void Renderer::draw(const FrameView& view, RenderCounters* counters) {
+    PassClock clock(time_passes_);
     counters_.begin_frame();
     frame_uniforms_.upload(view);
 
@@ -57,6 +59,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
         shadow_.end();
     }
     shadow_.bind_for_receivers();
+    pass_times_.shadow_ms = clock.lap();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, view.width, view.height);
@@ -69,15 +72,19 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
 
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
-    bodies_.draw(view, counters);
+    if (cores_first_) bodies_.draw(view, counters);
     room_.draw(counters);
+    if (!cores_first_) bodies_.draw(view, counters);
     sky_.draw(counters); // where nothing opaque was drawn
     marker_.draw(view, counters);
+    pass_times_.opaque_ms = clock.lap();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
     fur_.prepare(view);
     fur_.draw(counters);
+    pass_times_.fur_ms = clock.lap();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
+    pass_times_.overlay_ms = clock.lap();
 
     counters_.end_frame();
 }

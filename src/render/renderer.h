@@ -9,6 +9,7 @@
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
+#include "render/pass_times.h"
 #include "render/fur_pass.h"
 #include "render/light_marker_pass.h"
 #include "render/room_pass.h"
@@ -39,6 +40,9 @@ public:
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
     const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
+    // Benchmark only: time every pass of the next frames (costs a glFinish each).
+    void set_pass_timing(bool on) { time_passes_ = on; }
+    const PassTimes& pass_times() const { return pass_times_; } // of the last frame
 
 private:
     FrameUniforms frame_uniforms_;
@@ -54,6 +58,9 @@ private:
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;
+    bool cores_first_ = true; // render.cores_first
+    bool time_passes_ = false;
+    PassTimes pass_times_;
 };
 
 } // namespace tribbles

@@ -40,14 +40,16 @@ golden_test(light_zenith --size 320x180 --frames 2 --set light.pin=1 --set light
 golden_test(light_evening --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=300 --set light.elevation=25)
 golden_test(light_grazing --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=125 --set light.elevation=6)
 
-# Shadows on make a visibly darker frame than shadows off (same frame otherwise).
+# Shadows on make a visibly darker frame than shadows off (same frame
+# otherwise): 0.017 of mean luminance since fur no longer shadows itself
+# through the map (0.026 before); the margin is 0.01.
 foreach(on 0 1)
   add_test(NAME golden.shadow_darker.render_${on} COMMAND ${TRIBBLES_EXE} --headless --no-music --size 320x180
     --frames 30 --set shadow.enabled=${on} --screenshot ${GOLDEN_OUT}/shadow_enabled_${on}.png)
   set_tests_properties(golden.shadow_darker.render_${on} PROPERTIES FIXTURES_SETUP shadow_frames LABELS golden)
 endforeach()
 add_test(NAME golden.shadow_darker COMMAND image_tool darker ${GOLDEN_OUT}/shadow_enabled_1.png
-  ${GOLDEN_OUT}/shadow_enabled_0.png 0.02)
+  ${GOLDEN_OUT}/shadow_enabled_0.png 0.01)
 set_tests_properties(golden.shadow_darker PROPERTIES FIXTURES_REQUIRED shadow_frames LABELS golden)
 
 # shadow.enabled=0 renders no map; a pinned light over still casters renders

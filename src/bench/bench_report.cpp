@@ -1,0 +1,113 @@
+#include "bench/bench_report.h"
+
+#include <cstdio>
+
+namespace tribbles {
+namespace {
+
+const RowResult* find_row(const RenderBenchResult& r, const std::string& name) {
+    for (const RowResult& row : r.rows)
+        if (row.spec.name == name) return &row;
+    return nullptr;
+}
+
+std::string format(const char* fmt, double a, double b = 0, double c = 0, double d = 0) {
+    char buf[160];
+    std::snprintf(buf, sizeof buf, fmt, a, b, c, d);
+    return buf;
+}
+
+void write_numbers(JsonWriter& j, const char* key, const std::vector<double>& v) {
+    j.begin_array(key);
+    for (double x : v) j.value("", x);
+    j.end_array();
+}
+
+} // namespace
+
+std::string render_bench_table(const RenderBenchResult& r) {
+    const RowResult* naive = find_row(r, "naive");
+    const double ref_ms = r.rows.empty() ? 0 : r.rows[0].ms_summary.median;
+    std::string t = "| row | ms median | ms p95 | x faster than reference | x faster than naive | "
+                    "fragments (M) | draw calls | shells | PSNR min / mean (dB) | SSIM min / mean |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|\n";
+    for (const RowResult& row : r.rows) {
+        const double ms = row.ms_summary.median;
+        t += "| " + row.spec.name + " | " + format("%.1f | %.1f | ", ms, row.ms_summary.p95) +
+             format("%.2f | %.2f | ", ref_ms / ms, naive ? naive->ms_summary.median / ms : 0) +
+             format("%.2f | %.0f | %.0f | ", row.fragments_mean / 1e6, row.draw_calls, row.shells) +
+             format("%.1f / %.1f | %.4f / %.4f |\n", row.psnr_min, row.psnr_mean, row.ssim_min, row.ssim_mean);
+    }
+    const PassTimes& p = r.high_passes;
+    const double total = p.shadow_ms + p.opaque_ms + p.fur_ms + p.overlay_ms;
+    if (total > 0)
+        t += "\nwhere high's time goes (medians, overlay shown): " +
+             format("shadow %.1f ms (%.0f%%), ", p.shadow_ms, 100 * p.shadow_ms / total) +
+             format("opaque %.1f ms (%.0f%%), ", p.opaque_ms, 100 * p.opaque_ms / total) +
+             format("fur %.1f ms (%.0f%%), ", p.fur_ms, 100 * p.fur_ms / total) +
+             format("overlay %.2f ms (%.1f%%)\n", p.overlay_ms, 100 * p.overlay_ms / total);
+    const ShadowCacheResult& c = r.shadow_cache;
+    t += format("shadow cache on a still frame: %.1f ms on, %.1f ms off", c.ms_on, c.ms_off) +
+         format(" (map rendered %.0f times in %.0f frames)\n", double(c.renders_on), double(c.frames));
+    return t;
+}
+
+void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
+    j.begin_object("render")
+        .value("renderer", r.renderer)
+        .value("width", r.width)
+        .value("height", r.height)
+        .value("frames", r.frames)
+        .value("flight_seconds", r.flight_seconds)
+        .value("timing", "CPU wall time of draw + glFinish per frame");
+    const PassTimes& p = r.high_passes;
+    j.begin_object("high_passes_ms")
+        .value("shadow", p.shadow_ms)
+        .value("opaque", p.opaque_ms)
+        .value("fur", p.fur_ms)
+        .value("overlay", p.overlay_ms)
+        .end_object();
+    j.begin_object("shadow_cache_still_frame")
+        .value("ms_on", r.shadow_cache.ms_on)
+        .value("ms_off", r.shadow_cache.ms_off)
+        .value("renders_on", (unsigned long long)r.shadow_cache.renders_on)
+        .value("frames", r.shadow_cache.frames)
+        .end_object();
+    j.end_object();
+
+    j.begin_array("rows");
+    for (const RowResult& row : r.rows) {
+        j.begin_object()
+            .value("name", row.spec.name)
+            .value("group", row_group_name(row.spec.group))
+            .value("what", row.spec.what)
+            .value("quality", quality_name(row.spec.quality))
+            .value("ms_median", row.ms_summary.median)
+            .value("ms_p95", row.ms_summary.p95);
+        if (row.gpu_ms_median >= 0) j.value("gpu_ms_median", row.gpu_ms_median);
+        else j.null("gpu_ms_median");
+        j.value("fragments", row.fragments_mean)
+            .value("draw_calls", row.draw_calls)
+            .value("shells", row.shells)
+            .value("psnr_min", row.psnr_min)
+            .value("psnr_mean", row.psnr_mean)
+            .value("ssim_min", row.ssim_min)
+            .value("ssim_mean", row.ssim_mean);
+        j.begin_object("settings");
+        for (const auto& [name, value] : row.spec.set) j.value(name, value);
+        j.end_object();
+        write_numbers(j, "ms_frames", row.ms);
+        write_numbers(j, "psnr_frames", row.psnr);
+        write_numbers(j, "ssim_frames", row.ssim);
+        j.end_object();
+    }
+    j.end_array();
+}
+
+std::vector<PlotPoint> render_bench_points(const RenderBenchResult& r) {
+    std::vector<PlotPoint> points;
+    for (const RowResult& row : r.rows) points.push_back({row.spec.name, row.ms_summary.median, row.ssim_mean});
+    return points;
+}
+
+} // namespace tribbles

@@ -1,0 +1,64 @@
+// The rendering half of `tribbles --bench`: every row of bench_rows.h gets
+// its own Settings and Renderer in one OSMesa context, and all of them draw
+// the same frames of one DemoWorld (the camera flight, the music's beat on
+// the demo clock, physics, the travelling light). The frames are spread
+// evenly over one whole flight loop, so the path passes near and far
+// tribbles, and at every frame the rows take turns in a rotating order, so
+// the machine's noise falls on all of them alike. Each frame is timed as
+// draw + glFinish on the CPU (GPU time too where timer queries work), and
+// compared with the reference row's image of the same frame (PSNR, SSIM).
+// Also measured: where `high`'s time goes pass by pass, and what the shadow
+// cache saves on a still frame (in the flight the light always moves).
+#pragma once
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "bench/bench_rows.h"
+#include "core/summary_stats.h"
+#include "render/pass_times.h"
+
+namespace tribbles {
+
+struct RenderBenchDesc {
+    int width = 640, height = 360;
+    int frames = 120;                      // spread over one flight loop
+    std::uint64_t seed = 1;
+    int tribbles = 24;
+    std::string music_path;                // beat source; empty: silent
+    std::vector<std::string> assignments;  // the user's --set, for every row
+    std::string shader_dir;
+    void (*progress)(int frame, int frames) = nullptr;
+};
+
+struct RowResult {
+    BenchRowSpec spec;
+    std::vector<double> ms, gpu_ms, fragments, psnr, ssim; // one per frame
+    double draw_calls = 0, shells = 0;     // per frame, mean
+    Summary ms_summary;
+    double gpu_ms_median = -1;             // -1: no usable timer queries
+    double fragments_mean = 0;
+    double psnr_min = 0, psnr_mean = 0, ssim_min = 0, ssim_mean = 0;
+};
+
+struct ShadowCacheResult {
+    double ms_on = 0, ms_off = 0;   // median, the same frame drawn again and again
+    std::uint64_t renders_on = 0;   // shadow-map renders with the cache on
+    int frames = 0;
+};
+
+struct RenderBenchResult {
+    std::string renderer;           // GL_RENDERER
+    int width = 0, height = 0, frames = 0;
+    double flight_seconds = 0;
+    std::vector<RowResult> rows;    // rows[0] is the reference
+    PassTimes high_passes;          // medians, with the overlay shown
+    ShadowCacheResult shadow_cache;
+};
+
+bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error);
+
+// PSNR of identical images is infinite; the benchmark reports this instead.
+constexpr double kPsnrIdentical = 99.0;
+
+} // namespace tribbles
