@@ -207,6 +207,13 @@ add_test(NAME fuzz.bounded_run
           ${TRIBBLES_FUZZ_SECONDS})
 set_tests_properties(fuzz.bounded_run PROPERTIES LABELS fuzz SKIP_RETURN_CODE 77 TIMEOUT 1800 RUN_SERIAL ON)
 
+# No operator new per frame after warm-up (its own executable: it replaces
+# the global operator new).
+add_executable(hot_path_allocation_test render/hot_path_allocation_test.cpp)
+target_link_libraries(hot_path_allocation_test PRIVATE tribbles_app GTest::gtest_main)
+target_compile_definitions(hot_path_allocation_test PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+gtest_discover_tests(hot_path_allocation_test PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
 # --- shadows rendered in-process (OSMesa) against a CPU ray caster ----------
 add_executable(tribbles_render_tests render/shadow_render_test.cpp)
 target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)

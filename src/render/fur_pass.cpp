@@ -103,6 +103,11 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
     const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + desc_.bend.max_bend);
     const glm::vec3 forward(-view.view[0][2], -view.view[1][2], -view.view[2][2]);
 
+    // Room for every tribble at the most shells once, so no frame allocates
+    // when the camera comes close or the crowd comes into view.
+    const std::size_t most = view.bodies.size() * std::size_t(shell_instances(desc_.lod.max_shells)) * kFloatsPerInstance;
+    if (out->data.capacity() < most) out->data.reserve(most);
+    if (visible_.capacity() < view.bodies.size()) visible_.reserve(view.bodies.size());
     visible_.clear();
     for (int i = 0; i < int(view.bodies.size()); ++i) {
         const BodyInstance& b = view.bodies[std::size_t(i)];
