@@ -21,6 +21,7 @@ add_executable(tribbles_unit_tests
   unit/fur_test.cpp
   unit/ssim_test.cpp
   unit/plot_test.cpp
+  unit/bench_rows_test.cpp
   unit/beat_analysis_test.cpp
   unit/ogg_guard_test.cpp
   unit/music_test.cpp
@@ -218,6 +219,15 @@ gtest_discover_tests(hot_path_allocation_test PROPERTIES LABELS render DISCOVERY
 add_executable(tribbles_render_tests render/shadow_render_test.cpp)
 target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light GTest::gtest_main)
 gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
+
+# --- tribbles --bench: a tiny run writes bench.json and bench.png ------------
+# Two frames at 64x36, physics and music benchmarks off: the rows, their
+# error against the reference (the reference itself is exact) and the naive
+# row's draw call per shell. Numbers of time are reported, never asserted.
+add_test(NAME bench.smoke COMMAND sh -c
+  "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 64x36 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png' && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/bench/bench.json' '-DEXPECT=render.frames=^2$;render.width=^64$;rows.0.name=^reference$;rows.0.ssim_min=^1$;rows.0.psnr_min=^99$;rows.3.name=^high$;rows.3.ssim_min>0.5;rows.3.ssim_min<1.0001;rows.3.ms_median>0;rows.3.fragments>0;rows.4.name=^naive$;rows.4.draw_calls>100;rows.3.ssim_frames.1>0.5' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+set_tests_properties(bench.smoke PROPERTIES LABELS bench)
+cli_test(bench_out_unwritable 1 "cannot create the --out directory /proc/tribbles" --bench --out /proc/tribbles/bench)
 
 # --- the shadow sweep for the benchmark (a program that reports; not a test) --
 add_executable(tribbles_shadow_bench bench/shadow_bench.cpp)

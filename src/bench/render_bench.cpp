@@ -123,7 +123,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     }
     // Extra renderers that are not rows: `high` timed pass by pass with the
     // overlay shown, and `high` with and without the shadow cache on a still frame.
-    const BenchRowSpec high = specs[3];
+    const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
     Contestant passes, cache_on, cache_off;
     if (!make_contestant(high, desc, world.room(), true, &passes, error) ||
         !make_contestant(high, desc, world.room(), false, &cache_on, error) ||

@@ -18,6 +18,8 @@ namespace {
 std::atomic<long> g_allocations{0};
 }
 
+// Both halves are replaced together, so malloc/free pair up.
+#pragma GCC diagnostic ignored "-Wmismatched-new-delete"
 void* operator new(std::size_t size) {
     g_allocations.fetch_add(1, std::memory_order_relaxed);
     if (void* p = std::malloc(size ? size : 1)) return p;
