@@ -3,8 +3,8 @@
 // hair layout. A hair exists up to its own length; it tapers toward its tip,
 // its alpha falls and its colour brightens with height; roots are darker
 // (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal).
-// The depth-only variant writes depth where the hair coverage exceeds 0.1
-// (the seed's threshold), so fur casts shadows without holes.
+// The depth-only variant writes depth where the hair coverage exceeds 0.03,
+// so fur casts shadows without holes.
 #include "frame.glsl"
 #ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"
@@ -63,10 +63,11 @@ void main() {
 #ifdef FUR_DEPTH_ONLY
     // Hair blocks the light where it is there, whatever the shell count: a
     // shadow shell stands for the slab of fur below it and blocks where hair
-    // reaches into that slab. The coverage itself, not the count-matched
-    // opacity, meets the threshold, so more shadow shells only sample the
-    // hair finer and the shadow converges; few shells leave no holes.
-    if (hair_coverage(hair, max(h - v_slab, 0.0)) * v_fade <= 0.03) discard;
+    // reaches the slab's middle. The coverage itself, not the count-matched
+    // opacity, meets the threshold (low, so the coarse mip leaves no holes),
+    // so more shadow shells only sample the hair finer and the shadow
+    // converges (the benchmark's `shadow shells` rows).
+    if (hair_coverage(hair, max(h - 0.5 * v_slab, 0.0)) * v_fade <= 0.03) discard;
 #else
     float a = hair_alpha(hair, h);
     if (a < 1.0 / 255.0) discard;
