@@ -30,7 +30,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
           {"render.cores_first", 0}},
          "high's image, one draw per shell, all tribbles, 32 shadow shells, room first"},
     };
-    for (int shells : {4, 8, 16, 64, 128})
+    for (int shells : {4, 8, 16, 128})
         rows.push_back({"shells " + std::to_string(shells), RowGroup::Sweep, Q::High,
                         {{"fur.shells", shells}, {"fur.lod", 0}}, "high, no LOD, this many shells"});
     for (int size : {512, 1024, 4096})

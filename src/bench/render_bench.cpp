@@ -154,8 +154,8 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
         if (f == 0) still = view;
         for (std::size_t k = 0; k < order.size(); ++k) {
             Contestant& c = *order[(k + std::size_t(f)) % order.size()];
-            const bool is_row = &c != &passes && &c != &cache_on && &c != &cache_off;
-            draw_timed(c, is_row ? view : still, *platform, is_row);
+            const bool still_frame = &c == &cache_on || &c == &cache_off;
+            draw_timed(c, still_frame ? still : view, *platform, !still_frame && &c != &passes);
         }
         for (std::size_t i = 0; i < rows.size(); ++i) {
             const double p = compare_images(rows[0]->image, rows[i]->image, 8).psnr_db;
