@@ -106,7 +106,10 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
 
 std::vector<PlotPoint> render_bench_points(const RenderBenchResult& r) {
     std::vector<PlotPoint> points;
-    for (const RowResult& row : r.rows) points.push_back({row.spec.name, row.ms_summary.median, row.ssim_mean});
+    // Sweeps and savings crowd around high: only the front among them is named.
+    for (const RowResult& row : r.rows)
+        points.push_back({row.spec.name, row.ms_summary.median, row.ssim_mean,
+                          row.spec.group != RowGroup::Sweep && row.spec.group != RowGroup::Saving});
     return points;
 }
 

@@ -95,25 +95,47 @@ Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
     c.rect(0, 0, d.width - 1, d.height - 1, kBackground);
     const int left = 90, right = d.width - 120, top = 70, bottom = d.height - 70;
 
-    double x0 = 0, x1 = 1, y0 = 1, y1 = 0;
+    const bool log_x = d.log_x && std::all_of(points.begin(), points.end(), [](const PlotPoint& p) {
+        return !std::isfinite(p.x) || p.x > 0;
+    });
+    double x0 = log_x ? INFINITY : 0, x1 = log_x ? 0 : 1, y0 = 1, y1 = 0;
     for (const PlotPoint& p : points) {
         if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
+        x0 = std::min(x0, p.x);
         x1 = std::max(x1, p.x);
         y0 = std::min(y0, p.y);
         y1 = std::max(y1, p.y);
     }
-    x1 *= 1.1;
+    if (log_x) {
+        if (!(x0 < x1)) x0 = 1, x1 = 10;
+        x0 /= 1.3;
+        x1 *= 1.3;
+    } else {
+        x0 = 0;
+        x1 *= 1.1;
+    }
     const double y_pad = std::max(0.01, (y1 - y0) * 0.1);
     y0 -= y_pad;
     y1 += y_pad;
-    auto px = [&](double x) { return left + (x - x0) / (x1 - x0) * (right - left); };
+    auto px = [&](double x) {
+        const double f = log_x ? std::log(x / x0) / std::log(x1 / x0) : (x - x0) / (x1 - x0);
+        return left + f * (right - left);
+    };
     auto py = [&](double y) { return bottom - (y - y0) / (y1 - y0) * (bottom - top); };
 
-    const double xs = tick_step(x1 - x0, 8), ys = tick_step(y1 - y0, 6);
-    for (double x = std::ceil(x0 / xs) * xs; x <= x1; x += xs) {
+    const auto x_tick = [&](double x, double step) {
         c.line(px(x), top, px(x), bottom, 1, kGrid);
-        c.text(int(px(x)) - Canvas::text_width(format(x, xs), 2) / 2, bottom + 10, format(x, xs), 2, kText);
+        c.text(int(px(x)) - Canvas::text_width(format(x, step), 2) / 2, bottom + 10, format(x, step), 2, kText);
+    };
+    if (log_x) {
+        for (double decade = std::pow(10.0, std::floor(std::log10(x0))); decade <= x1; decade *= 10)
+            for (double m : {1.0, 2.0, 5.0})
+                if (m * decade >= x0 && m * decade <= x1) x_tick(m * decade, decade);
+    } else {
+        const double xs = tick_step(x1 - x0, 8);
+        for (double x = std::ceil(x0 / xs) * xs; x <= x1; x += xs) x_tick(x, xs);
     }
+    const double ys = tick_step(y1 - y0, 6);
     for (double y = std::ceil(y0 / ys) * ys; y <= y1; y += ys) {
         c.line(left, py(y), right, py(y), 1, kGrid);
         c.text(left - 10 - Canvas::text_width(format(y, ys), 2), int(py(y)) - 6, format(y, ys), 2, kText);
@@ -129,13 +151,32 @@ Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
         const PlotPoint &a = points[std::size_t(front[i - 1])], &b = points[std::size_t(front[i])];
         c.line(px(a.x), py(a.y), px(b.x), py(b.y), 3, kFront);
     }
+    const auto on_front = [&](int i) { return std::find(front.begin(), front.end(), i) != front.end(); };
     for (int i = 0; i < int(points.size()); ++i) {
         const PlotPoint& p = points[std::size_t(i)];
-        if (!std::isfinite(p.x) || !std::isfinite(p.y)) continue;
-        const bool on_front = std::find(front.begin(), front.end(), i) != front.end();
-        c.disc(px(p.x), py(p.y), on_front ? 7 : 5, on_front ? kFront : kPoint);
-        c.text(int(px(p.x)) + 10, int(py(p.y)) - 18, p.label, 2, kText);
+        if (std::isfinite(p.x) && std::isfinite(p.y))
+            c.disc(px(p.x), py(p.y), on_front(i) ? 7 : 5, on_front(i) ? kFront : kPoint);
     }
+    // Labels: named points first, then the rest of the front; one that would
+    // overlap a label already drawn is left out (its row is in the table).
+    struct Box {
+        int x0, y0, x1, y1;
+    };
+    std::vector<Box> drawn;
+    for (const bool named_pass : {true, false})
+        for (int i = 0; i < int(points.size()); ++i) {
+            const PlotPoint& p = points[std::size_t(i)];
+            if (!std::isfinite(p.x) || !std::isfinite(p.y) || p.named != named_pass || !(p.named || on_front(i)))
+                continue;
+            const Box b{int(px(p.x)) + 10, int(py(p.y)) - 18, int(px(p.x)) + 10 + Canvas::text_width(p.label, 2),
+                        int(py(p.y)) - 2};
+            const bool overlaps = std::any_of(drawn.begin(), drawn.end(), [&](const Box& o) {
+                return b.x0 < o.x1 && o.x0 < b.x1 && b.y0 < o.y1 && o.y0 < b.y1;
+            });
+            if (overlaps) continue;
+            c.text(b.x0, b.y0, p.label, 2, kText);
+            drawn.push_back(b);
+        }
     return img;
 }
 

@@ -32,3 +32,13 @@ TEST(Plot, SurvivesNoRowsAndNonFiniteValues) {
     EXPECT_FALSE(is_uniform(plot_points({}, PlotDesc{})));
     EXPECT_FALSE(is_uniform(plot_points({{"nan", NAN, 0.5}, {"inf", 3, INFINITY}}, PlotDesc{})));
 }
+
+TEST(Plot, LogTimeAxisAndCrowdedLabels) {
+    // Times over three decades, a crowd of near-equal rows: drawn, no crash;
+    // a zero time falls back to a linear axis.
+    std::vector<PlotPoint> rows = {{"reference", 4000, 1.0}, {"low", 40, 0.98}};
+    for (int i = 0; i < 20; ++i) rows.push_back({"crowd " + std::to_string(i), 100.0 + i, 0.995, false});
+    EXPECT_FALSE(is_uniform(plot_points(rows, PlotDesc{})));
+    rows.push_back({"zero", 0, 0.5});
+    EXPECT_FALSE(is_uniform(plot_points(rows, PlotDesc{})));
+}
