@@ -142,7 +142,9 @@ Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
     }
     c.line(left, bottom, right, bottom, 2, kAxis);
     c.line(left, top, left, bottom, 2, kAxis);
-    c.text(left, 12, d.title + "   (orange: Pareto front)", 2, kText);
+    c.text(left, 12, d.title, 2, kText);
+    const std::string legend = "orange: Pareto front";
+    c.text(right - Canvas::text_width(legend, 2), top - 26, legend, 2, kFront);
     c.text((left + right) / 2 - Canvas::text_width(d.x_label, 2) / 2, d.height - 30, d.x_label, 2, kText);
     c.text(10, top - 26, d.y_label, 2, kText);
 
