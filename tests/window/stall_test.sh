@@ -4,6 +4,10 @@
 # it writes must show the stall capped (time dropped, no frame catching up
 # more than physics.max_steps) and the physics clean.
 # Usage: stall_test.sh TRIBBLES OUT_DIR CHECK_STATS_CMAKE
+# TRIBBLES_TEST_SLOW=1 (sanitizer builds, whose frames take 150-500 ms here):
+# the catch-up cap is raised from 16 to 64 steps, so a slow frame still steps
+# its whole time and "the physics ran around the stall" means the same; the
+# cap must still hold during the 4 s stall.
 set -euo pipefail
 tribbles=$1
 out=$2
@@ -19,7 +23,9 @@ for _ in $(seq 200); do [ -s "$out/display" ] && break; sleep 0.1; done
 [ -s "$out/display" ] || { echo "Xvfb did not start"; exit 1; }
 export DISPLAY=:$(head -n1 "$out/display")
 
-"$tribbles" --no-music --size 320x180 --tribbles 60 --stats "$out/stall.json" &
+cap=16
+[ "${TRIBBLES_TEST_SLOW:-0}" = 1 ] && cap=64
+"$tribbles" --no-music --size 320x180 --tribbles 60 --set physics.max_steps=$cap --stats "$out/stall.json" &
 demo=$!
 if ! timeout 30 xdotool search --sync --name '^Tribbles$' >/dev/null; then
   kill $demo 2>/dev/null || true
@@ -37,5 +43,5 @@ wait $demo || status=$?
 [ $status -eq 0 ] || { echo "SIGTERM after the stall gave exit status $status, expected 0"; exit 1; }
 
 cmake -DOUT="$out/stall.json" \
-  "-DEXPECT=platform=^window$;physics.nan_count=^0$;physics.escaped=^0$;physics.max_penetration<0.03;physics.dropped_s>3;physics.max_steps_per_frame=^16$;physics.steps>300" \
+  "-DEXPECT=platform=^window$;physics.nan_count=^0$;physics.escaped=^0$;physics.max_penetration<0.03;physics.dropped_s>3;physics.max_steps_per_frame=^$cap$;physics.steps>300" \
   -P "$check"
