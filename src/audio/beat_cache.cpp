@@ -52,7 +52,8 @@ bool load_cached_beats(const std::string& dir, std::uint64_t fingerprint, BeatTr
     Header h;
     bool ok = std::fread(&h, sizeof h, 1, f) == 1 && std::memcmp(h.magic, kMagic, 8) == 0 &&
               h.version == kAnalysisVersion && h.fingerprint == fingerprint && h.count < (1u << 24) &&
-              std::isfinite(h.duration_s) && std::isfinite(h.bpm) && h.bpm > 0 && std::isfinite(h.decay_s) && h.decay_s > 0;
+              std::isfinite(h.duration_s) && h.duration_s >= 0 && std::isfinite(h.bpm) && h.bpm > 0 &&
+              std::isfinite(h.backbeat) && std::isfinite(h.decay_s) && h.decay_s > 0;
     BeatTrack t;
     if (ok) {
         t.beats.resize(h.count);

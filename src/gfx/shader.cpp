@@ -84,8 +84,11 @@ std::string map_shader_log(const std::string& log, const std::vector<std::string
     while (std::getline(lines, line)) {
         if (line.empty()) continue;
         if (std::regex_match(line, m, mesa_re) || std::regex_match(line, m, nvidia_re)) {
-            const std::size_t index = std::stoul(m[1]);
-            const std::string file = index < files.size() ? files[index] : "shader source " + m[1].str();
+            // The source number is the driver's text: compared as digits, so a
+            // number too long for any integer names no file instead of throwing.
+            const std::string number = m[1].str();
+            const std::size_t index = number.size() <= 6 ? std::size_t(std::stoul(number)) : files.size();
+            const std::string file = index < files.size() ? files[index] : "shader source " + number;
             out += file + ":" + m[2].str() + ": " + m[3].str() + "\n";
         } else {
             out += (files.empty() ? std::string("shader") : files.front()) + ": " + line + "\n";

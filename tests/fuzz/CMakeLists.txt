@@ -12,6 +12,8 @@ endfunction()
 
 fuzz_target(fuzz_options tribbles_app)
 fuzz_target(fuzz_ogg tribbles_audio)
+fuzz_target(fuzz_beat_cache tribbles_audio)
+fuzz_target(fuzz_shader_log tribbles_gfx)
 target_sources(fuzz_ogg PRIVATE stb_vorbis_instrumented.c)
 target_link_libraries(fuzz_ogg PRIVATE PkgConfig::STB)
 set_source_files_properties(stb_vorbis_instrumented.c PROPERTIES COMPILE_OPTIONS "-w")

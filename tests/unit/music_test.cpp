@@ -130,3 +130,29 @@ TEST(BeatCache, GivesBackExactlyWhatWasStored) {
     std::remove((dir + name).c_str());
     EXPECT_FALSE(load_cached_beats(dir, 42, &back));
 }
+
+// Found by tests/fuzz/fuzz_beat_cache: a header with a negative duration (or
+// a non-finite backbeat) was accepted; the demo would end at once with
+// music.loop=0 and write NaN into the stats.
+TEST(BeatCache, RefusesAHeaderTheDemoCannotUse) {
+    const std::string dir = std::string(TRIBBLES_TEST_OUT) + "/beat_cache_header";
+    BeatTrack t;
+    t.duration_s = 2.0;
+    t.bpm = 120;
+    t.beats = {0.5, 1.0, 1.5};
+    t.strength = {0.5f, 1.0f, 0.25f};
+    char name[64];
+    std::snprintf(name, sizeof name, "/%016llx.beats", 7ull);
+    const struct { long offset; double value; } damage[] = {{24, -0.05}, {40, std::nan("")}, {40, HUGE_VAL}};
+    for (const auto& d : damage) {
+        ASSERT_TRUE(store_cached_beats(dir, 7, t));
+        BeatTrack back;
+        ASSERT_TRUE(load_cached_beats(dir, 7, &back));
+        std::FILE* f = std::fopen((dir + name).c_str(), "r+b");
+        ASSERT_NE(f, nullptr);
+        std::fseek(f, d.offset, SEEK_SET);
+        std::fwrite(&d.value, sizeof d.value, 1, f);
+        std::fclose(f);
+        EXPECT_FALSE(load_cached_beats(dir, 7, &back)) << "offset " << d.offset << " value " << d.value;
+    }
+}

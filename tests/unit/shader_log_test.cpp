@@ -18,3 +18,11 @@ TEST(ShaderLog, MapsNvidiaMessagesToFiles) {
 TEST(ShaderLog, KeepsUnknownLinesWithTheFileName) {
     EXPECT_EQ(gl::map_shader_log("something odd\n", {"a.vert"}), "a.vert: something odd\n");
 }
+
+// Found by tests/fuzz/fuzz_shader_log: a source number too long for an
+// integer made std::stoul throw out of the error path.
+TEST(ShaderLog, AHugeSourceNumberNamesNoFile) {
+    EXPECT_EQ(gl::map_shader_log("99999999999999999999999:3(1): error: x\n", {"a.vert"}),
+              "shader source 99999999999999999999999:3: error: x\n");
+    EXPECT_EQ(gl::map_shader_log("1:3(1): error: x\n", {"a.vert"}), "shader source 1:3: error: x\n");
+}
