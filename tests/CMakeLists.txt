@@ -123,6 +123,8 @@ add_test(NAME cli.no_link_time_gl_symbols
   COMMAND sh -c "! nm -D --undefined-only '${TRIBBLES_EXE}' | grep -E ' gl[A-Z]'")
 set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
+add_subdirectory(reliability) # more bad input: outputs, old OpenGL, no audio device
+
 # --- music: --beats, bad music files, headless beat on the virtual clock ------
 set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)
 set(BAD_MUSIC ${TEST_OUT}/bad_music)

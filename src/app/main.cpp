@@ -1,6 +1,7 @@
 // tribbles: parses the command line, checks what can be checked before any
 // window opens (outputs writable, data found), then hands over to the demo.
 #include <sys/stat.h>
+#include <unistd.h>
 
 #include <cstdio>
 
@@ -27,13 +28,18 @@ const char* unavailable_feature(const Options& o) {
 }
 
 // Fails early (before an hour of rendering) when an output cannot be written.
-bool check_outputs(const Options& o, std::string* error) {
+// *created_dir: the --record folder it made (removed again if the run fails
+// before writing into it).
+bool check_outputs(const Options& o, std::string* created_dir, std::string* error) {
     if (!o.screenshot.empty() && !can_create_file(o.screenshot, error)) return false;
     if (!o.stats_path.empty() && !can_create_file(o.stats_path, error)) return false;
     if (!o.record_dir.empty()) {
-        if (!is_directory(o.record_dir) && ::mkdir(o.record_dir.c_str(), 0777) != 0) {
-            *error = "cannot create the --record directory " + o.record_dir;
-            return false;
+        if (!is_directory(o.record_dir)) {
+            if (::mkdir(o.record_dir.c_str(), 0777) != 0) {
+                *error = "cannot create the --record directory " + o.record_dir;
+                return false;
+            }
+            *created_dir = o.record_dir;
         }
         if (!can_create_file(o.record_dir + "/frame_000000.png", error)) return false;
     }
@@ -71,9 +77,12 @@ int main(int argc, char** argv) {
         return bad_usage(std::string(feature) + " is not available yet");
 
     DataPaths paths;
-    if (!find_data_paths(argv[0], &paths, &error) || !check_outputs(options, &error)) {
+    std::string created_dir;
+    if (!find_data_paths(argv[0], &paths, &error) || !check_outputs(options, &created_dir, &error)) {
         std::fprintf(stderr, "tribbles: %s\n", error.c_str());
         return 1;
     }
-    return run_demo(options, settings, paths);
+    const int status = run_demo(options, settings, paths);
+    if (status != 0 && !created_dir.empty()) ::rmdir(created_dir.c_str()); // only if still empty
+    return status;
 }

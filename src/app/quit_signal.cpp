@@ -14,6 +14,10 @@ void install_quit_signal_handlers() {
     sigemptyset(&sa.sa_mask);
     sigaction(SIGINT, &sa, nullptr);
     sigaction(SIGTERM, &sa, nullptr);
+    // Past a file-size limit (ulimit -f) a write fails with EFBIG, which the
+    // outputs report as one line; the default action would kill the demo and
+    // leave half a file.
+    std::signal(SIGXFSZ, SIG_IGN);
 }
 
 bool quit_signal_received() { return g_quit != 0; }

@@ -16,13 +16,43 @@ void flip_rows(Image& image) {
         std::swap_ranges(&image.rgba[y * row], &image.rgba[(y + 1) * row], &image.rgba[(image.height - 1 - y) * row]);
 }
 
+namespace {
+
+struct PngSink {
+    std::FILE* file;
+    bool ok;
+};
+
+extern "C" void write_to_sink(void* context, void* data, int size) {
+    PngSink* sink = static_cast<PngSink*>(context);
+    if (sink->ok && std::fwrite(data, 1, std::size_t(size), sink->file) != std::size_t(size)) sink->ok = false;
+}
+
+} // namespace
+
 bool write_png(const std::string& path, const Image& image, std::string* error) {
     if (image.empty()) {
         *error = "cannot write an empty image to " + path;
         return false;
     }
-    if (!stbi_write_png(path.c_str(), image.width, image.height, 4, image.rgba.data(), image.width * 4)) {
-        *error = "cannot write " + path + ": " + std::strerror(errno ? errno : EIO);
+    // Written to a temporary name and renamed, and removed when any write
+    // fails (full disk, file-size limit), so no half PNG is ever left behind.
+    // stbi_write_png itself ignores fwrite's result.
+    const std::string tmp = path + ".tmp";
+    PngSink sink{std::fopen(tmp.c_str(), "wb"), true};
+    if (!sink.file) {
+        *error = "cannot write " + path + ": " + std::strerror(errno);
+        return false;
+    }
+    errno = 0;
+    const bool encoded = stbi_write_png_to_func(write_to_sink, &sink, image.width, image.height, 4, image.rgba.data(),
+                                                image.width * 4) != 0;
+    const int write_errno = errno;
+    const bool closed = std::fclose(sink.file) == 0;
+    if (!encoded || !sink.ok || !closed || std::rename(tmp.c_str(), path.c_str()) != 0) {
+        const int e = write_errno ? write_errno : errno ? errno : EIO;
+        std::remove(tmp.c_str());
+        *error = "cannot write " + path + ": " + std::strerror(e);
         return false;
     }
     return true;

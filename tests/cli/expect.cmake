@@ -1,7 +1,7 @@
 # Runs one command and checks its exit status and stderr.
 #   -DCOMMAND=<;-list> -DEXIT=<code> [-DSTDERR=<regex>] [-DSTDOUT=<regex>]
 #   [-DONE_LINE=ON] (stderr is exactly one line) [-DUNSET_DISPLAY=ON]
-#   [-DENV=<NAME=VALUE;...>] [-DNO_FILE=<path>] (must not exist afterwards)
+#   [-DENV=<NAME=VALUE;...>] [-DNO_FILE=<path;...>] (must not exist afterwards)
 set(prefix)
 if(UNSET_DISPLAY)
   list(APPEND prefix --unset=DISPLAY)
@@ -27,7 +27,9 @@ if(ONE_LINE)
     message(FATAL_ERROR "`${shown}` should print exactly one line on stderr, printed:\n${err}")
   endif()
 endif()
-if(DEFINED NO_FILE AND EXISTS "${NO_FILE}")
-  message(FATAL_ERROR "`${shown}` left ${NO_FILE} behind")
-endif()
+foreach(f IN LISTS NO_FILE)
+  if(EXISTS "${f}")
+    message(FATAL_ERROR "`${shown}` left ${f} behind")
+  endif()
+endforeach()
 message(STATUS "exit ${rc}: ${err}")
