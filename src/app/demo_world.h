@@ -41,6 +41,7 @@ public:
     const CameraRig& camera() const { return camera_; }
     int body_count() const { return physics_.body_count(); }
     bool music_finished() const { return music_.finished(); }
+    const PhysicsWorld& physics() const { return physics_; } // the soak test reads its counters
 
 private:
     DemoWorldDesc desc_;

@@ -81,3 +81,18 @@ bad_input(gl_too_old_window 1 "cannot create an OpenGL 3.3 core window"
 # once and runs silent on its own clock (exit 0).
 bad_input(no_audio_device 0 "no audio device: the music is silent"
   ENV ALSOFT_DRIVERS=no_such_backend COMMAND ${XVFB_RUN} ${T} --size 64x36 --frames 3)
+
+# --- soak: a simulated hour headless (tribbles-soak, see soak.cpp) ----------
+# Not in the everyday run: -DTRIBBLES_SOAK=ON registers soak.one_hour (label
+# soak; scripts/test.sh runs it). soak.smoke, two simulated minutes of the
+# same checks, keeps the program honest in every run.
+add_executable(tribbles-soak soak.cpp)
+target_link_libraries(tribbles-soak PRIVATE tribbles_app)
+option(TRIBBLES_SOAK "Register the one-hour soak test (label soak)" OFF)
+add_test(NAME soak.smoke COMMAND tribbles-soak --minutes 2 --render-every 30 --mode-seconds 10 --warmup 0.5
+  --json ${REL_OUT}/soak_smoke.json)
+set_tests_properties(soak.smoke PROPERTIES LABELS "reliability" TIMEOUT 600)
+if(TRIBBLES_SOAK)
+  add_test(NAME soak.one_hour COMMAND tribbles-soak --minutes 60 --render-every 120 --json ${REL_OUT}/soak.json)
+  set_tests_properties(soak.one_hour PROPERTIES LABELS "soak;reliability" TIMEOUT 1800)
+endif()
