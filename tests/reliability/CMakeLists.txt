@@ -96,3 +96,19 @@ if(TRIBBLES_SOAK)
   add_test(NAME soak.one_hour COMMAND tribbles-soak --minutes 60 --render-every 120 --json ${REL_OUT}/soak.json)
   set_tests_properties(soak.one_hour PROPERTIES LABELS "soak;reliability" TIMEOUT 1800)
 endif()
+
+# --- GL hygiene: every camera mode at every quality, KHR_debug on ----------
+foreach(quality low medium high reference)
+  foreach(camera free flight follow)
+    add_test(NAME gl_clean.${quality}_${camera} COMMAND ${CMAKE_COMMAND}
+      "-DCOMMAND=${TRIBBLES_EXE};--headless;--size;160x90;--frames;6;--quality;${quality};--camera;${camera}"
+      -DSTATS=${REL_OUT}/gl_${quality}_${camera}.json -DCHECK=${PROJECT_SOURCE_DIR}/tests/golden/check_stats.cmake
+      "-DENV=TRIBBLES_CACHE_DIR=${REL_OUT}/cache" -P ${CMAKE_CURRENT_SOURCE_DIR}/gl_clean.cmake)
+    set_tests_properties(gl_clean.${quality}_${camera} PROPERTIES LABELS "reliability;gl" TIMEOUT 300)
+  endforeach()
+endforeach()
+# The channel those runs rely on: a deliberate error reaches the KHR_debug
+# callback and the error count on an OSMesa debug context.
+add_executable(tribbles_gl_debug_test gl_debug_test.cpp)
+target_link_libraries(tribbles_gl_debug_test PRIVATE tribbles_app GTest::gtest_main)
+gtest_discover_tests(tribbles_gl_debug_test PROPERTIES LABELS gl DISCOVERY_TIMEOUT 60)
