@@ -98,10 +98,15 @@ if(TRIBBLES_SOAK)
 endif()
 
 # --- GL hygiene: every camera mode at every quality, KHR_debug on ----------
+# Reference frames cost ~6 s each at any size on llvmpipe: two of them.
 foreach(quality low medium high reference)
+  set(frames 6)
+  if(quality STREQUAL "reference")
+    set(frames 2)
+  endif()
   foreach(camera free flight follow)
     add_test(NAME gl_clean.${quality}_${camera} COMMAND ${CMAKE_COMMAND}
-      "-DCOMMAND=${TRIBBLES_EXE};--headless;--size;160x90;--frames;6;--quality;${quality};--camera;${camera}"
+      "-DCOMMAND=${TRIBBLES_EXE};--headless;--size;160x90;--frames;${frames};--quality;${quality};--camera;${camera}"
       -DSTATS=${REL_OUT}/gl_${quality}_${camera}.json -DCHECK=${PROJECT_SOURCE_DIR}/tests/golden/check_stats.cmake
       "-DENV=TRIBBLES_CACHE_DIR=${REL_OUT}/cache" -P ${CMAKE_CURRENT_SOURCE_DIR}/gl_clean.cmake)
     set_tests_properties(gl_clean.${quality}_${camera} PROPERTIES LABELS "reliability;gl" TIMEOUT 300)
