@@ -195,13 +195,6 @@ if(XVFB AND XDOTOOL)
             ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake)
   set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
 endif()
-if(TRIBBLES_SANITIZE) # frames 3-10x slower: the scripts allow for it (see their headers)
-  foreach(t window.music_plays window.stop_continue_term)
-    if(TEST ${t})
-      set_property(TEST ${t} APPEND PROPERTY ENVIRONMENT TRIBBLES_TEST_SLOW=1)
-    endif()
-  endforeach()
-endif()
 
 # The physics benchmark runs (a smoke test: its numbers are not asserted) and
 # writes the JSON the bench issue reads.

@@ -4,11 +4,11 @@
 # it writes must show the stall capped (time dropped, no frame catching up
 # more than physics.max_steps) and the physics clean.
 # Usage: stall_test.sh TRIBBLES OUT_DIR CHECK_STATS_CMAKE
-# TRIBBLES_TEST_SLOW=1 (sanitizer builds, whose frames take 150-500 ms here
-# under load): the catch-up cap is raised from 16 to 100 steps (833 ms) and
-# the demo runs 4 s instead of 2 before and after the stall, so a slow frame
-# still steps its whole time and "the physics ran around the stall" means the
-# same; the cap must still hold during the 4 s stall.
+# The catch-up cap is 100 steps (833 ms) here, not the default 16, and the
+# demo runs 4 s before and after the stall: on a loaded 2-core machine (or
+# under ASan) frames take 200-500 ms, and with the default cap every such
+# frame would drop time, so "the physics ran around the stall" would test
+# the machine's speed. The cap must still hold during the 4 s stall.
 set -euo pipefail
 tribbles=$1
 out=$2
@@ -24,8 +24,7 @@ for _ in $(seq 200); do [ -s "$out/display" ] && break; sleep 0.1; done
 [ -s "$out/display" ] || { echo "Xvfb did not start"; exit 1; }
 export DISPLAY=:$(head -n1 "$out/display")
 
-cap=16 run=2
-[ "${TRIBBLES_TEST_SLOW:-0}" = 1 ] && cap=100 run=4
+cap=100 run=4
 "$tribbles" --no-music --size 320x180 --tribbles 60 --set physics.max_steps=$cap --stats "$out/stall.json" &
 demo=$!
 if ! timeout 30 xdotool search --sync --name '^Tribbles$' >/dev/null; then

@@ -5,9 +5,9 @@
 # backend and no sound card, exactly one line says there is no audio device.
 # Usage: window_music_test.sh TRIBBLES WAV_LEVEL OUT_DIR
 # The music is refilled once a frame, so a frame longer than the buffer ring
-# (4 x 60 ms) runs the source dry: an underrun. TRIBBLES_TEST_SLOW=1
-# (sanitizer builds, frames up to 500 ms here) makes the ring 4 x 250 ms so
-# "no underrun" still tests the streaming rather than the build's speed.
+# (default 4 x 60 ms) runs the source dry: an underrun. On a loaded 2-core
+# machine (or under ASan) single frames take 300-500 ms, so the test uses a
+# 4 x 250 ms ring: "no underrun" then tests the streaming, not the machine.
 set -euo pipefail
 tribbles=$1
 wav_level=$2
@@ -23,9 +23,7 @@ trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
 export DISPLAY=:$display
 
 printf '[general]\ndrivers=wave\n[wave]\nfile=%s\n' "$out/music.wav" > "$out/wave.conf"
-ring=()
-[ "${TRIBBLES_TEST_SLOW:-0}" = 1 ] && ring=(--set music.buffer_ms=250)
-ALSOFT_CONF="$out/wave.conf" "$tribbles" --size 320x180 --frames 300 "${ring[@]}" --stats "$out/music.json" 2> "$out/music.err"
+ALSOFT_CONF="$out/wave.conf" "$tribbles" --size 320x180 --frames 300 --set music.buffer_ms=250 --stats "$out/music.json" 2> "$out/music.err"
 [ ! -s "$out/music.err" ] || { echo "stderr not empty:"; cat "$out/music.err"; exit 1; }
 "$wav_level" "$out/music.wav" 0.02
 cmake -DOUT="$out/music.json" \
