@@ -1,26 +1,28 @@
 #!/usr/bin/env bash
-# Installs what is missing (test tools included), builds and runs every test.
-# This is what CI runs (.ci/run). Four parts, each timed (README, Reliability):
-#   1. everyday: release build in build/, the whole ctest suite but the
-#      labels fuzz and soak
-#   2. fuzz: a bounded libFuzzer run of every target (60 s each; skipped
-#      without clang)
-#   3. asan: the same suite built with ASan + UBSan (preset asan, build-asan/)
-#   4. soak: one simulated hour headless (tribbles-soak)
-# scripts/test.sh --quick runs part 1 only.
+# Installs what is missing (test tools included), builds and runs the tests.
+# This is what CI runs (.ci/run). Parts, each timed (README, Reliability):
+#   everyday  release build in build/, the whole ctest suite but the labels
+#             fuzz and soak
+#   fuzz      a bounded libFuzzer run of every target (60 s each; skipped
+#             without clang)
+#   asan_cli  the demo and its tools built with ASan + UBSan (preset asan,
+#             build-asan/), every bad-input and music test (labels cli, music)
+#             run under it
+# scripts/test.sh --quick: everyday only.
+# scripts/test.sh --all: also the whole suite under ASan + UBSan (asan_all)
+# and the one-hour soak (soak); over CI's 30 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-quick=0
-[ "${1:-}" = "--quick" ] && quick=1
+mode=${1:-ci}
+case $mode in ci | --quick | --all) ;; *) echo "usage: scripts/test.sh [--quick | --all]" >&2; exit 2 ;; esac
 jobs=$(nproc)
 scripts/install-deps.sh --test
 
-part() { # name, command...: runs it and says how long it took
-  local name=$1 start=$SECONDS
-  shift
-  echo "== $name"
-  "$@"
-  echo "== $name: $((SECONDS - start)) s"
+part() { # name, function: runs it and says how long it took
+  local start=$SECONDS
+  echo "== $1"
+  "$1"
+  echo "== $1: $((SECONDS - start)) s"
 }
 
 everyday() {
@@ -29,15 +31,21 @@ everyday() {
   ctest --test-dir build --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
 fuzz() { ctest --test-dir build --output-on-failure -L fuzz; }
-asan() {
-  cmake --preset asan -DTRIBBLES_BUILD_TESTS=ON >/dev/null
+asan_cli() {
+  cmake --preset asan >/dev/null
+  cmake --build build-asan -j"$jobs" --target tribbles make_bad_music beat_score wav_level image_tool
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L 'cli|music'
+}
+asan_all() {
   cmake --build build-asan -j"$jobs"
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
 soak() { ctest --test-dir build --output-on-failure -L soak; }
 
-part everyday everyday
-[ $quick = 1 ] && exit 0
-part fuzz fuzz
-part asan asan
-part soak soak
+part everyday
+[ "$mode" = --quick ] && exit 0
+part fuzz
+part asan_cli
+[ "$mode" = --all ] || exit 0
+part asan_all
+part soak
