@@ -163,8 +163,12 @@ function(physics_cli_test name tribbles frames steps)
     -P ${GOLDEN_DIR}/check_stats.cmake)
   set_tests_properties(golden.physics_${name} PROPERTIES LABELS "golden;physics" TIMEOUT 1500)
 endfunction()
-physics_cli_test(200_tribbles 200 720 14400 --fps 6 --set physics.max_steps=30)
-physics_cli_test(1000_tribbles 1000 60 1200 --fps 6 --set physics.max_steps=30)
+# Shadows and fur off in the fast variants: they never touch the physics, and
+# at 16x16 a 2048² shadow map and the fur of 200 tribbles were most of the
+# run's time (213 s of CI's everyday part).
+set(PHYSICS_ONLY --fps 6 --set physics.max_steps=30 --set shadow.enabled=0 --set fur.enabled=0)
+physics_cli_test(200_tribbles 200 720 14400 ${PHYSICS_ONLY})
+physics_cli_test(1000_tribbles 1000 60 1200 ${PHYSICS_ONLY})
 if(TRIBBLES_SLOW_TESTS)
   physics_cli_test(200_tribbles_7200_frames 200 7200 14400)
   physics_cli_test(1000_tribbles_600_frames 1000 600 1200)
