@@ -11,5 +11,12 @@ add_subdirectory(gfx)
 add_subdirectory(platform)
 add_subdirectory(render)
 add_subdirectory(audio)
+add_subdirectory(demo)
 add_subdirectory(app)
 add_subdirectory(bench)
+
+# The executable sits above both the demo's frame loop (app/) and the
+# benchmark (bench/): it parses the command line and hands over to one.
+add_executable(tribbles main.cpp)
+target_link_libraries(tribbles PRIVATE tribbles_app tribbles_bench)
+target_compile_definitions(tribbles PRIVATE TRIBBLES_VERSION="${PROJECT_VERSION}")

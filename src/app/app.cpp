@@ -12,9 +12,9 @@
 #include <memory>
 
 #include "app/controls.h"
-#include "app/demo_world.h"
+#include "demo/demo_world.h"
 #include "app/quit_signal.h"
-#include "app/run_stats.h"
+#include "demo/run_stats.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
 #include "platform/platform.h"

@@ -1,7 +1,7 @@
 // The demo as a whole: init wires the subsystems, run() is the frame loop of
 // SPEC §1, shutdown happens in reverse order when App goes away.
 #pragma once
-#include "app/options.h"
+#include "demo/options.h"
 #include "core/data_paths.h"
 #include "core/settings.h"
 

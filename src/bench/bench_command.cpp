@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "app/demo_world.h"
+#include "demo/demo_world.h"
 #include "audio/bench/music_bench.h"
 #include "bench/bench_report.h"
 #include "bench/plot.h"

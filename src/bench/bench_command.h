@@ -3,7 +3,7 @@
 // (bench.physics / bench.music switch them off), printed as tables and
 // written to DIR/bench.json and DIR/bench.png.
 #pragma once
-#include "app/options.h"
+#include "demo/options.h"
 #include "core/data_paths.h"
 
 namespace tribbles {

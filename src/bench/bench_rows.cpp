@@ -1,6 +1,6 @@
 #include "bench/bench_rows.h"
 
-#include "app/tunables.h"
+#include "demo/tunables.h"
 
 namespace tribbles {
 

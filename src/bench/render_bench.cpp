@@ -5,8 +5,8 @@
 #include <cmath>
 #include <memory>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
+#include "demo/tunables.h"
 #include "core/image_compare.h"
 #include "core/ssim.h"
 #include "platform/platform.h"

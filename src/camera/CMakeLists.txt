@@ -1,11 +1,10 @@
 # Camera math without GL: the camera modes (free fly, flight, follow), the rig
-# that switches and blends them, view frustum planes.
+# that switches and blends them.
 add_library(tribbles_camera STATIC
   camera_pose.cpp
   free_fly_camera.cpp
   flight_camera.cpp
   follow_camera.cpp
-  camera_rig.cpp
-  frustum.cpp)
+  camera_rig.cpp)
 target_include_directories(tribbles_camera PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_camera PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -1,5 +1,5 @@
 # Pure logic shared by every subsystem: clock, tunables, random numbers,
-# images, JSON, file locations. No GL, no window, no audio.
+# images, JSON, file locations, view frustum planes. No GL, no window, no audio.
 add_library(tribbles_core STATIC
   fixed_step_clock.cpp
   settings.cpp
@@ -9,7 +9,8 @@ add_library(tribbles_core STATIC
   json_writer.cpp
   data_paths.cpp
   summary_stats.cpp
-  closed_bspline.cpp)
+  closed_bspline.cpp
+  frustum.cpp)
 target_include_directories(tribbles_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(tribbles_core PRIVATE

@@ -8,7 +8,7 @@
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
 
-#include "camera/frustum.h"
+#include "core/frustum.h"
 
 namespace tribbles {
 namespace {

@@ -2,7 +2,7 @@
 
 #include <glm/gtc/type_ptr.hpp>
 
-#include "camera/frustum.h"
+#include "core/frustum.h"
 #include "render/frame_uniforms.h"
 
 namespace tribbles {

@@ -5,7 +5,7 @@
 
 #include <glm/geometric.hpp>
 
-#include "camera/frustum.h"
+#include "core/frustum.h"
 #include "core/settings.h"
 #include "fur/hair_layout.h"
 #include "render/frame_uniforms.h"

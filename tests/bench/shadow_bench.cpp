@@ -22,7 +22,7 @@
 #include <glm/ext/matrix_clip_space.hpp>
 
 #include "physics/physics_world.h"
-#include "app/tunables.h"
+#include "demo/tunables.h"
 #include "camera/free_fly_camera.h"
 #include "core/data_paths.h"
 #include "core/image_compare.h"

@@ -19,8 +19,8 @@
 #include <string>
 #include <vector>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
+#include "demo/tunables.h"
 #include "core/data_paths.h"
 #include "core/json_writer.h"
 #include "gfx/gl.h"

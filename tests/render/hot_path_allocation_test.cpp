@@ -9,8 +9,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
+#include "demo/tunables.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 

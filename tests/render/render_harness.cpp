@@ -5,7 +5,7 @@
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
-#include "app/tunables.h"
+#include "demo/tunables.h"
 #include "core/image_compare.h"
 
 namespace tribbles::test {

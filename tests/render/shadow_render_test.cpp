@@ -20,7 +20,7 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "app/tunables.h"
+#include "demo/tunables.h"
 #include "core/data_paths.h"
 #include "core/settings.h"
 #include "light/light_path.h"

@@ -3,7 +3,7 @@
 #include <initializer_list>
 #include <vector>
 
-#include "app/options.h"
+#include "demo/options.h"
 
 using namespace tribbles;
 

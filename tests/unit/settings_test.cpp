@@ -2,7 +2,7 @@
 
 #include <stdexcept>
 
-#include "app/tunables.h"
+#include "demo/tunables.h"
 #include "core/settings.h"
 
 using namespace tribbles;

@@ -12,7 +12,7 @@
 #include <glm/geometric.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "camera/frustum.h"
+#include "core/frustum.h"
 #include "core/rng.h"
 #include "light/light_path.h"
 #include "light/shadow_frustum.h"

@@ -1,6 +1,6 @@
 // Every tunable in one table: name, kind, range, value per preset (low,
 // medium, high, reference) and what it trades. `--list-settings` prints this.
-#include "app/tunables.h"
+#include "demo/tunables.h"
 
 namespace tribbles {
 

@@ -6,8 +6,8 @@
 #include <cstdint>
 #include <string>
 
-#include "app/options.h"
-#include "app/run_stats.h"
+#include "demo/options.h"
+#include "demo/run_stats.h"
 #include "audio/music.h"
 #include "camera/camera_rig.h"
 #include "core/data_paths.h"

@@ -6,8 +6,8 @@
 #include <cstdio>
 
 #include "app/app.h"
-#include "app/options.h"
-#include "app/tunables.h"
+#include "demo/options.h"
+#include "demo/tunables.h"
 #include "audio/beat_cache.h"
 #include "audio/track_analysis.h"
 #include "bench/bench_command.h"

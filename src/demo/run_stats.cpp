@@ -1,4 +1,4 @@
-#include "app/run_stats.h"
+#include "demo/run_stats.h"
 
 #include <cerrno>
 #include <cstdio>

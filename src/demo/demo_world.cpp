@@ -1,4 +1,4 @@
-#include "app/demo_world.h"
+#include "demo/demo_world.h"
 
 #include <algorithm>
 

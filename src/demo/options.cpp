@@ -1,4 +1,4 @@
-#include "app/options.h"
+#include "demo/options.h"
 
 #include "core/printable.h"
 

@@ -1,4 +1,4 @@
-#include "camera/frustum.h"
+#include "core/frustum.h"
 
 #include <glm/geometric.hpp>
 #include <glm/matrix.hpp>
