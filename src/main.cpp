@@ -56,7 +56,6 @@ int main(int argc, char** argv) {
         return 0;
     }
     Settings settings;
-    register_tunables(settings);
     for (const std::string& assignment : options.assignments)
         if (!settings.set_assignment(assignment, &error)) return bad_usage(error);
     settings.apply_quality(options.quality);
@@ -65,7 +64,7 @@ int main(int argc, char** argv) {
         return 0;
     }
     if (!options.beats_path.empty()) {
-        const std::string cache = settings.get_bool("music.cache") ? audio::beat_cache_dir() : std::string();
+        const std::string cache = settings.values().music.cache ? audio::beat_cache_dir() : std::string();
         return audio::print_beat_times(options.beats_path, cache, stdout);
     }
     DataPaths paths;

@@ -61,22 +61,20 @@ bool App::init(std::string* error) {
     desc.width = options.width;
     desc.height = options.height;
     desc.fullscreen = options.fullscreen;
-    desc.debug_context = settings.get_bool("gl.debug");
+    const Tunables& t = settings.values();
+    desc.debug_context = t.gl.debug;
     platform = options.headless ? create_headless_platform(desc, error) : create_window_platform(desc, error);
     if (!platform) return false;
-    if (settings.get_bool("gl.debug")) gl::enable_debug_output();
+    if (t.gl.debug) gl::enable_debug_output();
 
-    RendererDesc rd;
-    rd.shader_dir = paths.shaders();
-    rd.room = &world.room();
-    rd.settings = &settings;
+    RendererDesc rd = renderer_desc(t, paths.shaders(), world.room());
     rd.wait_for_counters = platform->headless();
-    overlay_allowed = settings.get_bool(platform->headless() ? "overlay.headless" : "overlay.enabled");
+    overlay_allowed = platform->headless() ? t.render.overlay_headless : t.render.overlay;
     rd.overlay = overlay_allowed;
     if (!renderer.init(rd, error)) return false;
     // The world (and its music) starts once the renderer is ready: a broken
     // shader fails before any music is analysed or played.
-    if (!world.init(settings, error)) return false;
+    if (!world.init(t, error)) return false;
 
     view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;
@@ -90,20 +88,7 @@ bool App::init(std::string* error) {
     info.platform = platform->name();
     info.gpu_time = renderer.has_gpu_time();
     world.add_stats_sections(&info, &view);
-    info.sections.emplace_back("shadow", [this](JsonWriter& j) {
-        const ShadowStats& s = renderer.shadow_stats();
-        const double renders = s.renders ? double(s.renders) : 1.0;
-        j.value("enabled", settings.get_bool("shadow.enabled"))
-            .value("size", settings.get_int("shadow.size"))
-            .value("pcf", settings.get_int("shadow.pcf"))
-            .value("frames", (long long)s.frames)
-            .value("renders", (long long)s.renders)
-            .value("cached", (long long)s.cached)
-            .value("nothing_visible", (long long)s.nothing_visible)
-            .value("casters_drawn", s.casters_drawn / renders)
-            .value("casters_culled", s.casters_culled / renders)
-            .value("texel_mm", s.texel_mm / renders);
-    });
+    info.sections.emplace_back("shadow", [this](JsonWriter& j) { renderer.write_shadow_stats(j); });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
     return true;
@@ -220,6 +205,7 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
             continue;
         }
         RenderCounters counters;
+        app.renderer.set_shadow(settings.values().shadow); // shadow.* may change while running
         app.renderer.draw(app.view, &counters);
         gl::drain_errors("frame");
         const bool last = options.frames && app.frame + 1 == *options.frames;

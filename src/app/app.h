@@ -3,7 +3,7 @@
 #pragma once
 #include "demo/options.h"
 #include "core/data_paths.h"
-#include "core/settings.h"
+#include "demo/tunables.h"
 
 namespace tribbles {
 

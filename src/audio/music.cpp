@@ -44,17 +44,10 @@ void Music::update(double dt) {
         finished_ = !desc_.loop && demo_time_ >= d;
     }
     beat_ = track_.energy(track_time_);
-    strength_ = track_.last_beat_strength(track_time_);
     ++frames_;
     beat_sum_ += beat_;
     beat_max_ = std::max(beat_max_, beat_);
     if (beat_ > 0.5f) ++beat_frames_;
-}
-
-void Music::shutdown() {
-    player_.stop();
-    device_.close();
-    reader_.reset();
 }
 
 void Music::write_stats(JsonWriter& j) const {
@@ -75,6 +68,33 @@ void Music::write_stats(JsonWriter& j) const {
     j.value("beat_max", double(beat_max_));
     j.value("beat_frames", (long long)beat_frames_); // frames with energy above 0.5
     j.value("beat_last", double(beat_));
+}
+
+
+MusicDesc music_desc_from(const MusicTunables& t, const std::string& path, bool open_device) {
+    MusicDesc d;
+    d.path = path;
+    d.open_device = open_device;
+    d.loop = t.loop;
+    d.use_cache = t.cache;
+    d.player.buffers = t.buffers;
+    d.player.buffer_ms = t.buffer_ms;
+    return d;
+}
+
+const TunableTable<MusicTunables>& music_tunable_table() {
+    using T = MusicTunables;
+    static const TunableTable<T> table = {
+        {&T::loop,      "music.loop",      0,  1,   {1,  1,  1},
+         "loop the track (0: the demo ends when the track does)"},
+        {&T::buffers,   "music.buffers",   2,  16,  {4,  4,  4},
+         "OpenAL streaming buffers queued: more rides out longer frame stalls, more memory"},
+        {&T::buffer_ms, "music.buffer_ms", 10, 500, {60, 60, 60},
+         "length of each streaming buffer: longer rides out stalls, decodes in bigger bursts"},
+        {&T::cache,     "music.cache",     0,  1,   {1,  1,  1},
+         "keep each track's beat analysis on disk and reuse it (0: analyse every start)"},
+    };
+    return table;
 }
 
 } // namespace tribbles::audio

@@ -19,26 +19,36 @@
 #include "audio/music_player.h"
 #include "audio/vorbis_reader.h"
 #include "core/json_writer.h"
+#include "core/tunable.h"
 
 namespace tribbles::audio {
+
+// The music knobs (music.*); defaults are every preset's. The streaming
+// ring's come from the player's own desc.
+struct MusicTunables {
+    bool loop = true;                           // music.loop: false: finished() at the track's end
+    int buffers = MusicPlayerDesc{}.buffers;    // music.buffers
+    int buffer_ms = MusicPlayerDesc{}.buffer_ms; // music.buffer_ms
+    bool cache = true;                          // music.cache: keep beat analyses on disk
+};
 
 struct MusicDesc {
     std::string path;        // empty: no music
     bool open_device = true; // false: silent, on the demo clock (headless)
-    bool loop = true;        // false: finished() at the track's end
-    bool use_cache = true;
+    bool loop = MusicTunables{}.loop;
+    bool use_cache = MusicTunables{}.cache;
     MusicPlayerDesc player;
 };
+MusicDesc music_desc_from(const MusicTunables& tunables, const std::string& path, bool open_device);
+const TunableTable<MusicTunables>& music_tunable_table();
 
 class Music {
 public:
     void init(const MusicDesc& desc);
     // Advances the demo clock by dt, keeps the device fed, samples the beat.
     void update(double dt);
-    void shutdown();
 
     float beat() const { return beat_; }          // beat energy now, 0..1 (view.beat)
-    float beat_strength() const { return strength_; } // strength of the latest beat: for harder jumps
     double track_seconds() const { return track_time_; }
     bool has_track() const { return loaded_; }
     bool finished() const { return finished_; }   // only when not looping
@@ -57,7 +67,7 @@ private:
     AudioDevice device_;
     MusicPlayer player_;
     double demo_time_ = 0, track_time_ = 0;
-    float beat_ = 0, strength_ = 0;
+    float beat_ = 0;
     // Over the run, for --stats.
     std::uint64_t frames_ = 0, beat_frames_ = 0;
     double beat_sum_ = 0;

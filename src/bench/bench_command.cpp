@@ -66,14 +66,14 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     JsonWriter j;
     j.begin_object();
     write_render_bench(j, render);
-    if (settings.get_bool("bench.physics")) {
+    if (settings.values().bench.physics) {
         const PhysicsBenchResult physics = run_physics_bench(PhysicsBenchOptions{}, line_progress);
         std::printf("\n%s", format_physics_bench(physics).c_str());
         j.begin_object("physics");
         write_physics_bench(j, physics);
         j.end_object();
     }
-    if (settings.get_bool("bench.music")) {
+    if (settings.values().bench.music) {
         audio::MusicBenchDesc md;
         if (!rd.music_path.empty()) md.ogg_files.push_back(rd.music_path);
         md.work_dir = dir;

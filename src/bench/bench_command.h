@@ -4,6 +4,7 @@
 // written to DIR/bench.json and DIR/bench.png.
 #pragma once
 #include "demo/options.h"
+#include "demo/tunables.h"
 #include "core/data_paths.h"
 
 namespace tribbles {

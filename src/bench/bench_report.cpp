@@ -94,7 +94,7 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
             .value("ssim_min", row.ssim_min)
             .value("ssim_mean", row.ssim_mean);
         j.begin_object("settings");
-        for (const auto& [name, value] : row.spec.set) j.value(name, value);
+        for (const auto& [name, value] : row.changed) j.value(name, value);
         j.end_object();
         write_numbers(j, "ms_frames", row.ms);
         write_numbers(j, "psnr_frames", row.psnr);

@@ -1,7 +1,5 @@
 #include "bench/bench_rows.h"
 
-#include "demo/tunables.h"
-
 namespace tribbles {
 
 const char* row_group_name(RowGroup g) {
@@ -17,6 +15,7 @@ const char* row_group_name(RowGroup g) {
 
 std::vector<BenchRowSpec> bench_row_specs() {
     using Q = Quality;
+    using T = Tunables;
     std::vector<BenchRowSpec> rows = {
         // The most accurate image the renderer makes: every shell on every
         // tribble, in both passes, the largest map with the widest filter.
@@ -26,44 +25,67 @@ std::vector<BenchRowSpec> bench_row_specs() {
         {"high", RowGroup::Preset, Q::High, {}, "--quality high (the default)"},
         // How the 2007 original drew, at the high preset's image settings.
         {"naive", RowGroup::Baseline, Q::High,
-         {{"fur.instanced", 0}, {"fur.lod", 0}, {"cull.enabled", 0}, {"fur.shadow_shells", 32}, {"shadow.cache", 0},
-          {"render.cores_first", 0}},
+         [](T& t) {
+             t.fur.instanced = false;
+             t.fur.lod = false;
+             t.render.cull = false;
+             t.fur.shadow_shells = 32;
+             t.shadow.cache = false;
+             t.render.cores_first = false;
+         },
          "high's image, one draw per shell, all tribbles, 32 shadow shells, room first"},
     };
     for (int shells : {4, 8, 16, 128})
         rows.push_back({"shells " + std::to_string(shells), RowGroup::Sweep, Q::High,
-                        {{"fur.shells", shells}, {"fur.lod", 0}}, "high, no LOD, this many shells"});
+                        [shells](T& t) {
+                            t.fur.shells = shells;
+                            t.fur.lod = false;
+                        },
+                        "high, no LOD, this many shells"});
     for (int size : {512, 1024, 4096})
-        rows.push_back({"shadow " + std::to_string(size), RowGroup::Sweep, Q::High, {{"shadow.size", size}},
-                        "high with this shadow map size"});
+        rows.push_back({"shadow " + std::to_string(size), RowGroup::Sweep, Q::High,
+                        [size](T& t) { t.shadow.size = size; }, "high with this shadow map size"});
     for (int shells : {1, 3, 8})
         rows.push_back({"shadow shells " + std::to_string(shells), RowGroup::Sweep, Q::High,
-                        {{"fur.shadow_shells", shells}}, "high, this many fur shells in the shadow pass"});
+                        [shells](T& t) { t.fur.shadow_shells = shells; },
+                        "high, this many fur shells in the shadow pass"});
     for (int pcf : {1, 5, 7})
-        rows.push_back({"pcf " + std::to_string(pcf), RowGroup::Sweep, Q::High, {{"shadow.pcf", pcf}},
+        rows.push_back({"pcf " + std::to_string(pcf), RowGroup::Sweep, Q::High, [pcf](T& t) { t.shadow.pcf = pcf; },
                         "high with this PCF filter width"});
     const std::vector<BenchRowSpec> savings = {
-        {"high, no LOD", RowGroup::Saving, Q::High, {{"fur.lod", 0}}, "every tribble at 32 shells"},
-        {"high, no culling", RowGroup::Saving, Q::High, {{"cull.enabled", 0}}, "tribbles outside the view drawn too"},
-        {"high, 32 shadow shells", RowGroup::Saving, Q::High, {{"fur.shadow_shells", 32}},
+        {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
+        {"high, no culling", RowGroup::Saving, Q::High, [](T& t) { t.render.cull = false; },
+         "tribbles outside the view drawn too"},
+        {"high, 32 shadow shells", RowGroup::Saving, Q::High, [](T& t) { t.fur.shadow_shells = 32; },
          "the shadow pass at the full shell count"},
-        {"high, room first", RowGroup::Saving, Q::High, {{"render.cores_first", 0}},
+        {"high, room first", RowGroup::Saving, Q::High, [](T& t) { t.render.cores_first = false; },
          "walls shaded before the cores hide them"},
-        {"high, no shadows", RowGroup::Saving, Q::High, {{"shadow.enabled", 0}}, "what shadows cost and give"},
-        {"high, no fur", RowGroup::Saving, Q::High, {{"fur.enabled", 0}}, "bare cores: what the fur costs and gives"},
+        {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },
+         "what shadows cost and give"},
+        {"high, no fur", RowGroup::Saving, Q::High, [](T& t) { t.fur.enabled = false; },
+         "bare cores: what the fur costs and gives"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
     return rows;
 }
 
-bool row_settings(const BenchRowSpec& row, const std::vector<std::string>& assignments, Settings* out,
-                  std::string* error) {
-    register_tunables(*out);
+bool row_tunables(const BenchRowSpec& row, const std::vector<std::string>& assignments, Tunables* out,
+                  std::string* error, Tunables* preset) {
+    Settings s;
     for (const std::string& a : assignments)
-        if (!out->set_assignment(a, error)) return false;
-    out->apply_quality(row.quality);
-    for (const auto& [name, value] : row.set) out->override_value(name, value);
+        if (!s.set_assignment(a, error)) return false;
+    s.apply_quality(row.quality);
+    if (preset) *preset = s.values();
+    *out = s.values();
+    if (row.change) row.change(*out);
     return true;
+}
+
+std::vector<std::pair<std::string, double>> tunable_differences(const Tunables& from, const Tunables& to) {
+    std::vector<std::pair<std::string, double>> out;
+    for (const Settings::Entry& e : Settings().entries())
+        if (e.read(from) != e.read(to)) out.emplace_back(e.desc.name, e.read(to));
+    return out;
 }
 
 } // namespace tribbles

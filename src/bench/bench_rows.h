@@ -4,11 +4,11 @@
 // row per saving the renderer makes, each the `high` preset with that one
 // saving switched off, so its cost and its error are a ratio of two rows.
 #pragma once
+#include <functional>
 #include <string>
-#include <utility>
 #include <vector>
 
-#include "core/settings.h"
+#include "demo/tunables.h"
 
 namespace tribbles {
 
@@ -18,16 +18,20 @@ const char* row_group_name(RowGroup g);
 struct BenchRowSpec {
     std::string name;
     RowGroup group;
-    Quality quality;                                   // the preset it starts from
-    std::vector<std::pair<std::string, double>> set;   // then these tunables
-    std::string what;                                  // one line for the table
+    Quality quality;                          // the preset it starts from
+    std::function<void(Tunables&)> change;    // then this (none: the preset as it is)
+    std::string what;                         // one line for the table
 };
 
 std::vector<BenchRowSpec> bench_row_specs();
 
-// The row's settings: tunables at their defaults, the user's --set
-// assignments, the row's preset, then the row's own values.
-bool row_settings(const BenchRowSpec& row, const std::vector<std::string>& assignments, Settings* out,
-                  std::string* error);
+// The row's tunables: the user's --set assignments over the row's preset,
+// then the row's own change. *preset gets them before that change.
+bool row_tunables(const BenchRowSpec& row, const std::vector<std::string>& assignments, Tunables* out,
+                  std::string* error, Tunables* preset = nullptr);
+
+// The knobs whose values differ between two sets of tunables, name by name
+// (what a row changes from its preset, for bench.json).
+std::vector<std::pair<std::string, double>> tunable_differences(const Tunables& from, const Tunables& to);
 
 } // namespace tribbles

@@ -6,7 +6,6 @@
 #include <memory>
 
 #include "demo/demo_world.h"
-#include "demo/tunables.h"
 #include "core/image_compare.h"
 #include "core/ssim.h"
 #include "platform/platform.h"
@@ -17,7 +16,7 @@ namespace {
 
 // One renderer drawing the shared frames with its own settings.
 struct Contestant {
-    Settings settings;
+    Tunables tunables, preset;                  // the row's, and its preset's
     Renderer renderer;
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
@@ -28,11 +27,8 @@ struct Contestant {
 
 bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, bool overlay,
                      Contestant* c, std::string* error) {
-    if (!row_settings(spec, desc.assignments, &c->settings, error)) return false;
-    RendererDesc rd;
-    rd.shader_dir = desc.shader_dir;
-    rd.room = &room;
-    rd.settings = &c->settings;
+    if (!row_tunables(spec, desc.assignments, &c->tunables, error, &c->preset)) return false;
+    RendererDesc rd = renderer_desc(c->tunables, desc.shader_dir, room);
     rd.wait_for_counters = true;
     rd.overlay = overlay;
     c->overlay = overlay;
@@ -82,6 +78,7 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
 RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
     RowResult r;
     r.spec = spec;
+    r.changed = tunable_differences(c.preset, c.tunables);
     r.ms = c.ms;
     r.gpu_ms = c.gpu_ms;
     r.fragments = c.fragments;
@@ -109,11 +106,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
     Settings world_settings;
-    register_tunables(world_settings);
     for (const std::string& a : desc.assignments)
         if (!world_settings.set_assignment(a, error)) return false;
+    Tunables world_tunables = world_settings.values();
     // Frames are far apart in time: let physics take every step between them.
-    world_settings.override_value("physics.max_steps", 100);
+    world_tunables.physics.max_steps = 100;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
@@ -130,9 +127,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
         !make_contestant(high, desc, world.room(), false, &cache_off, error))
         return false;
     passes.renderer.set_pass_timing(true);
-    cache_on.settings.override_value("shadow.cache", 1);
-    cache_off.settings.override_value("shadow.cache", 0);
-    if (!world.init(world_settings, error)) return false;
+    cache_on.tunables.shadow.cache = true;
+    cache_on.renderer.set_shadow(cache_on.tunables.shadow);
+    cache_off.tunables.shadow.cache = false;
+    cache_off.renderer.set_shadow(cache_off.tunables.shadow);
+    if (!world.init(world_tunables, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
     out->width = desc.width;

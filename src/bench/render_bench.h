@@ -1,5 +1,5 @@
 // The rendering half of `tribbles --bench`: every row of bench_rows.h gets
-// its own Settings and Renderer in one OSMesa context, and all of them draw
+// its own tunables and Renderer in one OSMesa context, and all of them draw
 // the same frames of one DemoWorld (the camera flight, the music's beat on
 // the demo clock, physics, the travelling light). The frames are spread
 // evenly over one whole flight loop, so the path passes near and far
@@ -33,6 +33,7 @@ struct RenderBenchDesc {
 
 struct RowResult {
     BenchRowSpec spec;
+    std::vector<std::pair<std::string, double>> changed; // the knobs it changes from its preset
     std::vector<double> ms, gpu_ms, fragments, psnr, ssim; // one per frame
     double draw_calls = 0, shells = 0;     // per frame, mean
     Summary ms_summary;

@@ -14,6 +14,7 @@
 #include "camera/flight_camera.h"
 #include "camera/follow_camera.h"
 #include "camera/free_fly_camera.h"
+#include "core/tunable.h"
 
 namespace tribbles {
 
@@ -22,6 +23,12 @@ struct CameraWorld {
     double time = 0;                                   // demo clock in seconds (the flight's)
     const std::vector<BodyInstance>* bodies = nullptr; // the tribbles (follow); null: none
 };
+
+// The rig's knob (camera.blend_seconds); the default is every preset's.
+struct CameraTunables {
+    float blend_seconds = 1.2f; // the shortest crossover of a mode switch, seconds
+};
+const TunableTable<CameraTunables>& camera_tunable_table();
 
 class CameraRig {
 public:
@@ -46,7 +53,7 @@ public:
     const FlightCamera& flight() const { return flight_; }
     const FollowCamera& follow() const { return follow_; }
 
-    float blend_seconds = 1.2f; // camera.blend_seconds: the shortest crossing
+    float blend_seconds = CameraTunables{}.blend_seconds; // camera.blend_seconds: the shortest crossing
     // A crossing is stretched so that on average the view moves at most this
     // fast (m/s) and turns at most this fast (rad/s); smootherstep peaks at
     // 1.875 times the average.

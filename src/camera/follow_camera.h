@@ -13,7 +13,7 @@
 #include <glm/vec2.hpp>
 
 #include "camera/camera_pose.h"
-#include "render/frame_view.h" // BodyInstance (a plain struct, no GL)
+#include "scene/body_instance.h"
 #include "scene/room.h"
 
 namespace tribbles {

@@ -2,7 +2,7 @@
 # images, JSON, file locations, view frustum planes. No GL, no window, no audio.
 add_library(tribbles_core STATIC
   fixed_step_clock.cpp
-  settings.cpp
+  tunable.cpp
   image.cpp
   image_compare.cpp
   ssim.cpp

@@ -10,15 +10,6 @@ namespace {
 constexpr float kFovY = 1.0472f; // 60 degrees
 constexpr float kNear = 0.05f, kFar = 100.0f;
 
-LightPathDesc light_desc_from(const Settings& s) {
-    LightPathDesc d;
-    d.loops_per_minute = s.get("light.speed");
-    d.pinned = s.get_bool("light.pin");
-    d.pinned_azimuth_deg = s.get_float("light.azimuth");
-    d.pinned_elevation_deg = s.get_float("light.elevation");
-    return d;
-}
-
 } // namespace
 
 DemoWorldDesc demo_world_desc(const Options& o, const DataPaths& paths) {
@@ -33,22 +24,25 @@ DemoWorldDesc demo_world_desc(const Options& o, const DataPaths& paths) {
     return d;
 }
 
-bool DemoWorld::init(const Settings& settings, std::string* error) {
-    audio::MusicDesc md;
-    md.path = desc_.music_path;
-    md.open_device = desc_.open_audio_device;
-    md.loop = settings.get_bool("music.loop");
-    md.use_cache = settings.get_bool("music.cache");
-    md.player.buffers = settings.get_int("music.buffers");
-    md.player.buffer_ms = settings.get_int("music.buffer_ms");
-    music_.init(md);
+RendererDesc renderer_desc(const Tunables& t, const std::string& shader_dir, const Room& room) {
+    RendererDesc rd;
+    rd.shader_dir = shader_dir;
+    rd.room = &room;
+    rd.fur = t.fur;
+    rd.shadow = t.shadow;
+    rd.render = t.render;
+    return rd;
+}
 
-    clock_ = FixedStepClock(settings.get("physics.hz"), settings.get_int("physics.max_steps"));
-    PhysicsDesc physics_desc = physics_desc_from_settings(settings, desc_.seed, desc_.tribbles, room_);
+bool DemoWorld::init(const Tunables& t, std::string* error) {
+    music_.init(audio::music_desc_from(t.music, desc_.music_path, desc_.open_audio_device));
+
+    clock_ = FixedStepClock(t.physics.hz, t.physics.max_steps);
+    PhysicsDesc physics_desc = physics_desc_from(t.physics, desc_.seed, desc_.tribbles, room_);
     physics_desc.keep_clear.push_back(camera_keep_clear(camera_.pose().position, pose_forward(camera_.pose())));
     if (!physics_.init(physics_desc, error)) return false;
-    camera_.blend_seconds = settings.get_float("camera.blend_seconds");
-    light_.configure(light_desc_from(settings));
+    camera_.blend_seconds = t.camera.blend_seconds;
+    light_.configure(t.light);
     return true;
 }
 

@@ -12,10 +12,11 @@
 #include "camera/camera_rig.h"
 #include "core/data_paths.h"
 #include "core/fixed_step_clock.h"
-#include "core/settings.h"
+#include "demo/tunables.h"
 #include "light/light_path.h"
 #include "physics/physics_world.h"
 #include "render/frame_view.h"
+#include "render/renderer.h"
 #include "scene/room.h"
 
 namespace tribbles {
@@ -32,11 +33,14 @@ struct DemoWorldDesc {
 // --music is given. Headless beats follow the virtual clock: reproducible.
 DemoWorldDesc demo_world_desc(const Options& options, const DataPaths& paths);
 
+// The renderer's desc for these tunables (fur, shadow, render) and room.
+RendererDesc renderer_desc(const Tunables& tunables, const std::string& shader_dir, const Room& room);
+
 class DemoWorld {
 public:
     explicit DemoWorld(const DemoWorldDesc& desc) : desc_(desc), camera_(room_, desc.camera) {}
 
-    bool init(const Settings& settings, std::string* error);
+    bool init(const Tunables& tunables, std::string* error);
     // Advances the demo by dt seconds (real or virtual) and fills *view for a
     // width x height framebuffer: bodies, camera, light, beat (not the overlay).
     void update(double dt, const InputFrame& input, int width, int height, FrameView* view);
@@ -56,7 +60,7 @@ private:
     CameraRig camera_;
     LightPath light_;
     audio::Music music_;
-    FixedStepClock clock_{120, 16};
+    FixedStepClock clock_{double(PhysicsTunables{}.hz), PhysicsTunables{}.max_steps};
     int most_steps_in_a_frame_ = 0;
 };
 

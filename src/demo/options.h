@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "camera/camera_mode.h"
-#include "core/settings.h"
+#include "core/tunable.h"
 
 namespace tribbles {
 

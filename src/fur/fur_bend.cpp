@@ -4,6 +4,8 @@
 
 #include <glm/geometric.hpp>
 
+#include "scene/gravity.h"
+
 namespace tribbles {
 namespace {
 
@@ -26,9 +28,9 @@ glm::vec3 fur_bend(const glm::vec3& gravity_world, const glm::vec3& velocity_wor
 
     glm::vec3 bend(0.0f);
     if (finite(gravity_world)) {
-        // Sag grows with gravity's strength (1 at 9.81 m/s^2), saturating at 2 g.
+        // Sag grows with gravity's strength (1 at kGravity), saturating at 2 g.
         const glm::vec3 g = world_to_model * gravity_world;
-        bend += cap_length(g * (p.gravity_sag / 9.81f), 2.0f * p.gravity_sag);
+        bend += cap_length(g * (p.gravity_sag / float(kGravity)), 2.0f * p.gravity_sag);
     }
     if (finite(velocity_world)) {
         const float speed = glm::length(velocity_world);

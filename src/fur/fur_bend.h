@@ -8,6 +8,8 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include "fur/fur_tunables.h"
+
 namespace tribbles {
 
 struct FurBendParams {
@@ -15,7 +17,7 @@ struct FurBendParams {
     float motion_bend = 0.9f;          // tip bend against motion at high speed, in fur depths
     float reference_speed = 2.5f;      // m/s where the motion bend reaches tanh(1) = 76% of full
     float max_bend = 1.2f;             // cap on |B|: hairs never lie down flatter than this
-    float tremble = 0.12f;             // tip tremble at beat 1, in fur depths
+    float tremble = FurTunables{}.tremble; // fur.tremble: tip tremble at beat 1, in fur depths
 };
 
 // Largest inward (toward the centre) radial part of a vertex's bend: with

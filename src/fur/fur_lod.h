@@ -5,14 +5,15 @@
 // changes every shell slides a little instead of one popping in or out, and
 // the outermost, partial shell fades in with the fraction.
 #pragma once
+#include "fur/fur_tunables.h"
 
 namespace tribbles {
 
 struct FurLodParams {
-    bool enabled = true;
-    float max_shells = 32;        // fur.shells
-    float min_shells = 3;         // even a speck keeps some depth
-    float shells_per_pixel = 1.0f; // fur.lod_shells_per_pixel: shells per pixel of projected fur depth
+    bool enabled = FurTunables{}.lod;                        // fur.lod
+    float max_shells = float(FurTunables{}.shells);          // fur.shells
+    float min_shells = 3;                                    // even a speck keeps some depth
+    float shells_per_pixel = FurTunables{}.lod_shells_per_pixel; // fur.lod_shells_per_pixel: per pixel of projected fur depth
 };
 
 // Shells for fur `depth` metres deep seen from `distance` metres through a

@@ -4,6 +4,24 @@
 #pragma once
 #include <cstdint>
 
+#include "core/tunable.h"
+
+namespace tribbles {
+
+#ifdef NDEBUG
+inline constexpr bool kDebugBuild = false;
+#else
+inline constexpr bool kDebugBuild = true;
+#endif
+
+// The GL knob (gl.debug); on by default in debug builds only.
+struct GlTunables {
+    bool debug = kDebugBuild;
+};
+const TunableTable<GlTunables>& gl_tunable_table();
+
+} // namespace tribbles
+
 namespace tribbles::gl {
 
 // Turns on synchronous KHR_debug output to stderr where the context has it.

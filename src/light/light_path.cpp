@@ -90,4 +90,20 @@ LightSample LightPath::from_angles(float azimuth_deg, float elevation_deg) {
     return s;
 }
 
+const TunableTable<LightPathDesc>& light_tunable_table() {
+    using T = LightPathDesc;
+    static const TunableTable<T> table = {
+        // member                  name               min max  low  med  ref
+        {&T::loops_per_minute,     "light.speed",     0,  60,  {1,  1,  1},
+         "loops per minute of the travelling light along its path (0 holds it at the start)"},
+        {&T::pinned,               "light.pin",       0,  1,   {0,  0,  0},
+         "hold the light at light.azimuth / light.elevation instead of its path (tests, screenshots)"},
+        {&T::pinned_azimuth_deg,   "light.azimuth",   0,  360, {35, 35, 35},
+         "pinned light's compass direction in degrees: 0 shines from -z, 90 from +x"},
+        {&T::pinned_elevation_deg, "light.elevation", 1,  90,  {45, 45, 45},
+         "pinned light's height above the horizon in degrees: 90 is straight overhead"},
+    };
+    return table;
+}
+
 } // namespace tribbles

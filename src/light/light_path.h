@@ -10,6 +10,7 @@
 #include <glm/vec3.hpp>
 
 #include "core/closed_bspline.h"
+#include "core/tunable.h"
 
 namespace tribbles {
 
@@ -22,12 +23,15 @@ struct LightSample {
     float azimuth = 0;            // radians, compass: 0 from -z, pi/2 from +x
 };
 
+// The light's knobs (light.*); defaults are every preset's.
 struct LightPathDesc {
     double loops_per_minute = 1.0;   // light.speed; 0 holds the light at its start
     bool pinned = false;             // light.pin: fixed direction instead of the path
     float pinned_azimuth_deg = 35;   // light.azimuth
     float pinned_elevation_deg = 45; // light.elevation
 };
+
+const TunableTable<LightPathDesc>& light_tunable_table();
 
 class LightPath {
 public:

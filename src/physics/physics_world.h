@@ -14,7 +14,7 @@
 
 #include "physics/physics_config.h"
 #include "physics/physics_stats.h"
-#include "render/frame_view.h"
+#include "scene/body_instance.h"
 
 namespace tribbles {
 

@@ -14,11 +14,11 @@
 #include "physics/physics_world.h"
 #include "physics/scripted_mover.h"
 #include "physics/velocity_history.h"
+#include "scene/gravity.h"
 
 namespace tribbles {
 namespace physics_detail {
 
-inline constexpr double kGravity = 9.81;
 // Contacts closer than this count as touching when deciding who stands on whom.
 inline constexpr btScalar kTouching = btScalar(0.005);
 // Below these speeds (m/s, rad/s) for kDeactivationTime a body falls asleep.

@@ -1,23 +1,15 @@
 // Everything the renderer needs to know about one frame, filled by the update
 // phase (simulation, camera, light) and only read by the draw phase.
 #pragma once
-#include <cstdint>
 #include <vector>
 
-#include <glm/gtc/quaternion.hpp>
 #include <glm/mat4x4.hpp>
 #include <glm/vec3.hpp>
 
-namespace tribbles {
+#include "scene/body_instance.h"
+#include "scene/gravity.h"
 
-struct BodyInstance {
-    glm::vec3 position;            // world, interpolated between physics steps
-    float radius;
-    glm::quat orientation;         // model to world
-    glm::vec3 color;               // linear RGB
-    glm::vec3 velocity_mean{0};    // world m/s, mean of the last 20 velocity samples (bends the fur)
-    std::uint32_t id = 0;          // stable per tribble: seeds its hair and colour variation
-};
+namespace tribbles {
 
 // One row of the key help: "keys" and what they do (the app owns the table).
 struct HelpLine {
@@ -48,7 +40,7 @@ struct FrameView {
     glm::vec3 ambient_color{0.1f};
     double time = 0;                    // demo clock, seconds
     float beat = 0;                     // music's beat energy, 0..1
-    glm::vec3 gravity{0, -9.81f, 0};    // world gravity (the fur sags along it)
+    glm::vec3 gravity{0, -float(kGravity), 0}; // world gravity (the fur sags along it)
     std::vector<BodyInstance> bodies;   // reused every frame (no reallocation)
     OverlayView overlay;
 };

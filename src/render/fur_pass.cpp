@@ -6,7 +6,6 @@
 #include <glm/geometric.hpp>
 
 #include "core/frustum.h"
-#include "core/settings.h"
 #include "fur/hair_layout.h"
 #include "render/frame_uniforms.h"
 
@@ -23,22 +22,12 @@ constexpr GLuint kHairUnit = 0;
 
 } // namespace
 
-FurPassDesc fur_pass_desc_from(const Settings& s, const std::string& shader_dir) {
-    FurPassDesc d;
-    d.shader_dir = shader_dir;
-    d.lod.enabled = s.get_bool("fur.lod");
-    d.lod.max_shells = s.get_float("fur.shells");
-    d.lod.shells_per_pixel = s.get_float("fur.lod_shells_per_pixel");
-    d.shadow_shells = s.get_float("fur.shadow_shells");
-    d.instanced = s.get_bool("fur.instanced");
-    d.cull = s.get_bool("cull.enabled");
-    d.enabled = s.get_bool("fur.enabled");
-    d.bend.tremble = s.get_float("fur.tremble");
-    return d;
-}
-
 bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     desc_ = desc;
+    lod_.enabled = desc.tunables.lod;
+    lod_.max_shells = float(desc.tunables.shells);
+    lod_.shells_per_pixel = desc.tunables.lod_shells_per_pixel;
+    bend_.tremble = desc.tunables.tremble;
     program_ = gl::build_program({desc.shader_dir, "fur", desc.receiver_defines}, error);
     if (!program_) return false;
     depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
@@ -79,8 +68,8 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         glUniform1i(gl::uniform(*p, "u_face_vertices"), face_vertices_);
         glUniform1f(gl::uniform(*p, "u_core"), desc.shape.core_fraction);
         glUniform1f(gl::uniform(*p, "u_depth"), desc.shape.depth_fraction);
-        glUniform1f(gl::uniform(*p, "u_max_bend"), desc.bend.max_bend);
-        glUniform1f(gl::uniform(*p, "u_tremble"), desc.bend.tremble);
+        glUniform1f(gl::uniform(*p, "u_max_bend"), bend_.max_bend);
+        glUniform1f(gl::uniform(*p, "u_tremble"), bend_.tremble);
         glUniform1f(gl::uniform(*p, "u_max_inward"), kMaxInwardBend);
     }
     glUseProgram(0);
@@ -88,7 +77,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
 }
 
 void FurPass::prepare(const FrameView& view) {
-    if (!desc_.enabled) {
+    if (!desc_.tunables.enabled) {
         main_.count = 0;
         return;
     }
@@ -100,12 +89,12 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
     const float focal = view.projection[1][1] * 0.5f * float(view.height);
     // Bound of a furry tribble: core + fur + the longest bend.
-    const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + desc_.bend.max_bend);
+    const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + bend_.max_bend);
     const glm::vec3 forward(-view.view[0][2], -view.view[1][2], -view.view[2][2]);
 
     // Room for every tribble at the most shells once, so no frame allocates
     // when the camera comes close or the crowd comes into view.
-    const std::size_t most = view.bodies.size() * std::size_t(shell_instances(desc_.lod.max_shells)) * kFloatsPerInstance;
+    const std::size_t most = view.bodies.size() * std::size_t(shell_instances(lod_.max_shells)) * kFloatsPerInstance;
     if (out->data.capacity() < most) out->data.reserve(most);
     if (visible_.capacity() < view.bodies.size()) visible_.reserve(view.bodies.size());
     visible_.clear();
@@ -114,8 +103,8 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
         if ((shadow || desc_.cull) && !frustum.intersects_sphere(b.position, b.radius * bound)) continue;
         const float depth = glm::dot(b.position - view.eye, forward);
         const float distance = std::max(glm::distance(b.position, view.eye) - b.radius * bound, 1e-3f);
-        float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, desc_.lod);
-        if (shadow) shells = std::min(shells, desc_.shadow_shells);
+        float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, lod_);
+        if (shadow) shells = std::min(shells, float(desc_.tunables.shadow_shells));
         visible_.push_back({depth, i, shells});
     }
     // Back to front, so nearer fur blends over farther fur.
@@ -125,7 +114,7 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
     out->count = 0;
     for (const Visible& v : visible_) {
         const BodyInstance& b = view.bodies[std::size_t(v.body)];
-        const glm::vec3 bend = fur_bend(view.gravity, b.velocity_mean, b.orientation, desc_.bend);
+        const glm::vec3 bend = fur_bend(view.gravity, b.velocity_mean, b.orientation, bend_);
         const float exponent = desc_.reference_shells / v.shells;
         const int n = shell_instances(v.shells);
         for (int s = 0; s < n; ++s) { // inner to outer
@@ -148,7 +137,7 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(list.data.size() * sizeof(float)), list.data.data(), GL_STREAM_DRAW);
     glBindVertexArray(shell_.vao.get());
-    if (desc_.instanced) {
+    if (desc_.tunables.instanced) {
         glDrawElementsInstanced(GL_TRIANGLES, shell_.index_count, GL_UNSIGNED_INT, nullptr, list.count);
         counters->draw_calls += 1;
     } else {
@@ -189,7 +178,7 @@ void FurPass::draw(RenderCounters* counters) {
 void FurPass::draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters) {
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
-    if (!desc_.enabled) return;
+    if (!desc_.tunables.enabled) return;
     fill_instances(view, &light_view_projection, &shadow_);
     if (shadow_.count > 0) {
         glEnable(GL_DEPTH_TEST);

@@ -11,13 +11,12 @@
 
 #include "fur/fur_bend.h"
 #include "fur/fur_lod.h"
+#include "fur/fur_tunables.h"
 #include "gfx/gpu_mesh.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
 
 namespace tribbles {
-
-class Settings;
 
 // The fur's proportions relative to a tribble's physics radius.
 struct FurShape {
@@ -28,17 +27,11 @@ struct FurShape {
 struct FurPassDesc {
     std::string shader_dir;
     FurShape shape;
-    FurBendParams bend;
-    FurLodParams lod;
+    FurTunables tunables;         // fur.*: shells, LOD, shadow shells, instancing, tremble
+    bool cull = true;             // cull.enabled
     float reference_shells = 32;  // opacity is matched to this many shells (fur/fur_lod.h)
-    float shadow_shells = 8;      // most shells drawn into the shadow map
-    bool instanced = true;        // false: one draw call per shell, as in 2007 (the benchmark's baseline)
-    bool cull = true;
-    bool enabled = true;          // fur.enabled
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
 };
-
-FurPassDesc fur_pass_desc_from(const Settings& settings, const std::string& shader_dir);
 
 class FurPass {
 public:
@@ -68,6 +61,8 @@ private:
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
 
     FurPassDesc desc_;
+    FurLodParams lod_;   // from desc_.tunables
+    FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
     gl::GpuMesh shell_;
     gl::Buffer instances_;

@@ -4,7 +4,6 @@
 
 #include <glm/common.hpp>
 
-#include "core/settings.h"
 #include "render/shadow_receiver.h"
 
 namespace tribbles {
@@ -20,12 +19,14 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
                           renderer_name_.find("softpipe") != std::string::npos;
     counters_.init(software);
-    settings_ = desc.settings;
-    cores_first_ = settings_->get_bool("render.cores_first");
-    const ShadowSettings shadow = read_shadow_settings(*settings_);
-    const std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    shadow_tunables_ = desc.shadow;
+    cores_first_ = desc.render.cores_first;
+    const std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
     if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
-    FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
+    FurPassDesc fur;
+    fur.shader_dir = desc.shader_dir;
+    fur.tunables = desc.fur;
+    fur.cull = desc.render.cull;
     fur.receiver_defines = receiver;
     if (!fur_.init(fur, error)) return false;
     // Bodies are the fur's opaque cores.
@@ -35,7 +36,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
         room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
         room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
     }
-    if (!shadow_.init(room_bounds, shadow, error)) return false;
+    if (!shadow_.init(room_bounds, desc.shadow, error)) return false;
     if (!sky_.init(desc.shader_dir, error)) return false;
     if (!marker_.init(desc.shader_dir, error)) return false;
     if (desc.overlay && !overlay_.init(desc.shader_dir, error)) return false;
@@ -49,7 +50,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     frame_uniforms_.upload(view);
 
     // Shadow map first: every caster draws itself depth-only from the light.
-    if (shadow_.begin(view, read_shadow_settings(*settings_))) {
+    if (shadow_.begin(view, shadow_tunables_)) {
         const glm::mat4& light = shadow_.light_view_projection();
         int culled = 0;
         const int drawn = bodies_.draw_depth(view, light, counters, &culled);
@@ -87,6 +88,21 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     pass_times_.overlay_ms = clock.lap();
 
     counters_.end_frame();
+}
+
+void Renderer::write_shadow_stats(JsonWriter& j) const {
+    const ShadowStats& s = shadow_.stats();
+    const double renders = s.renders ? double(s.renders) : 1.0;
+    j.value("enabled", shadow_tunables_.enabled)
+        .value("size", shadow_tunables_.size)
+        .value("pcf", shadow_tunables_.pcf)
+        .value("frames", (long long)s.frames)
+        .value("renders", (long long)s.renders)
+        .value("cached", (long long)s.cached)
+        .value("nothing_visible", (long long)s.nothing_visible)
+        .value("casters_drawn", s.casters_drawn / renders)
+        .value("casters_culled", s.casters_culled / renders)
+        .value("texel_mm", s.texel_mm / renders);
 }
 
 gl::GpuFrameResult Renderer::collect_counters() { return counters_.collect(wait_for_counters_); }

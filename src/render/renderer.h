@@ -5,11 +5,13 @@
 #pragma once
 #include <string>
 
+#include "core/json_writer.h"
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
 #include "render/pass_times.h"
+#include "render/render_tunables.h"
 #include "render/fur_pass.h"
 #include "render/light_marker_pass.h"
 #include "render/room_pass.h"
@@ -19,12 +21,12 @@
 
 namespace tribbles {
 
-class Settings;
-
 struct RendererDesc {
     std::string shader_dir;
     const Room* room = nullptr;
-    const Settings* settings = nullptr;
+    FurTunables fur;
+    ShadowTunables shadow;   // enabled, size and pcf shape the init; the rest are per frame (set_shadow)
+    RenderTunables render;
     bool wait_for_counters = false; // headless: read GPU counters every frame
     bool overlay = false;           // build the overlay pass (it may be shown)
 };
@@ -32,13 +34,16 @@ struct RendererDesc {
 class Renderer {
 public:
     bool init(const RendererDesc& desc, std::string* error);
+    // The shadow knobs from the next frame on (benchmark rows, a tweak panel).
+    void set_shadow(const ShadowTunables& shadow) { shadow_tunables_ = shadow; }
     void draw(const FrameView& view, RenderCounters* counters);
     // GPU counters of a finished frame (possibly a few frames old).
     gl::GpuFrameResult collect_counters();
     const char* gl_renderer() const { return renderer_name_.c_str(); }
-    bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
+    // The --stats "shadow" section.
+    void write_shadow_stats(JsonWriter& j) const;
     const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
     // Benchmark only: time every pass of the next frames (costs a glFinish each).
     void set_pass_timing(bool on) { time_passes_ = on; }
@@ -54,7 +59,7 @@ private:
     ShadowPass shadow_;
     SkyPass sky_;
     LightMarkerPass marker_;
-    const Settings* settings_ = nullptr; // shadow.* are re-read every frame (benchmark rows switch them)
+    ShadowTunables shadow_tunables_;
     gl::GpuCounters counters_;
     std::string renderer_name_;
     bool wait_for_counters_ = false;

@@ -4,7 +4,6 @@
 #include <cstdio>
 #include <cstring>
 
-#include "core/settings.h"
 #include "render/shadow_receiver.h"
 
 namespace tribbles {
@@ -18,18 +17,6 @@ struct alignas(16) ShadowBlock { // std140, matches `uniform Shadow` in shaders/
 };
 
 } // namespace
-
-ShadowSettings read_shadow_settings(const Settings& s) {
-    ShadowSettings r;
-    r.enabled = s.get_bool("shadow.enabled");
-    r.size = s.get_int("shadow.size");
-    r.pcf = s.get_int("shadow.pcf");
-    r.slope_bias = s.get_float("shadow.slope_bias");
-    r.constant_bias = s.get_float("shadow.constant_bias");
-    r.normal_bias = s.get_float("shadow.normal_bias");
-    r.cache = s.get_bool("shadow.cache");
-    return r;
-}
 
 void attach_shadow_receiver(GLuint program) {
     const GLuint block = glGetUniformBlockIndex(program, "Shadow");
@@ -46,7 +33,7 @@ std::vector<std::string> shadow_receiver_defines(bool shadows_enabled, int pcf) 
     return {"SHADOW_PCF " + std::to_string(shadows_enabled ? std::clamp(pcf, 1, 7) : 0)};
 }
 
-bool ShadowPass::init(const Aabb& room_bounds, const ShadowSettings& settings, std::string* error) {
+bool ShadowPass::init(const Aabb& room_bounds, const ShadowTunables& settings, std::string* error) {
     room_ = room_bounds;
     settings_ = settings;
     receivers_have_shadows_ = settings.enabled;
@@ -112,7 +99,7 @@ bool ShadowPass::unchanged_since_last_render(const FrameView& view) {
     return same;
 }
 
-bool ShadowPass::begin(const FrameView& view, const ShadowSettings& settings) {
+bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
     settings_ = settings;
     // Receivers built without the lookup would never read the map.
     settings_.enabled = settings.enabled && receivers_have_shadows_;

@@ -26,21 +26,9 @@
 #include "gfx/gl_handles.h"
 #include "light/shadow_frustum.h"
 #include "render/frame_view.h"
+#include "render/render_tunables.h"
 
 namespace tribbles {
-
-class Settings;
-
-struct ShadowSettings {
-    bool enabled = true;        // shadow.enabled
-    int size = 2048;            // shadow.size, texels per side
-    int pcf = 3;                // shadow.pcf, filter box width in texels (1..7), compiled into receivers
-    float slope_bias = 2.0f;    // shadow.slope_bias, glPolygonOffset factor in the caster pass
-    float constant_bias = 2.0f; // shadow.constant_bias, glPolygonOffset units
-    float normal_bias = 1.0f;   // shadow.normal_bias, receiver normal offset in texels
-    bool cache = true;          // shadow.cache
-};
-ShadowSettings read_shadow_settings(const Settings& settings);
 
 // Run totals for --stats.
 struct ShadowStats {
@@ -55,10 +43,10 @@ struct ShadowStats {
 class ShadowPass {
 public:
     // Allocates the map for `settings` (when enabled) and checks the FBO.
-    bool init(const Aabb& room_bounds, const ShadowSettings& settings, std::string* error);
+    bool init(const Aabb& room_bounds, const ShadowTunables& settings, std::string* error);
     // Fits the frustum; true when the map is to be drawn this frame: it is
     // then the bound, cleared render target with depth-only state set.
-    bool begin(const FrameView& view, const ShadowSettings& settings);
+    bool begin(const FrameView& view, const ShadowTunables& settings);
     void end();
     // Casters report what they drew and skipped into the stats.
     void count_casters(int drawn, int culled);
@@ -79,7 +67,7 @@ private:
     gl::Buffer uniforms_;
     int map_size_ = 0;
     Aabb room_{};
-    ShadowSettings settings_;
+    ShadowTunables settings_;
     ShadowFrustum frustum_;
     std::vector<glm::vec4> spheres_;  // reused: bodies as fitting spheres
     std::vector<float> key_, last_key_; // reused: what the last rendered map depended on

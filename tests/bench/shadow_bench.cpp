@@ -22,11 +22,10 @@
 #include <glm/ext/matrix_clip_space.hpp>
 
 #include "physics/physics_world.h"
-#include "demo/tunables.h"
+#include "demo/demo_world.h"
 #include "camera/free_fly_camera.h"
 #include "core/data_paths.h"
 #include "core/image_compare.h"
-#include "core/settings.h"
 #include "core/summary_stats.h"
 #include "light/light_path.h"
 #include "platform/platform.h"
@@ -40,7 +39,7 @@ struct Row {
     std::string name;
     bool enabled;
     int size, pcf;
-    Settings settings;
+    Tunables tunables;
     Renderer renderer;
     std::vector<double> ms, psnr;
     Image image; // this frame's
@@ -83,15 +82,11 @@ int main(int argc, char** argv) {
         r->enabled = enabled;
         r->size = size;
         r->pcf = pcf;
-        register_tunables(r->settings);
-        r->settings.override_value("shadow.enabled", enabled);
-        r->settings.override_value("shadow.size", size);
-        r->settings.override_value("shadow.pcf", pcf);
-        r->settings.override_value("shadow.cache", 0); // every frame measured as if the light moved
-        RendererDesc rd;
-        rd.shader_dir = paths.shaders();
-        rd.room = &room;
-        rd.settings = &r->settings;
+        r->tunables.shadow.enabled = enabled;
+        r->tunables.shadow.size = size;
+        r->tunables.shadow.pcf = pcf;
+        r->tunables.shadow.cache = false; // every frame measured as if the light moved
+        RendererDesc rd = renderer_desc(r->tunables, paths.shaders(), room);
         if (!r->renderer.init(rd, &error)) return false;
         rows.push_back(std::move(r));
         return true;
@@ -106,7 +101,8 @@ int main(int argc, char** argv) {
     std::vector<std::unique_ptr<Row>> still;
     for (int cache : {0, 1}) {
         if (!add(cache ? "2048/3 still, cache on" : "2048/3 still, cache off", true, 2048, 3)) return fail(error);
-        rows.back()->settings.override_value("shadow.cache", cache);
+        rows.back()->tunables.shadow.cache = cache;
+        rows.back()->renderer.set_shadow(rows.back()->tunables.shadow);
         still.push_back(std::move(rows.back()));
         rows.pop_back();
     }

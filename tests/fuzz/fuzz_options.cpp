@@ -30,7 +30,6 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!ok && (error.empty() || error.find('\n') != std::string::npos)) __builtin_trap(); // one line, always
     if (ok) {
         tribbles::Settings settings;
-        tribbles::register_tunables(settings);
         for (const std::string& a : options.assignments) {
             std::string e;
             if (!settings.set_assignment(a, &e) && (e.empty() || e.find('\n') != std::string::npos)) __builtin_trap();

@@ -152,7 +152,6 @@ int main(int argc, char** argv) {
     }
     std::string error;
     Settings settings;
-    register_tunables(settings);
     Quality quality;
     if (!parse_quality(args.quality, &quality)) {
         std::fprintf(stderr, "tribbles-soak: unknown quality '%s'\n", args.quality.c_str());
@@ -178,12 +177,9 @@ int main(int argc, char** argv) {
     wd.music_path = paths.assets() + "/music/tribble_groove.ogg"; // beat on the virtual clock, looping
     DemoWorld world(wd);
     Renderer renderer;
-    RendererDesc rd;
-    rd.shader_dir = paths.shaders();
-    rd.room = &world.room();
-    rd.settings = &settings;
+    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), world.room());
     rd.wait_for_counters = true;
-    if (!renderer.init(rd, &error) || !world.init(settings, &error)) {
+    if (!renderer.init(rd, &error) || !world.init(settings.values(), &error)) {
         std::fprintf(stderr, "tribbles-soak: %s\n", error.c_str());
         return 1;
     }

@@ -47,7 +47,6 @@ TEST_P(HotPath, NoAllocationPerFrameAfterWarmUp) {
     ASSERT_TRUE(platform) << error;
 
     Settings settings;
-    register_tunables(settings);
     Quality q;
     ASSERT_TRUE(parse_quality(GetParam().quality, &q));
     settings.apply_quality(q);
@@ -56,13 +55,10 @@ TEST_P(HotPath, NoAllocationPerFrameAfterWarmUp) {
     wd.music_path = std::string(TRIBBLES_SOURCE_DIR) + "/assets/music/tribble_groove.ogg";
     DemoWorld world(wd);
     Renderer renderer;
-    RendererDesc rd;
-    rd.shader_dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
-    rd.room = &world.room();
-    rd.settings = &settings;
+    RendererDesc rd = renderer_desc(settings.values(), std::string(TRIBBLES_SOURCE_DIR) + "/shaders", world.room());
     rd.wait_for_counters = true;
     ASSERT_TRUE(renderer.init(rd, &error)) << error;
-    ASSERT_TRUE(world.init(settings, &error)) << error;
+    ASSERT_TRUE(world.init(settings.values(), &error)) << error;
 
     FrameView view;
     const InputFrame input;

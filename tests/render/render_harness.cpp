@@ -5,14 +5,13 @@
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
-#include "demo/tunables.h"
+#include "demo/demo_world.h"
 #include "core/image_compare.h"
 
 namespace tribbles::test {
 
 RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments)
     : width_(width), height_(height) {
-    register_tunables(settings_);
     for (const char* a : assignments)
         if (!settings_.set_assignment(a, &error_)) return;
     settings_.apply_quality(Quality::High);
@@ -21,10 +20,7 @@ RenderHarness::RenderHarness(int width, int height, std::initializer_list<const 
     desc.height = height;
     platform_ = create_headless_platform(desc, &error_);
     if (!platform_) return;
-    RendererDesc rd;
-    rd.shader_dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
-    rd.room = &room_;
-    rd.settings = &settings_;
+    RendererDesc rd = renderer_desc(settings_.values(), std::string(TRIBBLES_SOURCE_DIR) + "/shaders", room_);
     rd.wait_for_counters = true;
     ok_ = renderer_.init(rd, &error_);
 }

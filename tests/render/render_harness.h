@@ -6,7 +6,7 @@
 #include <string>
 
 #include "core/image.h"
-#include "core/settings.h"
+#include "demo/tunables.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 #include "scene/room.h"

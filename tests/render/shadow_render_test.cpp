@@ -20,9 +20,8 @@
 #include <glm/matrix.hpp>
 #include <glm/trigonometric.hpp>
 
-#include "demo/tunables.h"
+#include "demo/demo_world.h"
 #include "core/data_paths.h"
-#include "core/settings.h"
 #include "light/light_path.h"
 #include "light/shadow_frustum.h"
 #include "platform/platform.h"
@@ -107,10 +106,8 @@ protected:
         desc.height = kHeight;
         platform_ = create_headless_platform(desc, &error).release();
         ASSERT_NE(platform_, nullptr) << error;
-        settings_ = new Settings;
-        register_tunables(*settings_);
-        settings_->apply_quality(Quality::High);
-        settings_->override_value("fur.enabled", 0); // the ray caster knows spheres, not hair
+        tunables_ = new Tunables(tunables_at(Quality::High));
+        tunables_->fur.enabled = false; // the ray caster knows spheres, not hair
         room_ = new Room;
         rebuild_renderer();
     }
@@ -120,10 +117,7 @@ protected:
         std::string error;
         DataPaths paths;
         ASSERT_TRUE(find_data_paths("tribbles_render_tests", &paths, &error)) << error;
-        RendererDesc rd;
-        rd.shader_dir = paths.shaders();
-        rd.room = room_;
-        rd.settings = settings_;
+        RendererDesc rd = renderer_desc(*tunables_, paths.shaders(), *room_);
         rd.wait_for_counters = true;
         delete renderer_;
         renderer_ = new Renderer;
@@ -132,17 +126,18 @@ protected:
     static void TearDownTestSuite() {
         delete renderer_;
         delete room_;
-        delete settings_;
+        delete tunables_;
         delete platform_;
     }
     void SetUp() override {
-        for (const auto& e : settings_->entries()) settings_->override_value(e.desc.name, e.desc.by_quality[int(Quality::High)]);
-        settings_->override_value("shadow.cache", 0);
-        settings_->override_value("fur.enabled", 0);
+        *tunables_ = tunables_at(Quality::High);
+        tunables_->shadow.cache = false;
+        tunables_->fur.enabled = false;
     }
 
     static Image render(const FrameView& view, RenderCounters* counters = nullptr) {
         RenderCounters local;
+        renderer_->set_shadow(tunables_->shadow);
         renderer_->draw(view, counters ? counters : &local);
         Image img;
         platform_->read_pixels(&img);
@@ -150,14 +145,14 @@ protected:
     }
     static Renders render_three(FrameView view) {
         Renders r;
-        settings_->override_value("shadow.enabled", 1);
+        tunables_->shadow.enabled = true;
         r.on = render(view);
         r.frustum = renderer_->shadow_frustum();
-        settings_->override_value("shadow.enabled", 0);
+        tunables_->shadow.enabled = false;
         r.off = render(view);
         view.light_color = glm::vec3(0);
         r.dark = render(view);
-        settings_->override_value("shadow.enabled", 1);
+        tunables_->shadow.enabled = true;
         return r;
     }
 
@@ -186,12 +181,12 @@ protected:
     }
 
     static Platform* platform_;
-    static Settings* settings_;
+    static Tunables* tunables_;
     static Room* room_;
     static Renderer* renderer_;
 };
 Platform* ShadowRender::platform_ = nullptr;
-Settings* ShadowRender::settings_ = nullptr;
+Tunables* ShadowRender::tunables_ = nullptr;
 Room* ShadowRender::room_ = nullptr;
 Renderer* ShadowRender::renderer_ = nullptr;
 
@@ -342,7 +337,7 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
     };
     const Camera cameras[] = {{{-5.0f, 7.5f, 7.5f}, {0.5f, 0.0f, -0.5f}}, {{4.5f, 1.6f, 4.5f}, {-1.0f, 0.5f, -1.5f}}};
     for (int pcf : {1, 3, 5}) {
-        settings_->override_value("shadow.pcf", pcf);
+        tunables_->shadow.pcf = pcf;
         rebuild_renderer();
         for (const Case& c : lights)
             for (const Camera& cam : cameras) {
@@ -362,7 +357,7 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
                     << a.shadow_wrong << " of " << a.shadow_checked << " shadowed pixels show light";
             }
     }
-    settings_->override_value("shadow.pcf", 3);
+    tunables_->shadow.pcf = 3;
     rebuild_renderer();
 }
 
@@ -376,14 +371,14 @@ TEST_F(ShadowRender, ShadowsDarkenTheFrame) {
 TEST_F(ShadowRender, DisabledShadowsDrawNothing) {
     FrameView v = make_view({0, 2.4f, 5.6f}, {0, 0.8f, 0}, LightPath::from_angles(35, 45));
     v.bodies = some_tribbles();
-    settings_->override_value("shadow.enabled", 0);
+    tunables_->shadow.enabled = false;
     RenderCounters off;
     render(v, &off);
     const std::uint64_t renders_before = renderer_->shadow_stats().renders;
     RenderCounters off2;
     render(v, &off2);
     EXPECT_EQ(renderer_->shadow_stats().renders, renders_before);
-    settings_->override_value("shadow.enabled", 1);
+    tunables_->shadow.enabled = true;
     RenderCounters on;
     render(v, &on);
     EXPECT_EQ(renderer_->shadow_stats().renders, renders_before + 1);
@@ -393,11 +388,11 @@ TEST_F(ShadowRender, DisabledShadowsDrawNothing) {
 TEST_F(ShadowRender, ShadowsOffAtInitBuildReceiversWithoutTheLookup) {
     FrameView v = make_view({0, 2.4f, 5.6f}, {0, 0.8f, 0}, LightPath::from_angles(35, 45));
     v.bodies = some_tribbles();
-    settings_->override_value("shadow.enabled", 0);
+    tunables_->shadow.enabled = false;
     const Image runtime_off = render(v);
     rebuild_renderer();
     const Image built_off = render(v);
-    settings_->override_value("shadow.enabled", 1); // too late: nothing reads a map now
+    tunables_->shadow.enabled = true; // too late: nothing reads a map now
     RenderCounters counters;
     const Image asked_on = render(v, &counters);
     EXPECT_EQ(renderer_->shadow_stats().renders, 0u);
@@ -409,9 +404,9 @@ TEST_F(ShadowRender, ShadowsOffAtInitBuildReceiversWithoutTheLookup) {
 TEST_F(ShadowRender, CacheKeepsTheMapUntilSomethingMoves) {
     FrameView v = make_view({0, 2.4f, 5.6f}, {0, 0.8f, 0}, LightPath::from_angles(35, 45));
     v.bodies = some_tribbles();
-    settings_->override_value("shadow.cache", 0);
+    tunables_->shadow.cache = false;
     const Image fresh = render(v);
-    settings_->override_value("shadow.cache", 1);
+    tunables_->shadow.cache = true;
     const std::uint64_t before = renderer_->shadow_stats().renders, cached_before = renderer_->shadow_stats().cached;
     render(v);
     const Image kept = render(v);

@@ -10,62 +10,68 @@
 namespace tribbles {
 namespace {
 
-Settings settings_of(const std::string& name) {
+Tunables tunables_of(const std::string& name) {
     for (const BenchRowSpec& row : bench_row_specs())
         if (row.name == name) {
-            Settings s;
+            Tunables t;
             std::string error;
-            EXPECT_TRUE(row_settings(row, {}, &s, &error)) << error;
-            return s;
+            EXPECT_TRUE(row_tunables(row, {}, &t, &error)) << error;
+            return t;
         }
     ADD_FAILURE() << "no row " << name;
-    return Settings();
+    return Tunables();
 }
 
 TEST(BenchRows, ReferenceComesFirstAtTheMostAccurateSettings) {
     const std::vector<BenchRowSpec> rows = bench_row_specs();
     ASSERT_FALSE(rows.empty());
     EXPECT_EQ(rows[0].name, "reference");
-    const Settings s = settings_of("reference");
-    EXPECT_EQ(s.get_int("fur.shells"), 128);
-    EXPECT_FALSE(s.get_bool("fur.lod"));
-    EXPECT_FALSE(s.get_bool("cull.enabled"));
-    EXPECT_EQ(s.get_int("fur.shadow_shells"), 128);
-    EXPECT_EQ(s.get_int("shadow.size"), 4096);
-    EXPECT_EQ(s.get_int("shadow.pcf"), 7); // the widest filter the tunable allows
+    const Tunables t = tunables_of("reference");
+    EXPECT_EQ(t.fur.shells, 128);
+    EXPECT_FALSE(t.fur.lod);
+    EXPECT_FALSE(t.render.cull);
+    EXPECT_EQ(t.fur.shadow_shells, 128);
+    EXPECT_EQ(t.shadow.size, 4096);
+    EXPECT_EQ(t.shadow.pcf, 7); // the widest filter the tunable allows
 }
 
 TEST(BenchRows, NaiveDrawsTheOldWayAtHighsImageSettings) {
-    const Settings naive = settings_of("naive"), high = settings_of("high");
-    EXPECT_FALSE(naive.get_bool("fur.instanced"));
-    EXPECT_FALSE(naive.get_bool("fur.lod"));
-    EXPECT_FALSE(naive.get_bool("cull.enabled"));
-    EXPECT_EQ(naive.get_int("fur.shadow_shells"), high.get_int("fur.shells"));
-    for (const char* same : {"fur.shells", "shadow.size", "shadow.pcf"})
-        EXPECT_EQ(naive.get(same), high.get(same)) << same;
+    const Tunables naive = tunables_of("naive"), high = tunables_of("high");
+    EXPECT_FALSE(naive.fur.instanced);
+    EXPECT_FALSE(naive.fur.lod);
+    EXPECT_FALSE(naive.render.cull);
+    EXPECT_EQ(naive.fur.shadow_shells, high.fur.shells);
+    EXPECT_EQ(naive.fur.shells, high.fur.shells);
+    EXPECT_EQ(naive.shadow.size, high.shadow.size);
+    EXPECT_EQ(naive.shadow.pcf, high.shadow.pcf);
 }
 
 TEST(BenchRows, EveryRowIsValidAndNamedOnce) {
     std::set<std::string> names;
     for (const BenchRowSpec& row : bench_row_specs()) {
         EXPECT_TRUE(names.insert(row.name).second) << "twice: " << row.name;
-        Settings s;
+        Tunables t;
         std::string error;
-        EXPECT_NO_THROW(EXPECT_TRUE(row_settings(row, {}, &s, &error)) << error) << row.name;
-        for (const auto& [name, value] : row.set) EXPECT_EQ(s.get(name), value) << row.name << ": " << name;
+        EXPECT_TRUE(row_tunables(row, {}, &t, &error)) << error;
+        // Every value a row sets is one its tunable allows.
+        Settings check;
+        for (const Settings::Entry& e : check.entries()) {
+            EXPECT_GE(e.read(t), e.desc.min) << row.name << ": " << e.desc.name;
+            EXPECT_LE(e.read(t), e.desc.max) << row.name << ": " << e.desc.name;
+        }
     }
     for (const char* needed : {"low", "medium", "high", "naive"}) EXPECT_EQ(names.count(needed), 1u) << needed;
 }
 
 TEST(BenchRows, UserAssignmentsReachEveryRowButTheRowsOwnKnobWins) {
     const BenchRowSpec shells4 = bench_row_specs()[5];
-    Settings s;
+    Tunables t;
     std::string error;
-    ASSERT_TRUE(row_settings(shells4, {"fur.tremble=0.3", "fur.shells=64"}, &s, &error)) << error;
-    EXPECT_FLOAT_EQ(s.get_float("fur.tremble"), 0.3f);
-    EXPECT_EQ(s.get_int("fur.shells"), 4) << shells4.name;
-    Settings fresh;
-    EXPECT_FALSE(row_settings(shells4, {"no.such=1"}, &fresh, &error));
+    ASSERT_TRUE(row_tunables(shells4, {"fur.tremble=0.3", "fur.shells=64"}, &t, &error)) << error;
+    EXPECT_FLOAT_EQ(t.fur.tremble, 0.3f);
+    EXPECT_EQ(t.fur.shells, 4) << shells4.name;
+    Tunables fresh;
+    EXPECT_FALSE(row_tunables(shells4, {"no.such=1"}, &fresh, &error));
 }
 
 } // namespace

@@ -3,23 +3,18 @@
 #include <stdexcept>
 
 #include "demo/tunables.h"
-#include "core/settings.h"
 
 using namespace tribbles;
 
 namespace {
-Settings demo_settings() {
-    Settings s;
-    register_tunables(s);
-    return s;
-}
+Settings demo_settings() { return Settings(); }
 } // namespace
 
 TEST(Settings, EverySpecTunableExists) {
     const Settings s = demo_settings();
     for (const char* name : {"fur.shells", "fur.lod", "shadow.enabled", "shadow.size", "shadow.pcf", "cull.enabled",
                              "physics.hz"})
-        EXPECT_TRUE(s.has(name)) << name;
+        EXPECT_NE(s.find(name), nullptr) << name;
 }
 
 TEST(Settings, EveryTunableIsDescribedAndItsPresetsAreInRange) {
@@ -39,10 +34,10 @@ TEST(Settings, EveryTunableIsDescribedAndItsPresetsAreInRange) {
 TEST(Settings, QualityPresetsApply) {
     Settings s = demo_settings();
     s.apply_quality(Quality::Low);
-    EXPECT_EQ(s.get_int("fur.shells"), 8);
+    EXPECT_EQ(s.values().fur.shells, 8);
     s.apply_quality(Quality::Reference);
-    EXPECT_EQ(s.get_int("fur.shells"), 128);
-    EXPECT_FALSE(s.get_bool("cull.enabled"));
+    EXPECT_EQ(s.values().fur.shells, 128);
+    EXPECT_FALSE(s.values().render.cull);
 }
 
 TEST(Settings, ExplicitValuesWinOverPresets) {
@@ -50,8 +45,8 @@ TEST(Settings, ExplicitValuesWinOverPresets) {
     std::string error;
     ASSERT_TRUE(s.set_assignment("fur.shells=12", &error)) << error;
     s.apply_quality(Quality::Reference);
-    EXPECT_EQ(s.get_int("fur.shells"), 12);
-    EXPECT_EQ(s.get_int("shadow.size"), 4096);
+    EXPECT_EQ(s.values().fur.shells, 12);
+    EXPECT_EQ(s.values().shadow.size, 4096);
 }
 
 TEST(Settings, AcceptsBoolSpellings) {
@@ -59,11 +54,11 @@ TEST(Settings, AcceptsBoolSpellings) {
     std::string error;
     for (const char* v : {"0", "off", "false"}) {
         ASSERT_TRUE(s.set("fur.lod", v, &error));
-        EXPECT_FALSE(s.get_bool("fur.lod"));
+        EXPECT_FALSE(s.values().fur.lod);
     }
     for (const char* v : {"1", "on", "true"}) {
         ASSERT_TRUE(s.set("fur.lod", v, &error));
-        EXPECT_TRUE(s.get_bool("fur.lod"));
+        EXPECT_TRUE(s.values().fur.lod);
     }
 }
 
@@ -87,16 +82,43 @@ TEST(Settings, RejectsBadValuesWithOneLine) {
 }
 
 TEST(Settings, UnknownNameInCodeIsAProgrammingError) {
-    const Settings s = demo_settings();
-    EXPECT_THROW(s.get("fur.shell"), std::logic_error);
+    Settings s = demo_settings();
+    EXPECT_EQ(s.find("fur.shell"), nullptr);
+    EXPECT_THROW(s.override_value("fur.shell", 1), std::logic_error);
+}
+
+// The walkable view and the typed structs are one set of values: a write
+// through either is seen by the other, for every knob.
+TEST(Settings, TheWalkableViewReadsAndWritesTheTypedStructs) {
+    Settings s = demo_settings();
+    s.override_value("shadow.constant_bias", 7.5);
+    EXPECT_EQ(s.values().shadow.constant_bias, 7.5f);
+    s.values().fur.tremble = 0.25f;
+    EXPECT_FLOAT_EQ(float(s.value(*s.find("fur.tremble"))), 0.25f);
+    for (const Settings::Entry& e : s.entries()) {
+        const double v = e.desc.kind == TunableKind::Bool ? 1 - s.value(e) : e.desc.max;
+        s.override_value(e, v);
+        EXPECT_EQ(s.value(e), v) << e.desc.name;
+        EXPECT_EQ(e.read(s.values()), v) << e.desc.name;
+    }
+}
+
+// A default-constructed struct is the high preset, so code that builds one
+// without the registry runs what `--quality high` runs.
+TEST(Settings, TheDefaultsAreTheHighPreset) {
+    Settings s = demo_settings();
+    s.apply_quality(Quality::Low);
+    s.apply_quality(Quality::High);
+    const Tunables defaults;
+    for (const Settings::Entry& e : s.entries()) EXPECT_EQ(e.read(defaults), s.value(e)) << e.desc.name;
 }
 
 TEST(Settings, OverrideClampsToRange) {
     Settings s = demo_settings();
     s.override_value("fur.shells", 1e9);
-    EXPECT_EQ(s.get_int("fur.shells"), 128);
+    EXPECT_EQ(s.values().fur.shells, 128);
     s.override_value("fur.shells", 3.6);
-    EXPECT_EQ(s.get_int("fur.shells"), 4);
+    EXPECT_EQ(s.values().fur.shells, 4);
 }
 
 TEST(Settings, QuotedValuesStayOnOneLine) {

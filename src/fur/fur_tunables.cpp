@@ -1,0 +1,27 @@
+#include "fur/fur_tunables.h"
+
+namespace tribbles {
+
+const TunableTable<FurTunables>& fur_tunable_table() {
+    using T = FurTunables;
+    static const TunableTable<T> table = {
+        // member                  name                      min  max   low   med   ref
+        {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
+         "draw fur shells at all (0: bare cores, to see what the fur costs)"},
+        {&T::shells,               "fur.shells",             1,   128, {8,    16,   128},
+         "fur shells per tribble at full detail: more is finer hair and more fragments"},
+        {&T::lod,                  "fur.lod",                0,   1,   {1,    1,    0},
+         "fewer shells for tribbles that cover fewer pixels"},
+        {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  0.75, 4},
+         "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
+        {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {1,    2,    128},
+         "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
+        {&T::instanced,            "fur.instanced",          0,   1,   {1,    1,    1},
+         "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
+        {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
+         "how far hair tips tremble on a full beat, in fur depths"},
+    };
+    return table;
+}
+
+} // namespace tribbles

@@ -1,0 +1,21 @@
+// The fur's knobs (fur.*): how many shells, their level of detail, what the
+// shadow pass draws, how hair trembles. Defaults are the `high` preset; the
+// table beside them names them and gives the other presets.
+#pragma once
+#include "core/tunable.h"
+
+namespace tribbles {
+
+struct FurTunables {
+    bool enabled = true;              // fur.enabled: draw shells at all
+    int shells = 32;                  // fur.shells: shells per tribble at full detail
+    bool lod = true;                  // fur.lod: fewer shells for smaller tribbles
+    float lod_shells_per_pixel = 1;   // fur.lod_shells_per_pixel
+    int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
+    bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
+    float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
+};
+
+const TunableTable<FurTunables>& fur_tunable_table();
+
+} // namespace tribbles

@@ -1,0 +1,44 @@
+#include "render/render_tunables.h"
+
+namespace tribbles {
+
+const TunableTable<ShadowTunables>& shadow_tunable_table() {
+    using T = ShadowTunables;
+    static const TunableTable<T> table = {
+        // member           name                    min  max    low   med   ref
+        {&T::enabled,       "shadow.enabled",       0,   1,    {1,    1,    1},
+         "render the shadow map (set at start-up; off: the pass and the lookups cost nothing)"},
+        // The knee (README, shadow sweep): 2048/3 is within 0.3 dB of 4096/3
+        // at two thirds of its cost; below 2048 the error grows fast.
+        {&T::size,          "shadow.size",          512, 4096, {1024, 2048, 4096},
+         "shadow map resolution in texels per side: sharper shadows, more memory and fill"},
+        {&T::pcf,           "shadow.pcf",           1,   7,    {1,    1,    7},
+         "shadow filter box width in texels (set at start-up): softer edges, (k/2+1)^2 lookups per pixel"},
+        {&T::slope_bias,    "shadow.slope_bias",    0,   16,   {2,    2,    2},
+         "caster depth pushed back by its slope (glPolygonOffset factor): less acne, later contact"},
+        {&T::constant_bias, "shadow.constant_bias", 0,   1000, {4,    4,    4},
+         "caster depth pushed back by a constant (glPolygonOffset units): less acne, later contact"},
+        {&T::normal_bias,   "shadow.normal_bias",   0,   8,    {1,    1,    1},
+         "receiver lookup moved off the surface by this many texels where light grazes: no acne, thinner contact"},
+        {&T::cache,         "shadow.cache",         0,   1,    {1,    1,    0},
+         "keep the shadow map while light, frustum and casters are unchanged (no cost to the image)"},
+    };
+    return table;
+}
+
+const TunableTable<RenderTunables>& render_tunable_table() {
+    using T = RenderTunables;
+    static const TunableTable<T> table = {
+        {&T::cull,             "cull.enabled",       0, 1, {1, 1, 0},
+         "skip tribbles outside the view frustum"},
+        {&T::cores_first,      "render.cores_first", 0, 1, {1, 1, 1},
+         "draw the opaque cores before the room, so the walls behind them fail the depth test unshaded"},
+        {&T::overlay,          "overlay.enabled",    0, 1, {1, 1, 1},
+         "overlay in a window (frame time, camera mode, beat meter, key help): one small blended draw"},
+        {&T::overlay_headless, "overlay.headless",   0, 1, {0, 0, 0},
+         "overlay headless too (off: golden and benchmark frames hold no text that varies with timing)"},
+    };
+    return table;
+}
+
+} // namespace tribbles

@@ -1,0 +1,29 @@
+// The renderer's knobs: the shadow map (shadow.*) and what the passes skip
+// or show (cull.enabled, render.cores_first, overlay.*). Defaults are the
+// `high` preset; the tables beside them name them and give the other presets.
+#pragma once
+#include "core/tunable.h"
+
+namespace tribbles {
+
+struct ShadowTunables {
+    bool enabled = true;        // shadow.enabled (at init; off later: the pass is skipped)
+    int size = 2048;            // shadow.size, texels per side
+    int pcf = 3;                // shadow.pcf, filter box width in texels (1..7), compiled into receivers
+    float slope_bias = 2;       // shadow.slope_bias, glPolygonOffset factor in the caster pass
+    float constant_bias = 4;    // shadow.constant_bias, glPolygonOffset units
+    float normal_bias = 1;      // shadow.normal_bias, receiver normal offset in texels
+    bool cache = true;          // shadow.cache: keep the map while nothing it shows changed
+};
+
+struct RenderTunables {
+    bool cull = true;             // cull.enabled: skip tribbles outside the view frustum
+    bool cores_first = true;      // render.cores_first: opaque cores before the room
+    bool overlay = true;          // overlay.enabled: in a window
+    bool overlay_headless = false; // overlay.headless
+};
+
+const TunableTable<ShadowTunables>& shadow_tunable_table();
+const TunableTable<RenderTunables>& render_tunable_table();
+
+} // namespace tribbles
