@@ -54,7 +54,7 @@ void main() {
 #ifdef FUR_DEPTH_ONLY
     // Two mip levels coarser: single hair tips are thinner than a shadow
     // texel and would alias into speckles; the filtered texel's hair density
-    // against the 0.1 threshold gives the shadow a soft, solid rim instead.
+    // against the 0.03 threshold gives the shadow a soft, solid rim instead.
     vec4 hair = texture(u_hair, v_hair_uvw, 2.0);
 #else
     vec4 hair = texture(u_hair, v_hair_uvw);

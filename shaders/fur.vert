@@ -4,6 +4,7 @@
 // (gravity + motion, already in model space) and the beat's tremble, more the
 // farther out the shell: fur/fur_bend.cpp is the reference of this math.
 #include "frame.glsl"
+#include "instance.glsl"
 #ifndef FUR_DEPTH_ONLY
 // Fur is lit per fragment but shadowed per shell vertex: the lookup (k x k
 // taps) would otherwise run on every fragment of every shell, and a soft
@@ -13,11 +14,9 @@
 
 layout(location = 0) in vec3 a_position;     // unit sphere point = its normal
 layout(location = 3) in vec2 a_uv;           // position within the cube face, 0..1
-layout(location = 4) in vec4 i_position_radius;
-layout(location = 5) in vec4 i_orientation;  // xyzw quaternion, model to world
 layout(location = 6) in vec4 i_bend_height;  // xyz bend in fur depths (model space), w shell height 0..1
 layout(location = 7) in vec4 i_color_fade;   // rgb base colour, a fade-in of this shell
-layout(location = 8) in vec4 i_alpha;        // x: opacity exponent (reference shells / shells), z: 1 / shells
+layout(location = 8) in vec4 i_alpha;        // x: opacity exponent (reference shells / shells), z: 1 / shells (y, w unused)
 
 uniform int u_face_vertices;   // vertices per cube face: face = gl_VertexID / this
 uniform float u_core;          // core radius / radius
@@ -39,8 +38,6 @@ out float v_fade;
 out float v_exponent;
 out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
-
-vec3 rotate(vec4 q, vec3 v) { return v + 2.0 * cross(q.xyz, cross(q.xyz, v) + q.w * v); }
 
 // The same smooth field as tremble_direction() in fur/fur_bend.cpp.
 vec3 tremble_direction(vec3 n, float time) {

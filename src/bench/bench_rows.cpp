@@ -83,7 +83,8 @@ bool row_tunables(const BenchRowSpec& row, const std::vector<std::string>& assig
 
 std::vector<std::pair<std::string, double>> tunable_differences(const Tunables& from, const Tunables& to) {
     std::vector<std::pair<std::string, double>> out;
-    for (const Settings::Entry& e : Settings().entries())
+    const Settings registry;
+    for (const Settings::Entry& e : registry.entries())
         if (e.read(from) != e.read(to)) out.emplace_back(e.desc.name, e.read(to));
     return out;
 }

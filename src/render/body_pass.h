@@ -9,36 +9,45 @@
 #include <glm/mat4x4.hpp>
 
 #include "gfx/gpu_mesh.h"
+#include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/instance_records.h"
 
 namespace tribbles {
 
 struct Frustum;
 
-struct BodyPass {
-    gl::Program program, depth_program;
-    GLint depth_matrix = -1;        // u_caster_view_projection in depth_program
-    gl::GpuMesh sphere, shadow_sphere; // full detail; coarse for the shadow map
-    gl::Buffer instances;           // per-instance data, refilled each frame
-    std::vector<float> staging;     // reused host copy (no per-frame allocation)
-    bool cull = true;               // cull.enabled
-    float radius_scale = 1.0f;      // drawn radius / physics radius (the fur's core)
+struct BodyPassDesc {
+    std::string shader_dir;
+    bool cull = true;                          // cull.enabled
+    float radius_scale = 1.0f;                 // drawn radius / physics radius (the fur's core)
+    std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
+};
 
-    // `radius_scale`: drawn radius / physics radius (the fur's core);
-    // `receiver_defines`: shadow_receiver_defines() for the lit program.
-    bool init(const std::string& shader_dir, bool cull_enabled, float radius_scale,
-              const std::vector<std::string>& receiver_defines, std::string* error);
-    void draw(const FrameView& view, RenderCounters* counters);
-    // Into the bound shadow map (ShadowPass::begin): depth only, from the light.
-    // Returns how many bodies it drew; *culled gets how many it skipped.
-    int draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters,
-                   int* culled);
+class BodyPass {
+public:
+    bool init(const BodyPassDesc& desc, std::string* error);
+    // Main pass into `target` (Renderer: the frame's framebuffer, depth
+    // tested and written, back faces culled), which it draws with as it is.
+    void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
+    // Into the shadow map with the caster state `target` (ShadowPass::caster_state):
+    // depth only, from the light. Returns how many bodies it drew; *culled
+    // gets how many it skipped.
+    int draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
+                   RenderCounters* counters, int* culled);
 
 private:
-    // Fills `staging` with the bodies inside `frustum` (all when !use_frustum).
+    // Fills `staging_` with the bodies inside `frustum` (all when !use_frustum).
     int gather(const FrameView& view, const Frustum& frustum, bool use_frustum, int* culled);
     void draw_instances(const gl::GpuMesh& mesh, int count, RenderCounters* counters);
+
+    BodyPassDesc desc_;
+    gl::Program program_, depth_program_;
+    GLint depth_matrix_ = -1;             // u_caster_view_projection in depth_program_
+    gl::GpuMesh sphere_, shadow_sphere_;  // full detail; coarse for the shadow map
+    gl::Buffer instances_;                // per-instance records, refilled each frame
+    std::vector<BodyInstanceRecord> staging_; // reused host copy (no per-frame allocation)
 };
 
 } // namespace tribbles

@@ -16,8 +16,6 @@ namespace {
 // every shell vertex is shaded once per shell, so shells are coarser than the
 // core (16). 10 gives 726 vertices a shell.
 constexpr int kShellSubdivisions = 10;
-// Per instance: position+radius, orientation, bend+height, colour+fade, alpha exponent.
-constexpr int kFloatsPerInstance = 20;
 constexpr GLuint kHairUnit = 0;
 
 } // namespace
@@ -38,13 +36,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     shell_ = gl::upload_mesh(sphere, "fur shell");
     glBindVertexArray(shell_.vao.get());
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
-    for (GLuint i = 0; i < 5; ++i) {
-        const GLuint location = gl::attrib::kFirstInstance + i;
-        glEnableVertexAttribArray(location);
-        glVertexAttribPointer(location, 4, GL_FLOAT, GL_FALSE, kFloatsPerInstance * sizeof(float),
-                              reinterpret_cast<void*>(i * 4 * sizeof(float)));
-        glVertexAttribDivisor(location, 1);
-    }
+    gl::enable_instance_attributes(instance_layout::kFurLayout);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 
@@ -76,14 +68,6 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     return true;
 }
 
-void FurPass::prepare(const FrameView& view) {
-    if (!desc_.tunables.enabled) {
-        main_.count = 0;
-        return;
-    }
-    fill_instances(view, nullptr, &main_);
-}
-
 void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out) {
     const bool shadow = light_vp != nullptr;
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
@@ -94,7 +78,7 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
 
     // Room for every tribble at the most shells once, so no frame allocates
     // when the camera comes close or the crowd comes into view.
-    const std::size_t most = view.bodies.size() * std::size_t(shell_instances(lod_.max_shells)) * kFloatsPerInstance;
+    const std::size_t most = view.bodies.size() * std::size_t(shell_instances(lod_.max_shells));
     if (out->data.capacity() < most) out->data.reserve(most);
     if (visible_.capacity() < view.bodies.size()) visible_.reserve(view.bodies.size());
     visible_.clear();
@@ -117,15 +101,11 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
         const glm::vec3 bend = fur_bend(view.gravity, b.velocity_mean, b.orientation, bend_);
         const float exponent = desc_.reference_shells / v.shells;
         const int n = shell_instances(v.shells);
-        for (int s = 0; s < n; ++s) { // inner to outer
-            const float data[kFloatsPerInstance] = {
-                b.position.x, b.position.y, b.position.z, b.radius,
-                b.orientation.x, b.orientation.y, b.orientation.z, b.orientation.w,
-                bend.x, bend.y, bend.z, shell_height(s, v.shells),
-                b.color.r, b.color.g, b.color.b, shell_fade(s, v.shells),
-                exponent, float(b.id % 1024u), 1.0f / v.shells, 0};
-            out->data.insert(out->data.end(), data, data + kFloatsPerInstance);
-        }
+        const glm::quat& q = b.orientation;
+        for (int s = 0; s < n; ++s) // inner to outer
+            out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w),
+                                 glm::vec4(bend, shell_height(s, v.shells)), glm::vec4(b.color, shell_fade(s, v.shells)),
+                                 glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
         out->count += n;
     }
 }
@@ -135,7 +115,8 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(list.data.size() * sizeof(float)), list.data.data(), GL_STREAM_DRAW);
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(list.data.size() * sizeof(FurInstanceRecord)), list.data.data(),
+                 GL_STREAM_DRAW);
     glBindVertexArray(shell_.vao.get());
     if (desc_.tunables.instanced) {
         glDrawElementsInstanced(GL_TRIANGLES, shell_.index_count, GL_UNSIGNED_INT, nullptr, list.count);
@@ -144,51 +125,40 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
         // The 2007 way: one draw call per shell (re-pointing the instance
         // attributes at each shell's record).
         for (int i = 0; i < list.count; ++i) {
-            for (GLuint a = 0; a < 5; ++a)
-                glVertexAttribPointer(gl::attrib::kFirstInstance + a, 4, GL_FLOAT, GL_FALSE,
-                                      kFloatsPerInstance * sizeof(float),
-                                      reinterpret_cast<void*>((std::size_t(i) * kFloatsPerInstance + a * 4) * sizeof(float)));
+            gl::point_instance_attributes(instance_layout::kFurLayout, std::size_t(i));
             glDrawElementsInstanced(GL_TRIANGLES, shell_.index_count, GL_UNSIGNED_INT, nullptr, 1);
         }
-        for (GLuint a = 0; a < 5; ++a)
-            glVertexAttribPointer(gl::attrib::kFirstInstance + a, 4, GL_FLOAT, GL_FALSE,
-                                  kFloatsPerInstance * sizeof(float), reinterpret_cast<void*>(a * 4 * sizeof(float)));
+        gl::point_instance_attributes(instance_layout::kFurLayout, 0);
         counters->draw_calls += list.count;
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void FurPass::draw(RenderCounters* counters) {
+void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
+    main_.count = 0;
+    if (desc_.tunables.enabled) fill_instances(view, nullptr, &main_);
     counters->shells_drawn += main_.count;
     if (main_.count == 0) return;
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LEQUAL);
-    glDepthMask(GL_FALSE); // shells blend; they never hide each other by depth
-    glEnable(GL_BLEND);
-    // Colour blends; destination alpha stays 1 (the frame is opaque).
-    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
-    glEnable(GL_CULL_FACE);
-    glCullFace(GL_BACK);
+    gl::PassState s = target;
+    s.depth_test = gl::DepthTest::LessEqual;
+    s.depth_write = false;      // shells blend; they never hide each other by depth
+    s.blend = gl::Blend::Over;  // destination alpha stays 1 (the frame is opaque)
+    gl::apply(s);
     draw_instances(program_, main_, counters);
-    glDepthMask(GL_TRUE);
-    glDisable(GL_BLEND);
 }
 
-void FurPass::draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters) {
+void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
+                         RenderCounters* counters) {
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.tunables.enabled) return;
     fill_instances(view, &light_view_projection, &shadow_);
     if (shadow_.count > 0) {
-        glEnable(GL_DEPTH_TEST);
-        glDepthFunc(GL_LESS);
-        glDepthMask(GL_TRUE);
-        glDisable(GL_BLEND);
-        // Only the side facing the light: the far side of a closed shell lies
-        // in the core's own shadow, and drawing it doubled the pass's cost.
-        glEnable(GL_CULL_FACE);
-        glCullFace(GL_BACK);
+        // Back faces culled (the caster state): only the side facing the
+        // light; the far side of a closed shell lies in the core's own
+        // shadow, and drawing it doubled the pass's cost.
+        gl::apply(target);
         glUseProgram(depth_program_.get());
         glUniformMatrix4fv(gl::uniform(depth_program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
         draw_instances(depth_program_, shadow_, counters);

@@ -13,8 +13,10 @@
 #include "fur/fur_lod.h"
 #include "fur/fur_tunables.h"
 #include "gfx/gpu_mesh.h"
+#include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/instance_records.h"
 
 namespace tribbles {
 
@@ -36,14 +38,15 @@ struct FurPassDesc {
 class FurPass {
 public:
     bool init(const FurPassDesc& desc, std::string* error);
-    // Update side: culls, sorts, picks shell counts, fills the instance list.
-    void prepare(const FrameView& view);
-    // Main pass, after every opaque surface.
-    void draw(RenderCounters* counters);
-    // Shadow pass: shells write depth only where their alpha exceeds 0.1 (the
-    // seed's threshold), with at most `shadow_shells` shells per tribble.
-    void draw_depth(const FrameView& view, const glm::mat4& light_view_projection, RenderCounters* counters);
-    const FurShape& shape() const { return desc_.shape; }
+    // Main pass into `target`'s framebuffer, after every opaque surface:
+    // culls, sorts, picks shell counts, fills the instance list and draws
+    // the shells blended over what is there, testing depth without writing it.
+    void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
+    // Shadow pass with the caster state `target`: shells write depth where
+    // their hair coverage exceeds 0.03 (shaders/fur.frag), with at most
+    // fur.shadow_shells shells per tribble.
+    void draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
+                    RenderCounters* counters);
 
 private:
     struct Visible {
@@ -51,9 +54,9 @@ private:
         int body;        // index into FrameView::bodies
         float shells;    // real-valued shell count
     };
-    // Instance records of one pass (20 floats each), reused frame to frame.
+    // Instance records of one pass, reused frame to frame.
     struct InstanceList {
-        std::vector<float> data;
+        std::vector<FurInstanceRecord> data;
         int count = 0;
     };
     // shadow: cull against the light's frustum (light_vp) and cap the shell count.

@@ -5,31 +5,29 @@
 
 namespace tribbles {
 
-bool LightMarkerPass::init(const std::string& shader_dir, std::string* error) {
-    program = gl::build_program({shader_dir, "light_marker", {}}, error);
-    if (!program) return false;
-    FrameUniforms::attach(program);
-    marker_uniform = gl::uniform(program, "u_marker");
-    empty = gl::make_vertex_array("light marker (no attributes)");
+bool LightMarkerPass::init(const LightMarkerPassDesc& desc, std::string* error) {
+    desc_ = desc;
+    program_ = gl::build_program({desc.shader_dir, "light_marker", {}}, error);
+    if (!program_) return false;
+    FrameUniforms::attach(program_);
+    marker_uniform_ = gl::uniform(program_, "u_marker");
+    empty_ = gl::make_vertex_array("light marker (no attributes)");
     glBindVertexArray(0);
     return true;
 }
 
-void LightMarkerPass::draw(const FrameView& view, RenderCounters* counters) const {
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_ONE, GL_ONE); // light adds up
-    glUseProgram(program.get());
-    glUniform4f(marker_uniform, view.light_marker.x, view.light_marker.y, view.light_marker.z, radius);
-    glBindVertexArray(empty.get());
+void LightMarkerPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) const {
+    gl::PassState s = target;
+    s.depth_write = false;
+    s.cull = gl::Cull::Off;
+    s.blend = gl::Blend::Add; // light adds up
+    gl::apply(s);
+    glUseProgram(program_.get());
+    glUniform4f(marker_uniform_, view.light_marker.x, view.light_marker.y, view.light_marker.z, desc_.radius);
+    glBindVertexArray(empty_.get());
     glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     counters->draw_calls += 1;
     glBindVertexArray(0);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
 }
 
 } // namespace tribbles

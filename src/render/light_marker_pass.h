@@ -5,18 +5,27 @@
 #include <string>
 
 #include "gfx/gl_handles.h"
+#include "gfx/pass_state.h"
 #include "render/frame_view.h"
 
 namespace tribbles {
 
-struct LightMarkerPass {
-    gl::Program program;
-    gl::VertexArray empty; // core profile needs a bound VAO even without attributes
-    GLint marker_uniform = -1;
-    float radius = 1.2f;   // metres, halo included
+struct LightMarkerPassDesc {
+    std::string shader_dir;
+    float radius = 1.2f; // metres, halo included
+};
 
-    bool init(const std::string& shader_dir, std::string* error);
-    void draw(const FrameView& view, RenderCounters* counters) const;
+class LightMarkerPass {
+public:
+    bool init(const LightMarkerPassDesc& desc, std::string* error);
+    // Into `target`'s framebuffer, after the opaque passes.
+    void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) const;
+
+private:
+    LightMarkerPassDesc desc_;
+    gl::Program program_;
+    gl::VertexArray empty_; // core profile needs a bound VAO even without attributes
+    GLint marker_uniform_ = -1;
 };
 
 } // namespace tribbles

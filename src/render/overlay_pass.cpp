@@ -7,14 +7,14 @@
 
 namespace tribbles {
 
-bool OverlayPass::init(const std::string& shader_dir, std::string* error) {
-    program = gl::build_program({shader_dir, "overlay", {}}, error);
-    if (!program) return false;
-    pixel_to_ndc = gl::uniform(program, "u_pixel_to_ndc");
-    staging.reserve(std::size_t(kMaxQuads) * 4);
+bool OverlayPass::init(const OverlayPassDesc& desc, std::string* error) {
+    program_ = gl::build_program({desc.shader_dir, "overlay", {}}, error);
+    if (!program_) return false;
+    pixel_to_ndc_ = gl::uniform(program_, "u_pixel_to_ndc");
+    staging_.reserve(std::size_t(kMaxQuads) * 4);
 
-    vao = gl::make_vertex_array("overlay");
-    vertices = gl::make_buffer(GL_ARRAY_BUFFER, "overlay vertices");
+    vao_ = gl::make_vertex_array("overlay");
+    vertices_ = gl::make_buffer(GL_ARRAY_BUFFER, "overlay vertices");
     glEnableVertexAttribArray(0);
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, sizeof(OverlayVertex), reinterpret_cast<void*>(0));
     glEnableVertexAttribArray(1);
@@ -25,7 +25,7 @@ bool OverlayPass::init(const std::string& shader_dir, std::string* error) {
     quad_indices.reserve(std::size_t(kMaxQuads) * 6);
     for (std::uint32_t q = 0; q < std::uint32_t(kMaxQuads); ++q)
         for (std::uint32_t i : {0u, 1u, 2u, 0u, 2u, 3u}) quad_indices.push_back(q * 4 + i);
-    indices = gl::make_buffer(GL_ELEMENT_ARRAY_BUFFER, "overlay indices");
+    indices_ = gl::make_buffer(GL_ELEMENT_ARRAY_BUFFER, "overlay indices");
     glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(quad_indices.size() * sizeof(std::uint32_t)),
                  quad_indices.data(), GL_STATIC_DRAW);
     glBindVertexArray(0);
@@ -33,30 +33,26 @@ bool OverlayPass::init(const std::string& shader_dir, std::string* error) {
     return true;
 }
 
-void OverlayPass::draw(const FrameView& view, RenderCounters* counters) {
-    const int quads = build_overlay(view.overlay, view.beat, view.width, view.height, kMaxQuads, &staging);
+void OverlayPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
+    const int quads = build_overlay(view.overlay, view.beat, view.width, view.height, kMaxQuads, &staging_);
     if (quads == 0) return;
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, view.width, view.height);
-    glDisable(GL_DEPTH_TEST);
-    glDepthMask(GL_FALSE);
-    glDisable(GL_CULL_FACE); // stb_easy_font's quads come in either winding
-    glDisable(GL_SCISSOR_TEST);
-    glEnable(GL_BLEND);
-    glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-    glUseProgram(program.get());
-    glUniform2f(pixel_to_ndc, 2.0f / float(view.width), 2.0f / float(view.height));
-    glBindBuffer(GL_ARRAY_BUFFER, vertices.get());
+    gl::PassState s = target;
+    s.depth_test = gl::DepthTest::Off;
+    s.depth_write = false;
+    s.cull = gl::Cull::Off; // stb_easy_font's quads come in either winding
+    s.blend = gl::Blend::OverAlpha;
+    gl::apply(s);
+    glUseProgram(program_.get());
+    glUniform2f(pixel_to_ndc_, 2.0f / float(view.width), 2.0f / float(view.height));
+    glBindBuffer(GL_ARRAY_BUFFER, vertices_.get());
     // Orphan and refill: fresh storage instead of a wait for last frame's draw.
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging.size() * sizeof(OverlayVertex)), staging.data(), GL_STREAM_DRAW);
-    glBindVertexArray(vao.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(staging_.size() * sizeof(OverlayVertex)), staging_.data(), GL_STREAM_DRAW);
+    glBindVertexArray(vao_.get());
     glDrawElements(GL_TRIANGLES, quads * 6, GL_UNSIGNED_INT, nullptr);
     counters->draw_calls += 1;
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glDisable(GL_BLEND);
-    glDepthMask(GL_TRUE);
 }
 
 } // namespace tribbles

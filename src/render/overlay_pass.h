@@ -7,22 +7,30 @@
 #include <vector>
 
 #include "gfx/gl_handles.h"
+#include "gfx/pass_state.h"
 #include "render/frame_view.h"
 #include "render/overlay_layout.h"
 
 namespace tribbles {
 
-struct OverlayPass {
+struct OverlayPassDesc {
+    std::string shader_dir;
+};
+
+class OverlayPass {
+public:
     static constexpr int kMaxQuads = 8192; // the help panel needs ~2500
 
-    gl::Program program;
-    gl::VertexArray vao;
-    gl::Buffer vertices, indices;
-    std::vector<OverlayVertex> staging; // reserved once: kMaxQuads * 4
-    GLint pixel_to_ndc = -1;
+    bool init(const OverlayPassDesc& desc, std::string* error);
+    // Over the finished frame in `target`'s framebuffer: no depth, blended.
+    void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
 
-    bool init(const std::string& shader_dir, std::string* error);
-    void draw(const FrameView& view, RenderCounters* counters);
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    gl::Buffer vertices_, indices_;
+    std::vector<OverlayVertex> staging_; // reserved once: kMaxQuads * 4
+    GLint pixel_to_ndc_ = -1;
 };
 
 } // namespace tribbles

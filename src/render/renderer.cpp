@@ -22,7 +22,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     shadow_tunables_ = desc.shadow;
     cores_first_ = desc.render.cores_first;
     const std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
-    if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
+    if (!room_.init({desc.shader_dir, desc.room, receiver}, error)) return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;
     fur.tunables = desc.fur;
@@ -30,16 +30,18 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     fur.receiver_defines = receiver;
     if (!fur_.init(fur, error)) return false;
     // Bodies are the fur's opaque cores.
-    if (!bodies_.init(desc.shader_dir, fur.cull, fur.shape.core_fraction, receiver, error)) return false;
-    Aabb room_bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+    if (!bodies_.init({desc.shader_dir, desc.render.cull, fur.shape.core_fraction, receiver}, error)) return false;
+    ShadowPassDesc shadow;
+    shadow.room_bounds = Aabb{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
     for (const Box& b : desc.room->boxes()) {
-        room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
-        room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
+        shadow.room_bounds.min = glm::min(shadow.room_bounds.min, b.center - b.half_extents);
+        shadow.room_bounds.max = glm::max(shadow.room_bounds.max, b.center + b.half_extents);
     }
-    if (!shadow_.init(room_bounds, desc.shadow, error)) return false;
-    if (!sky_.init(desc.shader_dir, error)) return false;
-    if (!marker_.init(desc.shader_dir, error)) return false;
-    if (desc.overlay && !overlay_.init(desc.shader_dir, error)) return false;
+    shadow.tunables = desc.shadow;
+    if (!shadow_.init(shadow, error)) return false;
+    if (!sky_.init({desc.shader_dir}, error)) return false;
+    if (!marker_.init({desc.shader_dir}, error)) return false;
+    if (desc.overlay && !overlay_.init({desc.shader_dir}, error)) return false;
     has_overlay_ = desc.overlay;
     return true;
 }
@@ -51,40 +53,39 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
 
     // Shadow map first: every caster draws itself depth-only from the light.
     if (shadow_.begin(view, shadow_tunables_)) {
+        const gl::PassState& caster = shadow_.caster_state();
         const glm::mat4& light = shadow_.light_view_projection();
         int culled = 0;
-        const int drawn = bodies_.draw_depth(view, light, counters, &culled);
-        room_.draw_depth(light, counters);
-        fur_.draw_depth(view, light, counters);
+        const int drawn = bodies_.draw_depth(view, caster, light, counters, &culled);
+        room_.draw_depth(caster, light, counters);
+        fur_.draw_depth(view, caster, light, counters);
         shadow_.count_casters(drawn, culled);
         shadow_.end();
     }
     shadow_.bind_for_receivers();
     pass_times_.shadow_ms = clock.lap();
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, view.width, view.height);
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
+    // The main passes draw into the default framebuffer; each starts from
+    // this state (depth tested and written, no blending, back faces culled).
+    const gl::PassState target = gl::target_state(0, view.width, view.height);
+    gl::apply(target);
     glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
-    if (cores_first_) bodies_.draw(view, counters);
-    room_.draw(counters);
-    if (!cores_first_) bodies_.draw(view, counters);
-    sky_.draw(counters); // where nothing opaque was drawn
-    marker_.draw(view, counters);
+    if (cores_first_) bodies_.draw(view, target, counters);
+    room_.draw(target, counters);
+    if (!cores_first_) bodies_.draw(view, target, counters);
+    sky_.draw(target, counters); // where nothing opaque was drawn
+    marker_.draw(view, target, counters);
     pass_times_.opaque_ms = clock.lap();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
-    fur_.prepare(view);
-    fur_.draw(counters);
+    fur_.draw(view, target, counters);
     pass_times_.fur_ms = clock.lap();
-    if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
+    if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);
     pass_times_.overlay_ms = clock.lap();
 
     counters_.end_frame();

@@ -8,25 +8,34 @@
 #include <glm/mat4x4.hpp>
 
 #include "gfx/gpu_mesh.h"
+#include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
 #include "scene/room.h"
 
 namespace tribbles {
 
-struct RoomPass {
-    gl::Program program, depth_program;
-    gl::GpuMesh mesh;
-    gl::Texture relief;      // rgb: tangent-space normal, a: height
-    GLint depth_matrix = -1; // u_caster_view_projection in depth_program
-    GLsizei wall_first_index = 0; // the floor's indices come first; the walls cast
+struct RoomPassDesc {
+    std::string shader_dir;
+    const Room* room = nullptr;
+    std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
+};
 
-    // `receiver_defines`: shadow_receiver_defines() for the lit program.
-    bool init(const std::string& shader_dir, const Room& room, const std::vector<std::string>& receiver_defines,
-              std::string* error);
-    void draw(RenderCounters* counters) const;
-    // Into the bound shadow map (ShadowPass::begin): the walls, depth only.
-    void draw_depth(const glm::mat4& light_view_projection, RenderCounters* counters) const;
+class RoomPass {
+public:
+    bool init(const RoomPassDesc& desc, std::string* error);
+    // Main pass into `target`, drawn with it as it is.
+    void draw(const gl::PassState& target, RenderCounters* counters) const;
+    // Into the shadow map with the caster state `target`: the walls, depth only.
+    void draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,
+                    RenderCounters* counters) const;
+
+private:
+    gl::Program program_, depth_program_;
+    gl::GpuMesh mesh_;
+    gl::Texture relief_;              // rgb: tangent-space normal, a: height
+    GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
+    GLsizei wall_first_index_ = 0;    // the floor's indices come first; the walls cast
 };
 
 } // namespace tribbles

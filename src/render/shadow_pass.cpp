@@ -33,8 +33,9 @@ std::vector<std::string> shadow_receiver_defines(bool shadows_enabled, int pcf) 
     return {"SHADOW_PCF " + std::to_string(shadows_enabled ? std::clamp(pcf, 1, 7) : 0)};
 }
 
-bool ShadowPass::init(const Aabb& room_bounds, const ShadowTunables& settings, std::string* error) {
-    room_ = room_bounds;
+bool ShadowPass::init(const ShadowPassDesc& desc, std::string* error) {
+    desc_ = desc;
+    const ShadowTunables& settings = desc.tunables;
     settings_ = settings;
     receivers_have_shadows_ = settings.enabled;
     uniforms_ = gl::make_buffer(GL_UNIFORM_BUFFER, "shadow uniforms");
@@ -120,10 +121,10 @@ bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
     ShadowFitInput in;
     in.direction_to_light = view.light_direction;
     in.camera_view_projection = view.projection * view.view;
-    in.room = room_;
+    in.room = desc_.room_bounds;
     in.spheres = spheres_.data();
     in.sphere_count = spheres_.size();
-    in.sphere_margin = caster_margin;
+    in.sphere_margin = desc_.caster_margin;
     in.map_size = map_size_;
     frustum_ = fit_shadow_frustum(in);
     if (frustum_.empty) {
@@ -136,21 +137,17 @@ bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
     }
     if (!settings.cache) have_map_ = false;
 
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glViewport(0, 0, map_size_, map_size_);
-    glDisable(GL_SCISSOR_TEST);
-    glDisable(GL_BLEND);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_LESS);
-    glDepthMask(GL_TRUE);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    caster_state_ = gl::target_state(fbo_.get(), map_size_, map_size_);
+    caster_state_.color_write = false;
     // Slope-scaled bias: each caster's depth is pushed away from the light by
     // its own depth slope (plus a little), so a lit surface that is its own
     // caster does not shadow itself between texel centres.
-    glEnable(GL_POLYGON_OFFSET_FILL);
-    glPolygonOffset(settings.slope_bias, settings.constant_bias);
+    caster_state_.depth_offset = true;
+    caster_state_.offset_factor = settings.slope_bias;
+    caster_state_.offset_units = settings.constant_bias;
+    gl::apply(caster_state_);
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
     ++stats_.renders;
     stats_.texel_mm += 1000.0 * std::max(frustum_.texel_size.x, frustum_.texel_size.y);
     return true;
@@ -162,9 +159,6 @@ void ShadowPass::count_casters(int drawn, int culled) {
 }
 
 void ShadowPass::end() {
-    glDisable(GL_POLYGON_OFFSET_FILL);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
     have_map_ = settings_.cache;
 }
 

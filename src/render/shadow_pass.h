@@ -4,9 +4,10 @@
 // depth-only draw given the light's view-projection, between begin() and
 // end(). Receivers read the map through shaders/shadow.glsl.
 //
-//   if (shadow.begin(view, settings)) {
-//       bodies.draw_depth(view, shadow.light_view_projection(), counters);
-//       room.draw_depth(shadow.light_view_projection(), counters);
+//   if (shadow.begin(view, tunables)) {
+//       const gl::PassState& caster = shadow.caster_state();
+//       bodies.draw_depth(view, caster, shadow.light_view_projection(), counters, &culled);
+//       room.draw_depth(caster, shadow.light_view_projection(), counters);
 //       shadow.end();
 //   }
 //   shadow.bind_for_receivers();
@@ -24,6 +25,7 @@
 #include <vector>
 
 #include "gfx/gl_handles.h"
+#include "gfx/pass_state.h"
 #include "light/shadow_frustum.h"
 #include "render/frame_view.h"
 #include "render/render_tunables.h"
@@ -40,13 +42,22 @@ struct ShadowStats {
     double texel_mm = 0;               // shadow texel size, summed over renders
 };
 
+struct ShadowPassDesc {
+    Aabb room_bounds{};          // what receives shadows (the frustum fit's bounds)
+    ShadowTunables tunables;     // enabled, size at init; the rest per frame (begin)
+    float caster_margin = 0.15f; // radius added to every body for fitting and culling: hair reaches beyond the core
+};
+
 class ShadowPass {
 public:
-    // Allocates the map for `settings` (when enabled) and checks the FBO.
-    bool init(const Aabb& room_bounds, const ShadowTunables& settings, std::string* error);
+    // Allocates the map (when enabled) and checks the FBO.
+    bool init(const ShadowPassDesc& desc, std::string* error);
     // Fits the frustum; true when the map is to be drawn this frame: it is
-    // then the bound, cleared render target with depth-only state set.
-    bool begin(const FrameView& view, const ShadowTunables& settings);
+    // then cleared, and casters draw with caster_state().
+    bool begin(const FrameView& view, const ShadowTunables& tunables);
+    // Into the map, depth only (no colour), depth tested and written, back
+    // faces culled, depth pushed back by the slope and constant biases.
+    const gl::PassState& caster_state() const { return caster_state_; }
     void end();
     // Casters report what they drew and skipped into the stats.
     void count_casters(int drawn, int culled);
@@ -55,8 +66,6 @@ public:
     // Fills the Shadow block and binds the map for the main pass.
     void bind_for_receivers();
     const ShadowStats& stats() const { return stats_; }
-    // Radius added to every body for fitting and culling: hair reaches beyond the core.
-    float caster_margin = 0.15f;
 
 private:
     bool ensure_map(int size, std::string* error);
@@ -66,8 +75,9 @@ private:
     gl::Texture depth_;
     gl::Buffer uniforms_;
     int map_size_ = 0;
-    Aabb room_{};
-    ShadowTunables settings_;
+    ShadowPassDesc desc_;
+    ShadowTunables settings_;       // this frame's
+    gl::PassState caster_state_;
     ShadowFrustum frustum_;
     std::vector<glm::vec4> spheres_;  // reused: bodies as fitting spheres
     std::vector<float> key_, last_key_; // reused: what the last rendered map depended on

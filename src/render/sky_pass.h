@@ -5,16 +5,24 @@
 #include <string>
 
 #include "gfx/gl_handles.h"
+#include "gfx/pass_state.h"
 #include "render/frame_view.h"
 
 namespace tribbles {
 
-struct SkyPass {
-    gl::Program program;
-    gl::VertexArray empty; // core profile needs a bound VAO even without attributes
+struct SkyPassDesc {
+    std::string shader_dir;
+};
 
-    bool init(const std::string& shader_dir, std::string* error);
-    void draw(RenderCounters* counters) const;
+class SkyPass {
+public:
+    bool init(const SkyPassDesc& desc, std::string* error);
+    // Into `target`'s framebuffer, after the opaque passes.
+    void draw(const gl::PassState& target, RenderCounters* counters) const;
+
+private:
+    gl::Program program_;
+    gl::VertexArray empty_; // core profile needs a bound VAO even without attributes
 };
 
 } // namespace tribbles

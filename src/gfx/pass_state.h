@@ -1,0 +1,38 @@
+// The GL state a pass draws with, as a value: which framebuffer and viewport,
+// how depth is tested and written, how colour blends, which faces are culled,
+// whether colour is written and whether depth is offset. Every pass applies
+// its own at the start, so none depends on what the one before it left.
+#pragma once
+#include "gfx/gl.h"
+
+namespace tribbles::gl {
+
+enum class DepthTest { Off, Less, LessEqual };
+enum class Blend {
+    Off,
+    Over,       // colour over what is there (source alpha); destination alpha kept
+    OverAlpha,  // the same, alpha blended too
+    Add,        // colour and alpha add up
+};
+enum class Cull { Off, Back };
+
+struct PassState {
+    GLuint framebuffer = 0;
+    GLint viewport[4] = {0, 0, 0, 0}; // x, y, width, height
+    DepthTest depth_test = DepthTest::Less;
+    bool depth_write = true;
+    Blend blend = Blend::Off;
+    Cull cull = Cull::Back;
+    bool color_write = true;
+    bool depth_offset = false;         // glPolygonOffset(offset_factor, offset_units) on filled faces
+    float offset_factor = 0, offset_units = 0;
+};
+
+// The state to draw into framebuffer `fbo` of width x height with: depth
+// tested (less) and written, no blending, back faces culled.
+PassState target_state(GLuint fbo, int width, int height);
+
+// Sets every piece of state above (and turns the scissor test off).
+void apply(const PassState& state);
+
+} // namespace tribbles::gl
