@@ -1,5 +1,5 @@
-// The demo as a whole: init wires the subsystems, run() is the frame loop of
-// SPEC §1, shutdown happens in reverse order when App goes away.
+// The demo as a whole: init wires the subsystems, run() is the frame loop
+// (docs/design.md), shutdown happens in reverse order when App goes away.
 #pragma once
 #include "demo/options.h"
 #include "core/data_paths.h"

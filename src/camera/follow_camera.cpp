@@ -1,5 +1,7 @@
 #include "camera/follow_camera.h"
 
+#include "core/finite.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -13,8 +15,6 @@ float sanitize_dt(double dt) { return std::isfinite(dt) ? float(std::clamp(dt, 0
 // Frame-rate independent exponential smoothing: the fraction of the way to
 // the goal covered in dt, for time constant tau.
 float approach(float dt, float tau) { return tau > 0 ? 1.0f - std::exp(-dt / tau) : 1.0f; }
-
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 float smoothstep(float e0, float e1, float x) {
     const float t = std::clamp((x - e0) / (e1 - e0), 0.0f, 1.0f);

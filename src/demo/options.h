@@ -1,4 +1,4 @@
-// The command line of SPEC §3, parsed and validated in one place. Parsing is
+// The command line (docs/design.md, `tribbles --help`), parsed and validated in one place. Parsing is
 // pure (no I/O) so every bad value is unit-tested; main() decides what to do.
 #pragma once
 #include <cstdint>

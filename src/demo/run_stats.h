@@ -1,5 +1,5 @@
 // What a run measured, gathered frame by frame and written as the --stats
-// JSON of SPEC §4 when the run ends, however it ends.
+// JSON (its keys: docs/design.md) when the run ends, however it ends.
 #pragma once
 #include <cstdint>
 #include <functional>

@@ -4,12 +4,11 @@
 
 #include <glm/geometric.hpp>
 
+#include "core/finite.h"
 #include "scene/gravity.h"
 
 namespace tribbles {
 namespace {
-
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 glm::vec3 cap_length(const glm::vec3& v, float max_length) {
     const float len = glm::length(v);

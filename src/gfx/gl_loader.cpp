@@ -1,7 +1,7 @@
 // Fills the GL 1.1 pointers declared in gl.h and points GLEW at the current
 // context's loader. libGLEW looks its functions up with glXGetProcAddressARB;
 // defining that symbol in the executable makes the dynamic linker pick ours
-// over libGL's, so under OSMesa GLEW loads OSMesa's functions (PLATFORM.md).
+// over libGL's, so under OSMesa GLEW loads OSMesa's functions (docs/design.md).
 #include <string>
 
 #include "gfx/gl.h"

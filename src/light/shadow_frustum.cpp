@@ -1,5 +1,7 @@
 #include "light/shadow_frustum.h"
 
+#include "core/finite.h"
+
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -55,13 +57,6 @@ struct Bounds {
         z_min = std::min(z_min, p.z - r);
     }
 };
-
-bool finite(const glm::mat4& m) {
-    for (int c = 0; c < 4; ++c)
-        for (int r = 0; r < 4; ++r)
-            if (!std::isfinite(m[c][r])) return false;
-    return true;
-}
 
 // Adds the corners of room-box intersect camera-frustum: the box's faces clipped by
 // the frustum and the frustum's faces clipped by the box are together the

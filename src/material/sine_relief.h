@@ -2,7 +2,8 @@
 // bevelled, slightly domed tile with two fine crossing ripples), stored as a
 // tangent-space normal map in RGB (x along +u, y along +v, z out of the
 // surface, each mapped from [-1, 1] to [0, 255]) with the height itself in
-// alpha for parallax and cavity shading. One period spans uv [0, 1)^2.
+// alpha, which shaders/room.frag reads to darken the grooves and to keep
+// specular on the raised tiles. One period spans uv [0, 1)^2.
 #pragma once
 #include <glm/vec2.hpp>
 #include <glm/vec3.hpp>

@@ -1,4 +1,4 @@
-// The physics benchmark (SPEC §5): step cost against tribble count (with and
+// The physics benchmark (bench.json's "physics"): step cost against tribble count (with and
 // without sleeping, so the saving is a ratio from one run), and error against
 // time step: 60/120/240 Hz against a 1000 Hz reference on the same thrown
 // crowd (penetration depth, resting jitter, energy curve), plus 120 Hz with

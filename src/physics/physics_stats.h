@@ -1,4 +1,4 @@
-// What the physics did over a run, for --stats (SPEC §4 "physics") and the
+// What the physics did over a run, for the --stats "physics" section and the
 // tests: counts and extremes gathered in the step path without allocating.
 #pragma once
 #include <cstdint>

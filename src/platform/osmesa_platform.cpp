@@ -2,7 +2,7 @@
 // a buffer in memory. No display, no GPU, no audio device needed.
 #include "gfx/gl.h"
 
-// glew.h undefines GLAPI at its end; osmesa.h needs it (PLATFORM.md).
+// glew.h undefines GLAPI at its end; osmesa.h needs it (docs/design.md).
 #ifndef GLAPI
 #define GLAPI extern
 #endif

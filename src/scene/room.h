@@ -1,6 +1,7 @@
 // The room the tribbles live in: a floor and four walls, open to the sky so
-// the travelling light can shine in. Physics collides with the same boxes
-// (plus an invisible lid); the renderer draws them. Units are metres, y is up,
+// the travelling light can shine in. The renderer draws the boxes; physics
+// collides with the planes of their inner faces (six half-spaces with an
+// invisible lid, physics/physics_world.cpp). Units are metres, y is up,
 // the floor's top face is y = 0 and the room is centred on the origin.
 #pragma once
 #include <vector>

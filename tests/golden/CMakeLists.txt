@@ -84,7 +84,7 @@ set_tests_properties(golden.not_blank.render golden.repeat.render golden.not_bla
   PROPERTIES LABELS golden)
 
 # Zero GL errors in a headless run, stats naming the software renderer, and
-# every SPEC §4 key that exists so far.
+# every --stats key docs/design.md lists.
 add_test(NAME golden.stats_and_gl_errors COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   "-DARGS=--size;160x90;--frames;20;--seed;3" -DOUT=${GOLDEN_OUT}/stats.json
   "-DEXPECT=gl_errors=^0$;renderer=llvmpipe;frames=^20$;size.0=^160$;size.1=^90$;seed=^3$;quality=^high$;frame_ms.median>0;frame_ms.p95>0;frame_ms.max>0;render.draw_calls>0;render.fragments>1000"

@@ -2,7 +2,7 @@
 # outputs that cannot be written are reported before the first frame and
 # leave nothing behind; writes that fail at the end (a file-size limit) are
 # one line and no half file; an OpenGL too old for 3.3 core; no audio
-# device. Every test checks the exit status of README/SPEC §3 and exactly one
+# device. Every test checks the exit status (docs/design.md) and exactly one
 # line on stderr. They carry the label `cli` too, so `ctest -L cli` in the
 # sanitizer build runs them all.
 set(REL_OUT ${TEST_OUT}/reliability)
