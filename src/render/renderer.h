@@ -1,7 +1,8 @@
 // Draws one frame: the shadow map from the light (room, bodies and fur cast),
 // then clears and draws the main passes in order (opaque bodies, room, sky,
 // light marker, fur shells), inside a pair of GPU counter queries, and the
-// overlay last. Each pass keeps its own GL objects and sets its own state.
+// overlay last. Each pass owns its GL objects and applies its own
+// gl::PassState at its start (gfx/pass_state.h).
 #pragma once
 #include <string>
 

@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/finite.h"
 #include "core/rng.h"
 #include "fur/fur_bend.h"
 #include "fur/fur_lod.h"
