@@ -89,13 +89,17 @@ std::vector<int> pareto_front(const std::vector<PlotPoint>& points) {
     return front;
 }
 
-Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
-    Image img(d.width, d.height);
-    Canvas c(&img);
-    c.rect(0, 0, d.width - 1, d.height - 1, kBackground);
-    const int left = 90, right = d.width - 120, top = 70, bottom = d.height - 70;
+namespace {
 
-    const bool log_x = d.log_x && std::all_of(points.begin(), points.end(), [](const PlotPoint& p) {
+// The axes' extent: every finite point with a margin, x from 0 (linear) or
+// logarithmic where every x is positive.
+struct PlotRange {
+    bool log_x;
+    double x0, x1, y0, y1;
+};
+
+PlotRange plot_range(const std::vector<PlotPoint>& points, bool want_log_x) {
+    const bool log_x = want_log_x && std::all_of(points.begin(), points.end(), [](const PlotPoint& p) {
         return !std::isfinite(p.x) || p.x > 0;
     });
     double x0 = log_x ? INFINITY : 0, x1 = log_x ? 0 : 1, y0 = 1, y1 = 0;
@@ -115,8 +119,20 @@ Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
         x1 *= 1.1;
     }
     const double y_pad = std::max(0.01, (y1 - y0) * 0.1);
-    y0 -= y_pad;
-    y1 += y_pad;
+    return {log_x, x0, x1, y0 - y_pad, y1 + y_pad};
+}
+
+} // namespace
+
+Image plot_points(const std::vector<PlotPoint>& points, const PlotDesc& d) {
+    Image img(d.width, d.height);
+    Canvas c(&img);
+    c.rect(0, 0, d.width - 1, d.height - 1, kBackground);
+    const int left = 90, right = d.width - 120, top = 70, bottom = d.height - 70;
+
+    const PlotRange range = plot_range(points, d.log_x);
+    const bool log_x = range.log_x;
+    const double x0 = range.x0, x1 = range.x1, y0 = range.y0, y1 = range.y1;
     auto px = [&](double x) {
         const double f = log_x ? std::log(x / x0) / std::log(x1 / x0) : (x - x0) / (x1 - x0);
         return left + f * (right - left);

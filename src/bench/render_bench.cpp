@@ -75,7 +75,10 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
             median(&PassTimes::overlay_ms)};
 }
 
-RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
+// The row's result: its timings and counts, and its errors against the
+// reference frame by frame.
+RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, const std::vector<double>& psnr,
+                     const std::vector<double>& ssim, int frames) {
     RowResult r;
     r.spec = spec;
     r.changed = tunable_differences(c.preset, c.tunables);
@@ -87,6 +90,12 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
+    r.psnr = psnr;
+    r.ssim = ssim;
+    r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
+    r.psnr_mean = mean_of(r.psnr);
+    r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
+    r.ssim_mean = mean_of(r.ssim);
     return r;
 }
 
@@ -142,9 +151,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
 
     std::vector<Contestant*> order;
     for (auto& r : rows) order.push_back(r.get());
-    order.push_back(&passes);
-    order.push_back(&cache_on);
-    order.push_back(&cache_off);
+    order.insert(order.end(), {&passes, &cache_on, &cache_off});
     std::vector<std::vector<double>> psnr(rows.size()), similarity(rows.size());
     FrameView view, still;
     const InputFrame no_input;
@@ -165,16 +172,8 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     }
 
     out->rows.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        RowResult r = finish_row(specs[i], *rows[i], desc.frames);
-        r.psnr = psnr[i];
-        r.ssim = similarity[i];
-        r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
-        r.psnr_mean = mean_of(r.psnr);
-        r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
-        r.ssim_mean = mean_of(r.ssim);
-        out->rows.push_back(std::move(r));
-    }
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        out->rows.push_back(finish_row(specs[i], *rows[i], psnr[i], similarity[i], desc.frames));
     out->high_passes = median_passes(passes.passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;

@@ -35,6 +35,15 @@ struct OtherPresets {
     double low, medium, reference;
 };
 
+// GCC inlines every alternative of the visits below and then warns about
+// reading, say, a double out of a two-bool struct on a path the variant's
+// index never takes; the member pointer's type always matches its member.
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic push
+#pragma GCC diagnostic ignored "-Warray-bounds"
+#pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+
 // One row of a subsystem's table: a member of T and how it is shown.
 template <class T>
 struct TunableField {
@@ -62,6 +71,10 @@ struct TunableField {
         return {name, kind(), min, max, {presets.low, presets.medium, high, presets.reference}, help};
     }
 };
+
+#if defined(__GNUC__) && !defined(__clang__)
+#pragma GCC diagnostic pop
+#endif
 
 template <class T>
 using TunableTable = std::vector<TunableField<T>>;

@@ -74,25 +74,30 @@ TrackSynth::TrackSynth(const TrackSpec& spec) : spec_(spec), noise_state_(spec.s
     voices_.reserve(64);
 }
 
+// The section playing in each bar (one built from `groove` when the spec
+// has no sections, as many bars as fit its length).
+static std::vector<Section> sections_by_bar(const TrackSpec& spec, double bar) {
+    int bars = std::max(1, int((spec.seconds - spec.first_beat_s - kTailSeconds) / bar));
+    if (!spec.sections.empty()) {
+        bars = 0;
+        for (const Section& s : spec.sections) bars += s.bars;
+    }
+    std::vector<Section> bar_section(static_cast<std::size_t>(bars));
+    std::size_t b = 0;
+    for (const Section& s : spec.sections)
+        for (int i = 0; i < s.bars; ++i) bar_section[b++] = s;
+    if (spec.sections.empty())
+        for (Section& s : bar_section) s.groove = spec.groove;
+    return bar_section;
+}
+
 TrackSynth::~TrackSynth() = default;
 
 void TrackSynth::schedule() {
     const double beat = 60.0 / spec_.bpm;
     const double bar = 4 * beat;
-    int bars = std::max(1, int((spec_.seconds - spec_.first_beat_s - kTailSeconds) / bar));
-    if (!spec_.sections.empty()) {
-        bars = 0;
-        for (const Section& s : spec_.sections) bars += s.bars;
-    }
-    // The section playing in each bar (one built from `groove` without sections).
-    std::vector<Section> bar_section(static_cast<std::size_t>(bars));
-    {
-        std::size_t b = 0;
-        for (const Section& s : spec_.sections)
-            for (int i = 0; i < s.bars; ++i) bar_section[b++] = s;
-        if (spec_.sections.empty())
-            for (Section& s : bar_section) s.groove = spec_.groove;
-    }
+    const std::vector<Section> bar_section = sections_by_bar(spec_, bar);
+    const int bars = int(bar_section.size());
     const double rate = spec_.sample_rate;
     for (int k = 0; k < bars * 4; ++k) beats_.push_back(spec_.first_beat_s + k * beat);
     total_frames_ = std::int64_t((spec_.first_beat_s + bars * bar + kTailSeconds) * rate);
@@ -188,6 +193,78 @@ void TrackSynth::start_voice(const Event& e) {
     voices_.push_back(v);
 }
 
+namespace {
+
+// Per-sample factors of an exponential decay and of a one-pole filter.
+float decay_factor(float rate, float seconds) { return std::exp(-1.0f / (seconds * rate)); }
+float pole_factor(float rate, float hz) { return std::exp(-6.2831853f * hz / rate); }
+
+// A sawtooth through a low-pass whose cutoff falls after the attack (the
+// "pluck" of a synth bass). A template, as TrackSynth::Voice is private.
+template <class V, class Out>
+void render_bass(V& v, int n, float rate, Out out) {
+    const float k_cut = decay_factor(rate, 0.06f), hold = v.e.duration;
+    float& cut_env = v.env1;
+    for (int i = 0; i < n; ++i, ++v.age) {
+        const float t = float(v.age) / rate;
+        v.phase += v.e.freq / rate;
+        v.phase -= std::floor(v.phase);
+        const float a = pole_factor(rate, 250.0f + 900.0f * cut_env);
+        v.lp = a * v.lp + (1.0f - a) * float(2.0 * v.phase - 1.0);
+        const float attack = std::min(1.0f, t / 0.005f);
+        const float release = std::clamp((hold + 0.05f - t) / 0.05f, 0.0f, 1.0f);
+        out(i, 0.5f * attack * release * v.lp);
+        cut_env *= k_cut;
+    }
+}
+
+// Chords and leads: three harmonics as rotating phasors, one complex
+// multiply per harmonic and sample instead of a sin.
+template <class V, class Out>
+void render_harmonics(V& v, int n, float rate, Out out) {
+    static const float weights[3] = {1.0f, 0.35f, 0.15f};
+    float cr[3], sr[3];
+    for (int h = 0; h < 3; ++h) {
+        const double w = kTwoPi * v.e.freq * (h + 1) / rate;
+        cr[h] = float(std::cos(w));
+        sr[h] = float(std::sin(w));
+    }
+    const bool chord = v.e.part == Part::Chord;
+    const float k = chord ? decay_factor(rate, 0.3f) : decay_factor(rate, 0.22f), hold = v.e.duration;
+    float& env = v.env1;
+    for (int i = 0; i < n; ++i, ++v.age) {
+        const float t = float(v.age) / rate;
+        float sum = 0;
+        for (int h = 0; h < 3; ++h) {
+            const float c = v.rot_c[h] * cr[h] - v.rot_s[h] * sr[h];
+            v.rot_s[h] = v.rot_s[h] * cr[h] + v.rot_c[h] * sr[h];
+            v.rot_c[h] = c;
+            sum += weights[h] * v.rot_s[h];
+        }
+        float amp;
+        if (chord) { // soft attack, held, released: a pad-like stab
+            const float attack = std::min(1.0f, t / 0.03f);
+            const float release = std::clamp((hold + 0.2f - t) / 0.2f, 0.0f, 1.0f);
+            amp = 0.22f * attack * release * (0.7f + 0.3f * env);
+        } else { // plucked: fast attack, exponential decay
+            amp = 0.3f * std::min(1.0f, t / 0.002f) * env;
+        }
+        out(i, amp * sum);
+        env *= k;
+        // Rounding drifts the phasors' magnitude: renormalise every 512
+        // samples of the voice's life (not per block, so the output does
+        // not depend on how the caller cuts the track into blocks).
+        if ((v.age & 511) == 511)
+            for (int h = 0; h < 3; ++h) {
+                const float m = std::sqrt(v.rot_c[h] * v.rot_c[h] + v.rot_s[h] * v.rot_s[h]);
+                v.rot_c[h] /= m;
+                v.rot_s[h] /= m;
+            }
+    }
+}
+
+} // namespace
+
 void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
     const float rate = float(spec_.sample_rate);
     const int n = int(std::min<std::int64_t>(frames, v.length - v.age));
@@ -260,69 +337,9 @@ void TrackSynth::render_voice(Voice& v, float* left, float* right, int frames) {
         }
         break;
     }
-    case Part::Bass: {
-        // A sawtooth through a low-pass whose cutoff falls after the attack
-        // (the "pluck" of a synth bass).
-        const float k_cut = decay(0.06f), hold = v.e.duration;
-        float& cut_env = v.env1;
-        for (int i = 0; i < n; ++i, ++v.age) {
-            const float t = float(v.age) / rate;
-            v.phase += v.e.freq / rate;
-            v.phase -= std::floor(v.phase);
-            const float a = pole(250.0f + 900.0f * cut_env);
-            v.lp = a * v.lp + (1.0f - a) * float(2.0 * v.phase - 1.0);
-            const float attack = std::min(1.0f, t / 0.005f);
-            const float release = std::clamp((hold + 0.05f - t) / 0.05f, 0.0f, 1.0f);
-            out(i, 0.5f * attack * release * v.lp);
-            cut_env *= k_cut;
-        }
-        break;
-    }
+    case Part::Bass: render_bass(v, n, rate, out); break;
     case Part::Chord:
-    case Part::Lead: {
-        // Three harmonics as rotating phasors: one complex multiply per
-        // harmonic and sample instead of a sin.
-        static const float weights[3] = {1.0f, 0.35f, 0.15f};
-        float cr[3], sr[3];
-        for (int h = 0; h < 3; ++h) {
-            const double w = kTwoPi * v.e.freq * (h + 1) / rate;
-            cr[h] = float(std::cos(w));
-            sr[h] = float(std::sin(w));
-        }
-        const bool chord = v.e.part == Part::Chord;
-        const float k = chord ? decay(0.3f) : decay(0.22f), hold = v.e.duration;
-        float& env = v.env1;
-        for (int i = 0; i < n; ++i, ++v.age) {
-            const float t = float(v.age) / rate;
-            float sum = 0;
-            for (int h = 0; h < 3; ++h) {
-                const float c = v.rot_c[h] * cr[h] - v.rot_s[h] * sr[h];
-                v.rot_s[h] = v.rot_s[h] * cr[h] + v.rot_c[h] * sr[h];
-                v.rot_c[h] = c;
-                sum += weights[h] * v.rot_s[h];
-            }
-            float amp;
-            if (chord) { // soft attack, held, released: a pad-like stab
-                const float attack = std::min(1.0f, t / 0.03f);
-                const float release = std::clamp((hold + 0.2f - t) / 0.2f, 0.0f, 1.0f);
-                amp = 0.22f * attack * release * (0.7f + 0.3f * env);
-            } else { // plucked: fast attack, exponential decay
-                amp = 0.3f * std::min(1.0f, t / 0.002f) * env;
-            }
-            out(i, amp * sum);
-            env *= k;
-            // Rounding drifts the phasors' magnitude: renormalise every 512
-            // samples of the voice's life (not per block, so the output does
-            // not depend on how the caller cuts the track into blocks).
-            if ((v.age & 511) == 511)
-                for (int h = 0; h < 3; ++h) {
-                    const float m = std::sqrt(v.rot_c[h] * v.rot_c[h] + v.rot_s[h] * v.rot_s[h]);
-                    v.rot_c[h] /= m;
-                    v.rot_s[h] /= m;
-                }
-        }
-        break;
-    }
+    case Part::Lead: render_harmonics(v, n, rate, out); break;
     }
 }
 
