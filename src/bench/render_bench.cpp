@@ -5,8 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
 #include "core/image_compare.h"
 #include "core/ssim.h"
 #include "platform/platform.h"
@@ -17,7 +16,7 @@ namespace {
 
 // One renderer drawing the shared frames with its own settings.
 struct Contestant {
-    Settings settings;
+    Tunables tunables, preset;                  // the row's, and its preset's
     Renderer renderer;
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
@@ -28,11 +27,8 @@ struct Contestant {
 
 bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, bool overlay,
                      Contestant* c, std::string* error) {
-    if (!row_settings(spec, desc.assignments, &c->settings, error)) return false;
-    RendererDesc rd;
-    rd.shader_dir = desc.shader_dir;
-    rd.room = &room;
-    rd.settings = &c->settings;
+    if (!row_tunables(spec, desc.assignments, &c->tunables, error, &c->preset)) return false;
+    RendererDesc rd = renderer_desc(c->tunables, desc.shader_dir, room);
     rd.wait_for_counters = true;
     rd.overlay = overlay;
     c->overlay = overlay;
@@ -79,9 +75,13 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
             median(&PassTimes::overlay_ms)};
 }
 
-RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
+// The row's result: its timings and counts, and its errors against the
+// reference frame by frame.
+RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, const std::vector<double>& psnr,
+                     const std::vector<double>& ssim, int frames) {
     RowResult r;
     r.spec = spec;
+    r.changed = tunable_differences(c.preset, c.tunables);
     r.ms = c.ms;
     r.gpu_ms = c.gpu_ms;
     r.fragments = c.fragments;
@@ -90,6 +90,12 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
+    r.psnr = psnr;
+    r.ssim = ssim;
+    r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
+    r.psnr_mean = mean_of(r.psnr);
+    r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
+    r.ssim_mean = mean_of(r.ssim);
     return r;
 }
 
@@ -109,11 +115,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
     Settings world_settings;
-    register_tunables(world_settings);
     for (const std::string& a : desc.assignments)
         if (!world_settings.set_assignment(a, error)) return false;
+    Tunables world_tunables = world_settings.values();
     // Frames are far apart in time: let physics take every step between them.
-    world_settings.override_value("physics.max_steps", 100);
+    world_tunables.physics.max_steps = 100;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
@@ -130,9 +136,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
         !make_contestant(high, desc, world.room(), false, &cache_off, error))
         return false;
     passes.renderer.set_pass_timing(true);
-    cache_on.settings.override_value("shadow.cache", 1);
-    cache_off.settings.override_value("shadow.cache", 0);
-    if (!world.init(world_settings, error)) return false;
+    cache_on.tunables.shadow.cache = true;
+    cache_on.renderer.set_shadow(cache_on.tunables.shadow);
+    cache_off.tunables.shadow.cache = false;
+    cache_off.renderer.set_shadow(cache_off.tunables.shadow);
+    if (!world.init(world_tunables, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
     out->width = desc.width;
@@ -143,9 +151,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
 
     std::vector<Contestant*> order;
     for (auto& r : rows) order.push_back(r.get());
-    order.push_back(&passes);
-    order.push_back(&cache_on);
-    order.push_back(&cache_off);
+    order.insert(order.end(), {&passes, &cache_on, &cache_off});
     std::vector<std::vector<double>> psnr(rows.size()), similarity(rows.size());
     FrameView view, still;
     const InputFrame no_input;
@@ -166,16 +172,8 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     }
 
     out->rows.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        RowResult r = finish_row(specs[i], *rows[i], desc.frames);
-        r.psnr = psnr[i];
-        r.ssim = similarity[i];
-        r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
-        r.psnr_mean = mean_of(r.psnr);
-        r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
-        r.ssim_mean = mean_of(r.ssim);
-        out->rows.push_back(std::move(r));
-    }
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        out->rows.push_back(finish_row(specs[i], *rows[i], psnr[i], similarity[i], desc.frames));
     out->high_passes = median_passes(passes.passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;
