@@ -5,6 +5,7 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
+          libegl-dev libegl-mesa0  # --headless=egl: the EGL loader and Mesa's EGL driver
           libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev)

@@ -62,6 +62,7 @@ bool App::init(std::string* error) {
     desc.height = options.height;
     desc.fullscreen = options.fullscreen;
     desc.debug_context = settings.get_bool("gl.debug");
+    desc.headless_api = options.headless_api;
     platform = options.headless ? create_headless_platform(desc, error) : create_window_platform(desc, error);
     if (!platform) return false;
     if (settings.get_bool("gl.debug")) gl::enable_debug_output();
@@ -88,7 +89,9 @@ bool App::init(std::string* error) {
     info.quality = quality_name(settings.quality());
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
+    info.context = platform->describe();
     info.gpu_time = renderer.has_gpu_time();
+    info.gpu_time_reason = renderer.gpu_time_reason();
     world.add_stats_sections(&info, &view);
     info.sections.emplace_back("shadow", [this](JsonWriter& j) {
         const ShadowStats& s = renderer.shadow_stats();

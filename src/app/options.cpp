@@ -82,6 +82,12 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
         {"--record", {[&](const std::string& v) { return !v.empty() && (o->record_dir = v, true); }, "a directory"}},
         {"--stats", {[&](const std::string& v) { return !v.empty() && (o->stats_path = v, true); }, "a JSON path"}},
         {"--beats", {[&](const std::string& v) { return !v.empty() && (o->beats_path = v, true); }, "a path to an OGG file"}},
+        {"--headless", {[&](const std::string& v) {  // --headless=API; plain --headless is OSMesa
+                            for (HeadlessApi a : {HeadlessApi::OsMesa, HeadlessApi::Egl})
+                                if (v == headless_api_name(a)) return o->headless = true, o->headless_api = a, true;
+                            return false;
+                        },
+                        "osmesa or egl"}},
         {"--out", {[&](const std::string& v) { return !v.empty() && (o->bench_out = v, true); }, "a directory"}},
     };
     const std::map<std::string, bool*> switches = {
@@ -139,7 +145,8 @@ Furry balls bouncing to music: shell fur, shadow maps, normal maps, Bullet.
 
   --help, -h             this text
   --version              version and build
-  --headless             render offscreen with OSMesa (no display, no GPU)
+  --headless[=API]       render offscreen: osmesa (the default; no display, no GPU) or
+                         egl (EGL without a window: a GPU where there is one)
   --frames N             stop after N frames (default: run until Esc)
   --fps F                headless virtual-clock frame rate, 1..1000 (default 60)
   --size WxH             framebuffer size, each side 1..8192 (default 1280x720)

@@ -8,12 +8,14 @@
 
 #include "camera/camera_mode.h"
 #include "core/settings.h"
+#include "platform/platform.h"
 
 namespace tribbles {
 
 struct Options {
     bool help = false, version = false, list_settings = false;
     bool headless = false;
+    HeadlessApi headless_api = HeadlessApi::OsMesa; // --headless=osmesa|egl
     std::optional<std::uint64_t> frames; // stop after N frames; unset: until quit
     double fps = 60.0;                   // virtual clock rate (headless)
     int width = 1280, height = 720;

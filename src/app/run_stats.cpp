@@ -9,17 +9,20 @@
 
 namespace tribbles {
 
-void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
-    if (frames_ % stride_ == 0) {
-        if (frame_ms_.size() == kMaxSamples) {
-            std::size_t kept = 0;
-            for (std::size_t i = 0; i < frame_ms_.size(); i += 2) frame_ms_[kept++] = frame_ms_[i];
-            frame_ms_.resize(kept);
-            stride_ *= 2;
-        }
-        if (frame_ms_.capacity() == 0) frame_ms_.reserve(kMaxSamples);
-        frame_ms_.push_back(cpu_ms);
+void SampleLog::add(double x) {
+    if (seen_++ % stride_ != 0) return;
+    if (values_.size() == kMaxSamples) {
+        std::size_t kept = 0;
+        for (std::size_t i = 0; i < values_.size(); i += 2) values_[kept++] = values_[i];
+        values_.resize(kept);
+        stride_ *= 2;
     }
+    if (values_.capacity() == 0) values_.reserve(kMaxSamples);
+    values_.push_back(x);
+}
+
+void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
+    frame_ms_.add(cpu_ms);
     ++frames_;
     draw_calls_ += c.draw_calls;
     bodies_drawn_ += c.bodies_drawn;
@@ -30,12 +33,12 @@ void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
 void RunStats::add_gpu(const gl::GpuFrameResult& r) {
     if (!r.valid) return;
     fragments_ += r.fragments;
-    gpu_ms_ += r.gpu_ms;
+    if (r.timed) gpu_ms_.add(r.gpu_ms);
     ++gpu_frames_;
 }
 
 std::string RunStats::to_json(const RunInfo& info) const {
-    const Summary ms = summarize(frame_ms_);
+    const Summary ms = summarize(frame_ms_.values());
     const double n = frames_ ? double(frames_) : 1.0;
     const double g = gpu_frames_ ? double(gpu_frames_) : 1.0;
     JsonWriter j;
@@ -46,6 +49,7 @@ std::string RunStats::to_json(const RunInfo& info) const {
     j.value("quality", info.quality);
     j.value("renderer", info.renderer);
     j.value("platform", info.platform);
+    if (!info.context.empty()) j.value("context", info.context);
     j.begin_object("frame_ms").value("median", ms.median).value("p95", ms.p95).value("max", ms.max)
         .value("mean", ms.mean).end_object();
     j.begin_object("render")
@@ -68,7 +72,14 @@ std::string RunStats::to_json(const RunInfo& info) const {
         write(j);
         j.end_object();
     }
-    if (info.gpu_time) j.value("gpu_ms_mean", gpu_ms_ / g);
+    // GPU time per frame from timer queries, or null and the reason.
+    if (info.gpu_time && !gpu_ms_.values().empty()) {
+        const Summary gpu = summarize(gpu_ms_.values());
+        j.begin_object("gpu_ms").value("median", gpu.median).value("p95", gpu.p95).value("max", gpu.max)
+            .value("mean", gpu.mean).value("frames", (long long)gpu_ms_.values().size()).end_object();
+    } else {
+        j.null("gpu_ms").value("gpu_ms_reason", info.gpu_time ? "no timer query result arrived" : info.gpu_time_reason);
+    }
     j.value("gl_errors", (long long)info.gl_errors);
     j.end_object();
     return j.str();

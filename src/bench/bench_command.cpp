@@ -55,6 +55,7 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     rd.music_path = demo_world_desc(options, paths).music_path;
     rd.assignments = options.assignments;
     rd.shader_dir = paths.shaders();
+    rd.headless_api = options.headless_api;
     rd.progress = frame_progress;
     RenderBenchResult render;
     if (!run_render_bench(rd, &render, &error)) return fail(error);

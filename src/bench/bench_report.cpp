@@ -46,6 +46,17 @@ std::string render_bench_table(const RenderBenchResult& r) {
              format("opaque %.1f ms (%.0f%%), ", p.opaque_ms, 100 * p.opaque_ms / total) +
              format("fur %.1f ms (%.0f%%), ", p.fur_ms, 100 * p.fur_ms / total) +
              format("overlay %.2f ms (%.1f%%)\n", p.overlay_ms, 100 * p.overlay_ms / total);
+    if (r.gpu_timed) {
+        const PassTimes& g = r.high_passes_gpu;
+        t += format("GPU time of high by pass (medians): shadow %.2f ms, opaque %.2f ms, fur %.2f ms, ", g.shadow_ms,
+                    g.opaque_ms, g.fur_ms) +
+             format("overlay %.2f ms\n", g.overlay_ms);
+        for (const RowResult& row : r.rows)
+            if (row.gpu_ms_median >= 0)
+                t += "GPU ms " + row.spec.name + format(": median %.2f, p95 %.2f\n", row.gpu_ms_median, row.gpu_ms_p95);
+    } else {
+        t += "GPU time: not measured (" + r.gpu_reason + ")\n";
+    }
     const ShadowCacheResult& c = r.shadow_cache;
     t += format("shadow cache on a still frame: %.1f ms on, %.1f ms off", c.ms_on, c.ms_off) +
          format(" (map rendered %.0f times in %.0f frames)\n", double(c.renders_on), double(c.frames));
@@ -60,6 +71,8 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("frames", r.frames)
         .value("flight_seconds", r.flight_seconds)
         .value("timing", "CPU wall time of draw + glFinish per frame");
+    if (r.gpu_timed) j.value("gpu_timing", "GL_TIME_ELAPSED per frame, GL_TIMESTAMP between passes (ring of queries)");
+    else j.value("gpu_timing", "none: " + r.gpu_reason);
     const PassTimes& p = r.high_passes;
     j.begin_object("high_passes_ms")
         .value("shadow", p.shadow_ms)
@@ -67,6 +80,13 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("fur", p.fur_ms)
         .value("overlay", p.overlay_ms)
         .end_object();
+    if (r.gpu_timed) {
+        const PassTimes& g = r.high_passes_gpu;
+        j.begin_object("high_passes_gpu_ms").value("shadow", g.shadow_ms).value("opaque", g.opaque_ms)
+            .value("fur", g.fur_ms).value("overlay", g.overlay_ms).end_object();
+    } else {
+        j.null("high_passes_gpu_ms");
+    }
     j.begin_object("shadow_cache_still_frame")
         .value("ms_on", r.shadow_cache.ms_on)
         .value("ms_off", r.shadow_cache.ms_off)
@@ -84,8 +104,8 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
             .value("quality", quality_name(row.spec.quality))
             .value("ms_median", row.ms_summary.median)
             .value("ms_p95", row.ms_summary.p95);
-        if (row.gpu_ms_median >= 0) j.value("gpu_ms_median", row.gpu_ms_median);
-        else j.null("gpu_ms_median");
+        if (row.gpu_ms_median >= 0) j.value("gpu_ms_median", row.gpu_ms_median).value("gpu_ms_p95", row.gpu_ms_p95);
+        else j.null("gpu_ms_median").null("gpu_ms_p95");
         j.value("fragments", row.fragments_mean)
             .value("draw_calls", row.draw_calls)
             .value("shells", row.shells)

@@ -22,7 +22,7 @@ struct Contestant {
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
     std::vector<double> ms, gpu_ms, fragments;
-    std::vector<PassTimes> passes;
+    std::vector<PassTimes> passes, gpu_passes;
     double draw_calls = 0, shells = 0;
 };
 
@@ -55,7 +55,8 @@ void draw_timed(Contestant& c, FrameView& view, Platform& platform, bool read_ba
     const gl::GpuFrameResult gpu = c.renderer.collect_counters();
     if (gpu.valid) {
         c.fragments.push_back(gpu.fragments);
-        if (c.renderer.has_gpu_time()) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_passes.push_back(gpu_pass_times(gpu));
     }
     c.draw_calls += counters.draw_calls;
     c.shells += counters.shells_drawn;
@@ -86,7 +87,11 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
     r.gpu_ms = c.gpu_ms;
     r.fragments = c.fragments;
     r.ms_summary = summarize(c.ms);
-    if (!c.gpu_ms.empty()) r.gpu_ms_median = summarize(c.gpu_ms).median;
+    if (!c.gpu_ms.empty()) {
+        const Summary gpu = summarize(c.gpu_ms);
+        r.gpu_ms_median = gpu.median;
+        r.gpu_ms_p95 = gpu.p95;
+    }
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
@@ -99,6 +104,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     PlatformDesc pd;
     pd.width = desc.width;
     pd.height = desc.height;
+    pd.headless_api = desc.headless_api;
     std::unique_ptr<Platform> platform = create_headless_platform(pd, error);
     if (!platform) return false;
 
@@ -177,6 +183,13 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
         out->rows.push_back(std::move(r));
     }
     out->high_passes = median_passes(passes.passes);
+    // GPU passes from the high row itself: the pass-timed renderer's
+    // glFinish between passes would leave the GPU idle inside its stamps.
+    std::size_t high_row = 0;
+    while (specs[high_row].name != high.name) ++high_row;
+    out->gpu_timed = rows[high_row]->renderer.has_gpu_time();
+    out->gpu_reason = rows[high_row]->renderer.gpu_time_reason();
+    if (!rows[high_row]->gpu_passes.empty()) out->high_passes_gpu = median_passes(rows[high_row]->gpu_passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;
     out->shadow_cache.renders_on = cache_on.renderer.shadow_stats().renders;

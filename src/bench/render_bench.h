@@ -16,6 +16,7 @@
 
 #include "bench/bench_rows.h"
 #include "core/summary_stats.h"
+#include "platform/platform.h"
 #include "render/pass_times.h"
 
 namespace tribbles {
@@ -28,6 +29,7 @@ struct RenderBenchDesc {
     std::string music_path;                // beat source; empty: silent
     std::vector<std::string> assignments;  // the user's --set, for every row
     std::string shader_dir;
+    HeadlessApi headless_api = HeadlessApi::OsMesa; // --headless=egl: a GPU where there is one
     void (*progress)(int frame, int frames) = nullptr;
 };
 
@@ -36,7 +38,7 @@ struct RowResult {
     std::vector<double> ms, gpu_ms, fragments, psnr, ssim; // one per frame
     double draw_calls = 0, shells = 0;     // per frame, mean
     Summary ms_summary;
-    double gpu_ms_median = -1;             // -1: no usable timer queries
+    double gpu_ms_median = -1, gpu_ms_p95 = -1; // -1: no usable timer queries
     double fragments_mean = 0;
     double psnr_min = 0, psnr_mean = 0, ssim_min = 0, ssim_mean = 0;
 };
@@ -53,6 +55,9 @@ struct RenderBenchResult {
     double flight_seconds = 0;
     std::vector<RowResult> rows;    // rows[0] is the reference
     PassTimes high_passes;          // medians, with the overlay shown
+    PassTimes high_passes_gpu;      // GPU medians of the high row (timestamps), where timed
+    bool gpu_timed = false;         // timer queries trusted (gfx/timer_trust.h)
+    std::string gpu_reason;         // why not
     ShadowCacheResult shadow_cache;
 };
 

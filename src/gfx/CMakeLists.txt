@@ -6,6 +6,7 @@ add_library(tribbles_gfx STATIC
   gl_debug.cpp
   shader.cpp
   gpu_mesh.cpp
-  gpu_counters.cpp)
+  gpu_counters.cpp
+  timer_trust.cpp)
 target_include_directories(tribbles_gfx PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_gfx PUBLIC GLEW::GLEW glm::glm tribbles_core tribbles_scene)

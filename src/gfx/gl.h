@@ -95,6 +95,12 @@ using ProcLoader = ProcAddress (*)(const char* name);
 // with one line in *error when the context is unusable.
 bool load_functions(ProcLoader loader, std::string* error);
 
+// The framebuffer frames are drawn into: 0 (the default framebuffer) in a
+// window and under OSMesa, an FBO under EGL without a surface. Passes bind
+// this when they go back to the screen, never 0.
+void set_screen_framebuffer(GLuint framebuffer);
+GLuint screen_framebuffer();
+
 // Lowest version the renderer's shaders and calls need.
 constexpr int kRequiredMajor = 3, kRequiredMinor = 3;
 

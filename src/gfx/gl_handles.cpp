@@ -37,7 +37,7 @@ Framebuffer make_framebuffer(const char* label) {
     glGenFramebuffers(1, &n);
     glBindFramebuffer(GL_FRAMEBUFFER, n);
     label_object(GL_FRAMEBUFFER, n, label);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     return Framebuffer(n);
 }
 

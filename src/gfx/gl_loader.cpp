@@ -12,6 +12,7 @@ TRIBBLES_GL11_FUNCTIONS(TRIBBLES_GL11_DEFINE)
 
 namespace {
 tribbles::gl::ProcLoader g_loader = nullptr;
+GLuint g_screen_framebuffer = 0;
 }
 
 extern "C" tribbles::gl::ProcAddress glXGetProcAddressARB(const GLubyte* name) {
@@ -23,8 +24,12 @@ extern "C" tribbles::gl::ProcAddress glXGetProcAddress(const GLubyte* name) {
 
 namespace tribbles::gl {
 
+void set_screen_framebuffer(GLuint framebuffer) { g_screen_framebuffer = framebuffer; }
+GLuint screen_framebuffer() { return g_screen_framebuffer; }
+
 bool load_functions(ProcLoader loader, std::string* error) {
     g_loader = loader;
+    g_screen_framebuffer = 0; // a new context draws to its default framebuffer until told otherwise
     std::string missing;
 #define TRIBBLES_GL11_LOAD(name)                                                      \
     tribbles_##name = reinterpret_cast<decltype(tribbles_##name)>(loader(#name));     \

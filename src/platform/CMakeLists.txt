@@ -1,8 +1,11 @@
-# The two ways to get an OpenGL context: a GLFW window (GLX) and OSMesa into
-# memory. Everything above this folder sees only platform.h.
+# The ways to get an OpenGL context: a GLFW window (GLX), OSMesa into memory,
+# and EGL without a window (a GPU where there is one). Everything above this
+# folder sees only platform.h.
 add_library(tribbles_platform STATIC
   glfw_platform.cpp
-  osmesa_platform.cpp)
+  osmesa_platform.cpp
+  egl_platform.cpp
+  headless_platform.cpp)
 target_link_libraries(tribbles_platform
   PUBLIC tribbles_core tribbles_gfx
-  PRIVATE glfw PkgConfig::OSMESA)
+  PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL)

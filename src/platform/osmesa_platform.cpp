@@ -85,7 +85,7 @@ private:
 
 } // namespace
 
-std::unique_ptr<Platform> create_headless_platform(const PlatformDesc& desc, std::string* error) {
+std::unique_ptr<Platform> create_osmesa_platform(const PlatformDesc& desc, std::string* error) {
     auto platform = std::make_unique<OsMesaPlatform>();
     if (!platform->init(desc, error)) return nullptr;
     return platform;

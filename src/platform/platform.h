@@ -1,6 +1,6 @@
-// The one interface between the demo and its OpenGL context: a GLFW window or
-// an OSMesa buffer in memory. Both load GL through gfx/gl.h, so the renderer
-// above is the same code either way.
+// The one interface between the demo and its OpenGL context: a GLFW window,
+// an OSMesa buffer in memory, or EGL without a window (a GPU where there is
+// one). All load GL through gfx/gl.h, so the renderer above is the same code.
 #pragma once
 #include <memory>
 #include <string>
@@ -10,19 +10,26 @@
 
 namespace tribbles {
 
+// Offscreen contexts: OSMesa (llvmpipe, what the goldens use) or EGL.
+enum class HeadlessApi { OsMesa, Egl };
+const char* headless_api_name(HeadlessApi api); // "osmesa" / "egl"
+
 struct PlatformDesc {
     int width = 1280, height = 720;  // framebuffer size in pixels
     bool fullscreen = false;
     bool vsync = true;
     bool debug_context = false;      // KHR_debug output (debug builds)
     const char* title = "Tribbles";
+    HeadlessApi headless_api = HeadlessApi::OsMesa; // create_headless_platform
 };
 
 class Platform {
 public:
     virtual ~Platform() = default;
 
-    virtual const char* name() const = 0;      // "window" or "osmesa"
+    virtual const char* name() const = 0;      // "window", "osmesa" or "egl"
+    // More about the context where there is more to say (EGL: version, vendor, device).
+    virtual std::string describe() const { return ""; }
     virtual bool headless() const = 0;
     // Gathers input since the last call into *input (held keys are kept).
     virtual void poll(InputFrame* input) = 0;
@@ -43,8 +50,11 @@ public:
     virtual bool mouse_captured() const = 0;
 };
 
-// Both return nullptr with one line in *error when no context can be had.
+// Each returns nullptr with one line in *error when no context can be had.
 std::unique_ptr<Platform> create_window_platform(const PlatformDesc& desc, std::string* error);
+std::unique_ptr<Platform> create_osmesa_platform(const PlatformDesc& desc, std::string* error);
+std::unique_ptr<Platform> create_egl_platform(const PlatformDesc& desc, std::string* error);
+// The one desc.headless_api names.
 std::unique_ptr<Platform> create_headless_platform(const PlatformDesc& desc, std::string* error);
 
 } // namespace tribbles

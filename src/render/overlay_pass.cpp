@@ -37,7 +37,7 @@ void OverlayPass::draw(const FrameView& view, RenderCounters* counters) {
     const int quads = build_overlay(view.overlay, view.beat, view.width, view.height, kMaxQuads, &staging);
     if (quads == 0) return;
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_DEPTH_TEST);
     glDepthMask(GL_FALSE);

@@ -1,12 +1,13 @@
 // Where a frame's time goes, pass by pass, for the benchmark. Measured only
 // when asked (Renderer::set_pass_timing): each lap waits for the GL with
 // glFinish, which serialises the frame, so the demo never pays for it.
-// CPU wall time, because llvmpipe's timer queries are not usable
-// (gfx/gpu_counters.h).
+// CPU wall time; where timer queries are trusted (gfx/timer_trust.h) the
+// same passes also come as GPU time from timestamps (gpu_pass_times).
 #pragma once
 #include <chrono>
 
 #include "gfx/gl.h"
+#include "gfx/gpu_counters.h"
 
 namespace tribbles {
 
@@ -16,6 +17,18 @@ struct PassTimes {
     double fur_ms = 0;     // fur shells (sorting, instance upload, the draw)
     double overlay_ms = 0; // text and beat meter
 };
+
+// GPU time per pass from a frame's timestamps (Renderer::draw marks the end
+// of shadow, opaque, fur and overlay, in that order); zeros when not timed.
+inline PassTimes gpu_pass_times(const gl::GpuFrameResult& r) {
+    PassTimes t;
+    if (!r.timed || r.marks < 4) return t;
+    t.shadow_ms = r.mark_ms[0];
+    t.opaque_ms = r.mark_ms[1] - r.mark_ms[0];
+    t.fur_ms = r.mark_ms[2] - r.mark_ms[1];
+    t.overlay_ms = r.mark_ms[3] - r.mark_ms[2];
+    return t;
+}
 
 class PassClock {
 public:

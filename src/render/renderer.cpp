@@ -17,9 +17,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     renderer_name_ = name ? reinterpret_cast<const char*>(name) : "unknown";
     wait_for_counters_ = desc.wait_for_counters;
     frame_uniforms_.init();
-    const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
-                          renderer_name_.find("softpipe") != std::string::npos;
-    counters_.init(software);
+    counters_.init(gl::current_timer_trust());
     settings_ = desc.settings;
     cores_first_ = settings_->get_bool("render.cores_first");
     const ShadowSettings shadow = read_shadow_settings(*settings_);
@@ -60,8 +58,9 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     }
     shadow_.bind_for_receivers();
     pass_times_.shadow_ms = clock.lap();
+    counters_.mark(); // GPU timestamps at the same boundaries as the CPU laps
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     glViewport(0, 0, view.width, view.height);
     glDisable(GL_SCISSOR_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
@@ -78,13 +77,16 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     sky_.draw(counters); // where nothing opaque was drawn
     marker_.draw(view, counters);
     pass_times_.opaque_ms = clock.lap();
+    counters_.mark();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
     fur_.prepare(view);
     fur_.draw(counters);
     pass_times_.fur_ms = clock.lap();
+    counters_.mark();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
     pass_times_.overlay_ms = clock.lap();
+    counters_.mark();
 
     counters_.end_frame();
 }

@@ -38,6 +38,7 @@ public:
     const char* gl_renderer() const { return renderer_name_.c_str(); }
     bool has_fragment_counts() const { return counters_.has_fragment_counts(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
+    const std::string& gpu_time_reason() const { return counters_.timer_reason(); } // why none
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
     const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
     // Benchmark only: time every pass of the next frames (costs a glFinish each).

@@ -79,7 +79,7 @@ bool ShadowPass::ensure_map(int size, std::string* error) {
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         char text[128];
         std::snprintf(text, sizeof text, "the %dx%d shadow map framebuffer is incomplete (status 0x%04x)", size, size,
@@ -177,7 +177,7 @@ void ShadowPass::count_casters(int drawn, int culled) {
 void ShadowPass::end() {
     glDisable(GL_POLYGON_OFFSET_FILL);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     have_map_ = settings_.cache;
 }
 
