@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(tribbles_unit_tests
   unit/options_test.cpp
+  unit/gpu_timing_test.cpp
   unit/settings_test.cpp
   unit/fixed_step_clock_test.cpp
   unit/image_compare_test.cpp

@@ -8,4 +8,6 @@ add_library(tribbles_platform STATIC
   headless_platform.cpp)
 target_link_libraries(tribbles_platform
   PUBLIC tribbles_core tribbles_gfx
-  PRIVATE glfw PkgConfig::OSMESA PkgConfig::EGL)
+  PRIVATE glfw PkgConfig::EGL ${CMAKE_DL_LIBS})
+# OSMesa's header only: the library is opened at run time (osmesa_platform.cpp).
+target_include_directories(tribbles_platform PRIVATE ${OSMESA_INCLUDE_DIRS})

@@ -79,7 +79,24 @@ TEST(Options, BenchTakesOut) {
 TEST(Options, RejectsUnknownFlags) {
     expect_rejected({"--no-such-flag"}, "unknown option '--no-such-flag'");
     expect_rejected({"headless"}, "unknown option");
-    expect_rejected({"--headless=1"}, "unknown option");
+}
+
+TEST(Options, HeadlessNamesItsContext) {
+    Options o;
+    std::string error;
+    ASSERT_TRUE(parse({"--headless"}, &o, &error)) << error;
+    EXPECT_TRUE(o.headless);
+    EXPECT_EQ(o.headless_api, HeadlessApi::OsMesa); // the default, what goldens use
+    for (auto [arg, api] : {std::pair{"--headless=egl", HeadlessApi::Egl}, {"--headless=osmesa", HeadlessApi::OsMesa}}) {
+        Options p;
+        ASSERT_TRUE(parse({arg}, &p, &error)) << error;
+        EXPECT_TRUE(p.headless) << arg;
+        EXPECT_EQ(p.headless_api, api) << arg;
+    }
+    expect_rejected({"--headless=1"}, "--headless: '1' is not osmesa or egl");
+    expect_rejected({"--headless=EGL"}, "is not osmesa or egl");
+    expect_rejected({"--headless="}, "is not osmesa or egl");
+    expect_rejected({"--headless", "egl"}, "unknown option 'egl'"); // the API is joined by '='
 }
 
 TEST(Options, RejectsMissingValues) { expect_rejected({"--frames"}, "--frames needs a value"); }
