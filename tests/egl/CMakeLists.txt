@@ -1,0 +1,29 @@
+# --headless=egl: EGL without a window (tests/egl). Where this machine's EGL
+# cannot start, the tests that need it print "EGL unavailable here" and are
+# skipped; the failure tests below need no working EGL.
+add_executable(tribbles_egl_tests egl_context_test.cpp)
+target_link_libraries(tribbles_egl_tests PRIVATE tribbles_app GTest::gtest_main)
+gtest_discover_tests(tribbles_egl_tests PROPERTIES LABELS egl DISCOVERY_TIMEOUT 60
+  SKIP_REGULAR_EXPRESSION "EGL unavailable here")
+
+set(EGL_OUT ${TEST_OUT}/egl)
+add_test(NAME egl.matches_osmesa COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  -DIMAGE_TOOL=$<TARGET_FILE:image_tool> -DCHECK_STATS=${PROJECT_SOURCE_DIR}/tests/golden/check_stats.cmake
+  -DOUT_DIR=${EGL_OUT}/matches -P ${CMAKE_CURRENT_SOURCE_DIR}/egl_matches_osmesa.cmake)
+set_tests_properties(egl.matches_osmesa PROPERTIES LABELS egl TIMEOUT 600
+  SKIP_REGULAR_EXPRESSION "EGL unavailable here")
+
+# Where EGL cannot start: exit 1 and one line, before any frame. No vendor
+# library (glvnd finds none), a bad display choice, and OpenGL below 3.3
+# (Mesa's override makes both of its displays refuse a 3.3 core context).
+function(egl_fails name regex)
+  add_test(NAME egl.${name} COMMAND ${CMAKE_COMMAND}
+    "-DCOMMAND=${TRIBBLES_EXE};--headless=egl;--frames;1;--size;32x18" -DEXIT=1 "-DSTDERR=^tribbles: ${regex}"
+    -DONE_LINE=ON "-DENV=${ARGN}" -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+  set_tests_properties(egl.${name} PROPERTIES LABELS "egl;cli")
+endfunction()
+egl_fails(no_driver "EGL cannot start: no EGL driver" __EGL_VENDOR_LIBRARY_FILENAMES=/nonexistent/egl.json)
+egl_fails(bad_display_choice "EGL cannot start: TRIBBLES_EGL_DISPLAY='gbm' is not device or surfaceless"
+  TRIBBLES_EGL_DISPLAY=gbm)
+egl_fails(gl_too_old "EGL cannot start: .*no OpenGL 3.3 core context" MESA_GL_VERSION_OVERRIDE=3.2)
+cli_test(headless_unknown_api 2 "--headless: 'vulkan' is not osmesa or egl" --headless=vulkan)
