@@ -93,6 +93,12 @@ void add_device_displays(PFNEGLGETPLATFORMDISPLAYEXTPROC get_display, std::vecto
 // Every display worth trying, in order; *why_none says what was missing.
 std::vector<DisplayCandidate> candidate_displays(std::string* why_none) {
     std::vector<DisplayCandidate> out;
+    const char* only = std::getenv("TRIBBLES_EGL_DISPLAY");
+    const std::string want = only ? only : "";
+    if (!want.empty() && want != "device" && want != "surfaceless") {
+        *why_none = "TRIBBLES_EGL_DISPLAY='" + want + "' is not device or surfaceless; ";
+        return out;
+    }
     const char* client = eglQueryString(EGL_NO_DISPLAY, EGL_EXTENSIONS);
     auto get_display =
         reinterpret_cast<PFNEGLGETPLATFORMDISPLAYEXTPROC>(eglGetProcAddress("eglGetPlatformDisplayEXT"));
@@ -101,8 +107,6 @@ std::vector<DisplayCandidate> candidate_displays(std::string* why_none) {
                     "or a GPU driver installed?); ";
         return out;
     }
-    const char* only = std::getenv("TRIBBLES_EGL_DISPLAY");
-    const std::string want = only ? only : "";
     if (want.empty() || want == "device") {
         if (has_extension(client, "EGL_EXT_platform_device")) add_device_displays(get_display, &out, why_none);
         else *why_none += "no device platform (EGL_EXT_platform_device); ";
@@ -115,8 +119,6 @@ std::vector<DisplayCandidate> candidate_displays(std::string* why_none) {
         if (c.display != EGL_NO_DISPLAY) out.push_back(c);
         else *why_none += "no surfaceless platform (EGL_MESA_platform_surfaceless); ";
     }
-    if (!want.empty() && want != "device" && want != "surfaceless")
-        *why_none = "TRIBBLES_EGL_DISPLAY='" + want + "' is not device or surfaceless; ";
     return out;
 }
 

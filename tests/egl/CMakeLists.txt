@@ -27,3 +27,8 @@ egl_fails(bad_display_choice "EGL cannot start: TRIBBLES_EGL_DISPLAY='gbm' is no
   TRIBBLES_EGL_DISPLAY=gbm)
 egl_fails(gl_too_old "EGL cannot start: .*no OpenGL 3.3 core context" MESA_GL_VERSION_OVERRIDE=3.2)
 cli_test(headless_unknown_api 2 "--headless: 'vulkan' is not osmesa or egl" --headless=vulkan)
+
+# scripts/gpu_check.sh up to the point that needs a GPU: pack, then the quick run.
+add_test(NAME egl.gpu_check_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_check_quick.sh ${CMAKE_BINARY_DIR}
+  ${EGL_OUT}/gpu_check)
+set_tests_properties(egl.gpu_check_quick PROPERTIES LABELS egl TIMEOUT 900 SKIP_RETURN_CODE 77)
