@@ -10,13 +10,12 @@
 #include <EGL/egl.h>
 #include <EGL/eglext.h>
 
-#include <chrono>
 #include <cstdlib>
 #include <cstring>
 #include <vector>
 
 #include "gfx/gl_handles.h"
-#include "platform/platform.h"
+#include "platform/headless_platform.h"
 
 namespace tribbles {
 namespace {
@@ -122,7 +121,7 @@ std::vector<DisplayCandidate> candidate_displays(std::string* why_none) {
     return out;
 }
 
-class EglPlatform final : public Platform {
+class EglPlatform final : public HeadlessPlatform {
 public:
     ~EglPlatform() override {
         if (context_ != EGL_NO_CONTEXT) {
@@ -155,10 +154,6 @@ public:
 
     const char* name() const override { return "egl"; }
     std::string describe() const override { return description_; }
-    bool headless() const override { return true; }
-    void poll(InputFrame* input) override { input->begin_frame(); }
-    int width() const override { return width_; }
-    int height() const override { return height_; }
 
     bool read_pixels(Image* out) override {
         *out = Image(width_, height_);
@@ -171,18 +166,6 @@ public:
         make_opaque(*out);
         return true;
     }
-
-    // glFinish makes the frame's cost land in this frame's time, as OSMesa's.
-    void present() override { glFinish(); }
-
-    double seconds() const override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-    void wait_events(double) override {}
-    void set_fullscreen(bool) override {}
-    bool fullscreen() const override { return false; }
-    void set_mouse_captured(bool) override {}
-    bool mouse_captured() const override { return false; }
 
 private:
     // Initialises one display and makes an OpenGL core context current on it
@@ -264,9 +247,7 @@ private:
     EGLDisplay display_ = EGL_NO_DISPLAY;
     EGLContext context_ = EGL_NO_CONTEXT;
     GLuint fbo_ = 0, renderbuffers_[2] = {0, 0};
-    int width_ = 0, height_ = 0;
     std::string description_;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 } // namespace

@@ -13,10 +13,9 @@
 
 #include <dlfcn.h>
 
-#include <chrono>
 #include <cstring>
 
-#include "platform/platform.h"
+#include "platform/headless_platform.h"
 
 namespace tribbles {
 namespace {
@@ -54,7 +53,7 @@ bool open_osmesa(std::string* error) {
 
 gl::ProcAddress osmesa_loader(const char* name) { return g_osmesa.get_proc_address(name); }
 
-class OsMesaPlatform final : public Platform {
+class OsMesaPlatform final : public HeadlessPlatform {
 public:
     ~OsMesaPlatform() override {
         if (context_) g_osmesa.destroy_context(context_);
@@ -87,10 +86,6 @@ public:
     }
 
     const char* name() const override { return "osmesa"; }
-    bool headless() const override { return true; }
-    void poll(InputFrame* input) override { input->begin_frame(); }
-    int width() const override { return width_; }
-    int height() const override { return height_; }
 
     bool read_pixels(Image* out) override {
         glFinish();
@@ -101,23 +96,9 @@ public:
         return true;
     }
 
-    // glFinish makes the frame's cost land in this frame's time.
-    void present() override { glFinish(); }
-
-    double seconds() const override {
-        return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-    }
-    void wait_events(double) override {}
-    void set_fullscreen(bool) override {}
-    bool fullscreen() const override { return false; }
-    void set_mouse_captured(bool) override {}
-    bool mouse_captured() const override { return false; }
-
 private:
     OSMesaContext context_ = nullptr;
-    int width_ = 0, height_ = 0;
     std::vector<unsigned char> pixels_;
-    std::chrono::steady_clock::time_point start_ = std::chrono::steady_clock::now();
 };
 
 } // namespace
