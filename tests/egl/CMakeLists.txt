@@ -7,6 +7,7 @@ gtest_discover_tests(tribbles_egl_tests PROPERTIES LABELS egl DISCOVERY_TIMEOUT 
   SKIP_REGULAR_EXPRESSION "EGL unavailable here")
 
 set(EGL_OUT ${TEST_OUT}/egl)
+file(MAKE_DIRECTORY ${EGL_OUT})
 add_test(NAME egl.matches_osmesa COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   -DIMAGE_TOOL=$<TARGET_FILE:image_tool> -DCHECK_STATS=${PROJECT_SOURCE_DIR}/tests/golden/check_stats.cmake
   -DOUT_DIR=${EGL_OUT}/matches -P ${CMAKE_CURRENT_SOURCE_DIR}/egl_matches_osmesa.cmake)
@@ -32,3 +33,10 @@ cli_test(headless_unknown_api 2 "--headless: 'vulkan' is not osmesa or egl" --he
 add_test(NAME egl.gpu_check_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_check_quick.sh ${CMAKE_BINARY_DIR}
   ${EGL_OUT}/gpu_check)
 set_tests_properties(egl.gpu_check_quick PROPERTIES LABELS egl TIMEOUT 900 SKIP_RETURN_CODE 77)
+
+# --record through EGL: a PNG per frame, drawn (not blank).
+add_test(NAME egl.record COMMAND sh -c "rm -rf '${EGL_OUT}/record' && \
+  if ! '${TRIBBLES_EXE}' --headless=egl --no-music --frames 2 --size 64x36 --record '${EGL_OUT}/record' 2>'${EGL_OUT}/record.err'; \
+  then grep -q 'EGL cannot start' '${EGL_OUT}/record.err' && echo 'EGL unavailable here' && exit 0; cat '${EGL_OUT}/record.err'; exit 1; fi && \
+  '$<TARGET_FILE:image_tool>' not-blank '${EGL_OUT}/record/frame_000001.png' 64x36")
+set_tests_properties(egl.record PROPERTIES LABELS egl SKIP_REGULAR_EXPRESSION "EGL unavailable here")
