@@ -40,3 +40,9 @@ add_test(NAME egl.record COMMAND sh -c "rm -rf '${EGL_OUT}/record' && \
   then grep -q 'EGL cannot start' '${EGL_OUT}/record.err' && echo 'EGL unavailable here' && exit 0; cat '${EGL_OUT}/record.err'; exit 1; fi && \
   '$<TARGET_FILE:image_tool>' not-blank '${EGL_OUT}/record/frame_000001.png' 64x36")
 set_tests_properties(egl.record PROPERTIES LABELS egl SKIP_REGULAR_EXPRESSION "EGL unavailable here")
+
+# Under EGL the screen is an FBO: a pass that binds framebuffer 0 would draw
+# into nothing. Passes bind gl::screen_framebuffer() instead.
+add_test(NAME egl.no_pass_binds_framebuffer_zero
+  COMMAND sh -c "! grep -rnE 'glBindFramebuffer\\((GL_FRAMEBUFFER|GL_DRAW_FRAMEBUFFER|GL_READ_FRAMEBUFFER), *0\\)' '${PROJECT_SOURCE_DIR}/src'")
+set_tests_properties(egl.no_pass_binds_framebuffer_zero PROPERTIES LABELS "egl;cli")
