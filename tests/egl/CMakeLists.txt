@@ -42,7 +42,8 @@ add_test(NAME egl.record COMMAND sh -c "rm -rf '${EGL_OUT}/record' && \
 set_tests_properties(egl.record PROPERTIES LABELS egl SKIP_REGULAR_EXPRESSION "EGL unavailable here")
 
 # Under EGL the screen is an FBO: a pass that binds framebuffer 0 would draw
-# into nothing. Passes bind gl::screen_framebuffer() instead.
+# into nothing. Passes bind gl::screen_framebuffer() instead; only the
+# platforms, which own the screen, may name 0 (the window's).
 add_test(NAME egl.no_pass_binds_framebuffer_zero
-  COMMAND sh -c "! grep -rnE 'glBindFramebuffer\\((GL_FRAMEBUFFER|GL_DRAW_FRAMEBUFFER|GL_READ_FRAMEBUFFER), *0\\)' '${PROJECT_SOURCE_DIR}/src'")
+  COMMAND sh -c "! grep -rnE 'glBindFramebuffer\\((GL_FRAMEBUFFER|GL_DRAW_FRAMEBUFFER|GL_READ_FRAMEBUFFER), *0\\)' '${PROJECT_SOURCE_DIR}/src' | grep -v '/src/platform/'")
 set_tests_properties(egl.no_pass_binds_framebuffer_zero PROPERTIES LABELS "egl;cli")
