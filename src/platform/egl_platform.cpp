@@ -3,8 +3,9 @@
 // before Mesa's software device, else Mesa's surfaceless platform. An OpenGL
 // 3.3+ core context is made current with EGL_NO_SURFACE and draws into an FBO
 // (gl::screen_framebuffer), read back with glReadPixels. On these machines
-// that is llvmpipe again, pixel for pixel the OSMesa frame; on an NVIDIA card
-// it is the GPU. TRIBBLES_EGL_DISPLAY=device|surfaceless tries only that one.
+// that is llvmpipe again, within 3/255 of the OSMesa frame (PSNR > 70 dB; an
+// FBO's edges break ties a little differently); on an NVIDIA card it is the
+// GPU. TRIBBLES_EGL_DISPLAY=device|surfaceless tries only that one.
 #include "gfx/gl.h"
 
 #include <EGL/egl.h>
