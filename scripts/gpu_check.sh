@@ -92,6 +92,10 @@ prepare_bundle() {
   if ldd "$bundle/bin/tribbles" 2>&1 | grep -q 'not found'; then
     export LD_LIBRARY_PATH="$LD_LIBRARY_PATH:$bundle/lib-fallback"
   fi
+  local d # the driver's own libraries, in case ldconfig does not list them
+  for d in /usr/local/nvidia/lib64 /usr/local/nvidia/lib; do
+    [ -d $d ] && export LD_LIBRARY_PATH="$LD_LIBRARY_PATH:$d"
+  done
   local nvidia=/usr/local/nvidia/share/glvnd/egl_vendor.d/10_nvidia.json
   if [ -z "${__EGL_VENDOR_LIBRARY_FILENAMES:-}" ] && [ -f $nvidia ] &&
     ! ls /usr/share/glvnd/egl_vendor.d/*nvidia* >/dev/null 2>&1; then
