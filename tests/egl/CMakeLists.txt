@@ -27,7 +27,9 @@ egl_fails(no_driver "EGL cannot start: no EGL driver" __EGL_VENDOR_LIBRARY_FILEN
 egl_fails(bad_display_choice "EGL cannot start: TRIBBLES_EGL_DISPLAY='gbm' is not device or surfaceless"
   TRIBBLES_EGL_DISPLAY=gbm)
 egl_fails(gl_too_old "EGL cannot start: .*no OpenGL 3.3 core context" MESA_GL_VERSION_OVERRIDE=3.2)
-cli_test(headless_unknown_api 2 "--headless: 'vulkan' is not osmesa or egl" --headless=vulkan)
+add_test(NAME cli.headless_unknown_api COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--headless=vulkan" -DEXIT=2
+  "-DSTDERR=--headless: 'vulkan' is not osmesa or egl" -DONE_LINE=ON -P ${PROJECT_SOURCE_DIR}/tests/cli/expect.cmake)
+set_tests_properties(cli.headless_unknown_api PROPERTIES LABELS "egl;cli")
 
 # scripts/gpu_check.sh up to the point that needs a GPU: pack, then the quick run.
 add_test(NAME egl.gpu_check_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_check_quick.sh ${CMAKE_BINARY_DIR}
