@@ -17,7 +17,7 @@
 #     3. --bench --headless=egl at 1920x1080, 16 frames (--quick: 64x36, 2),
 #        cut off after 330 s so the whole run stays under 10 minutes.
 #     Writes report.md, stats.json, bench.json, bench.png, bench.txt and
-#     egl_frames.tar (the EGL frames and their diffs) into OUT (default $OUT,
+#     egl_frames.tar (the EGL frames, diffs where outside the tolerance) into OUT (default $OUT,
 #     else build/gpu_check): within the 8 files the device tool brings back.
 #
 # With the device tool, from the root of the checkout the session sends:
@@ -125,15 +125,14 @@ golden_frames() {
       failed=1
       continue
     fi
+    # The golden tests' own tolerance (40 dB, at most 0.1% of pixels off by
+    # more than 8/255), or a floor of --min-psnr: outside it a diff is written.
     rc=0
-    if [ -n "$min_psnr" ]; then # the golden tolerance with a floor of min_psnr
-      result=$("$image_tool" compare "tests/golden/$name.png" "$work/$name.png" "$work/$name.diff.png" "$min_psnr" 0.001 8) || rc=1
-    else # report only
-      result=$("$image_tool" compare "tests/golden/$name.png" "$work/$name.png" "$work/$name.diff.png" 0 1 8) || rc=1
-    fi
-    result=$(echo "$result" | sed -E 's/ \(need [^)]*\)//g')
-    echo "| $name | $result$([ $rc = 0 ] || echo ' **below the tolerance**') |"
-    [ $rc = 0 ] || failed=1
+    result=$("$image_tool" compare "tests/golden/$name.png" "$work/$name.png" "$work/$name.diff.png" \
+      "${min_psnr:-40}" 0.001 8) || rc=1
+    result=$(echo "$result" | head -1 | sed -E 's/ \(need [^)]*\)//g')
+    echo "| $name | $result$([ $rc = 0 ] || echo ' **outside the tolerance**') |"
+    [ $rc = 0 ] || [ -z "$min_psnr" ] || failed=1
   done < <(sed -nE 's/^golden_test\(([a-z_0-9]+) (.*)\)$/\1 \2/p' tests/golden/CMakeLists.txt)
   return $failed
 }
