@@ -16,9 +16,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     renderer_name_ = name ? reinterpret_cast<const char*>(name) : "unknown";
     wait_for_counters_ = desc.wait_for_counters;
     frame_uniforms_.init();
-    const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
-                          renderer_name_.find("softpipe") != std::string::npos;
-    counters_.init(software);
+    counters_.init(gl::current_timer_trust());
     shadow_tunables_ = desc.shadow;
     cores_first_ = desc.render.cores_first;
     const std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
@@ -64,10 +62,11 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     }
     shadow_.bind_for_receivers();
     pass_times_.shadow_ms = clock.lap();
+    counters_.mark(); // GPU timestamps at the same boundaries as the CPU laps
 
-    // The main passes draw into the default framebuffer; each starts from
+    // The main passes draw into the screen's framebuffer (0, or EGL's FBO); each starts from
     // this state (depth tested and written, no blending, back faces culled).
-    const gl::PassState target = gl::target_state(0, view.width, view.height);
+    const gl::PassState target = gl::target_state(gl::screen_framebuffer(), view.width, view.height);
     gl::apply(target);
     glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
@@ -81,12 +80,15 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     sky_.draw(target, counters); // where nothing opaque was drawn
     marker_.draw(view, target, counters);
     pass_times_.opaque_ms = clock.lap();
+    counters_.mark();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
     fur_.draw(view, target, counters);
     pass_times_.fur_ms = clock.lap();
+    counters_.mark();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);
     pass_times_.overlay_ms = clock.lap();
+    counters_.mark();
 
     counters_.end_frame();
 }

@@ -42,6 +42,7 @@ public:
     gl::GpuFrameResult collect_counters();
     const char* gl_renderer() const { return renderer_name_.c_str(); }
     bool has_gpu_time() const { return counters_.has_gpu_time(); }
+    const std::string& gpu_time_reason() const { return counters_.timer_reason(); } // why none
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
     // The --stats "shadow" section.
     void write_shadow_stats(JsonWriter& j) const;

@@ -67,7 +67,7 @@ bool ShadowPass::ensure_map(int size, std::string* error) {
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);
     const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
     if (status != GL_FRAMEBUFFER_COMPLETE) {
         char text[128];
         std::snprintf(text, sizeof text, "the %dx%d shadow map framebuffer is incomplete (status 0x%04x)", size, size,
