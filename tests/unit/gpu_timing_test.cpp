@@ -4,7 +4,7 @@
 // what --stats writes either way.
 #include <gtest/gtest.h>
 
-#include "app/run_stats.h"
+#include "demo/run_stats.h"
 #include "gfx/query_ring.h"
 #include "gfx/timer_trust.h"
 
