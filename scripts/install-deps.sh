@@ -5,9 +5,11 @@
 set -euo pipefail
 packages=(build-essential cmake pkg-config
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
-          libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
+          libvorbis-dev   # libvorbisenc: the music generator and benchmark (tools/)
+          libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev)  # --record FILE.mp4
 if [ "${1:-}" = "--test" ]; then
-  packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev)
+  packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev
+             ffmpeg)  # ffprobe and framemd5: the recording tests read the videos back
 fi
 missing=()
 for p in "${packages[@]}"; do

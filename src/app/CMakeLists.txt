@@ -10,7 +10,7 @@ add_library(tribbles_app STATIC
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC
   tribbles_core tribbles_camera tribbles_light tribbles_render tribbles_platform tribbles_scene tribbles_audio
-  tribbles_physics)
+  tribbles_physics tribbles_record)
 
 add_executable(tribbles main.cpp)
 target_link_libraries(tribbles PRIVATE tribbles_app tribbles_bench)

@@ -18,6 +18,7 @@
 #include "core/image.h"
 #include "gfx/gl_debug.h"
 #include "platform/platform.h"
+#include "record/recorder.h"
 #include "render/renderer.h"
 
 namespace tribbles {
@@ -47,12 +48,16 @@ struct App {
     bool overlay_allowed = false, overlay_on = true, help_on = false;
     FrameRateMeter frame_rate;
     bool screenshot_requested = false; // F12
+    record::Recorder recorder;          // --record from the first frame, or F9
+    bool recording_from_key = false;    // F9's recording: a failure stops it, not the demo
 
     bool init(std::string* error);
     void handle_keys();
     void update(double dt);
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
+    record::RecordDesc record_desc(const std::string& target) const;
+    void toggle_key_recording();
     bool finish(std::string* error);
 };
 
@@ -104,9 +109,10 @@ bool App::init(std::string* error) {
             .value("casters_culled", s.casters_culled / renders)
             .value("texel_mm", s.texel_mm / renders);
     });
+    info.sections.emplace_back("record", [this](JsonWriter& j) { recorder.write_stats(j); });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
-    return true;
+    return options.record_path.empty() || recorder.start(record_desc(options.record_path), last_seconds, error);
 }
 
 // The demo's own keys (the camera rig reads M, N and the movement keys).
@@ -117,6 +123,39 @@ void App::handle_keys() {
     if (a.toggle_help) help_on = !help_on;
     if (a.toggle_overlay) overlay_on = !overlay_on;
     if (a.screenshot) screenshot_requested = true;
+    if (a.toggle_recording) toggle_key_recording();
+}
+
+// What a recording starting now gets: the framebuffer's size, --fps, and
+// the music from the position heard now (the demo clock's start headless).
+record::RecordDesc App::record_desc(const std::string& target) const {
+    record::RecordDesc d;
+    d.target = target;
+    d.target_is_folder = is_directory(target);
+    d.width = platform->width();
+    d.height = platform->height();
+    d.fps = options.fps;
+    if (target == options.record_path) d.total_frames = options.frames;
+    d.real_time = !platform->headless();
+    const audio::Music& music = world.music();
+    if (music.has_track()) d.music = {demo_world_desc(options, paths).music_path, music.track_seconds(),
+                                      settings.get_bool("music.loop")};
+    d.silent_reason = options.no_music ? "--no-music" : "no music track could be read";
+    return d;
+}
+
+// F9: a video under a fresh name in the current folder, until F9 again.
+void App::toggle_key_recording() {
+    std::string error;
+    if (recorder.active()) {
+        if (recorder.stop(&error)) std::fprintf(stderr, "tribbles: video saved to %s\n", recorder.path().c_str());
+        else std::fprintf(stderr, "tribbles: %s\n", error.c_str());
+        return;
+    }
+    const std::string path = unused_screenshot_path(".", std::time(nullptr), ".mp4");
+    recording_from_key = recorder.start(record_desc(path), platform->seconds(), &error);
+    if (recording_from_key) std::fprintf(stderr, "tribbles: recording to %s (F9 stops)\n", path.c_str());
+    else std::fprintf(stderr, "tribbles: %s\n", error.c_str());
 }
 
 void App::update(double dt) {
@@ -148,26 +187,21 @@ void App::save_key_screenshot() {
 }
 
 bool App::frame_outputs(bool last_frame, std::string* error) {
-    const bool record = !options.record_dir.empty();
+    const bool record = recorder.active();
     // A window's back buffer is gone after present, so a window reads every
     // frame when a screenshot is wanted; OSMesa's buffer stays, read at the end.
     const bool want_screenshot = !options.screenshot.empty() && (last_frame || !platform->headless());
     if (!record && !want_screenshot) return true;
     if (!platform->read_pixels(&pixels)) return true; // minimised: nothing to read
-    if (record) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%06llu.png", (unsigned long long)frame);
-        if (!write_png(options.record_dir + name, pixels, error)) return false;
-        if (options.frames) std::fprintf(stderr, "\rrecording frame %llu/%llu", (unsigned long long)frame + 1,
-                                         (unsigned long long)*options.frames);
-        else std::fprintf(stderr, "\rrecording frame %llu", (unsigned long long)frame + 1);
-        if (last_frame) std::fputc('\n', stderr);
+    if (record && !recorder.add_frame(pixels, platform->seconds(), error)) {
+        if (!recording_from_key) return false;
+        std::fprintf(stderr, "tribbles: %s; the recording stopped\n", error->c_str());
     }
     return true;
 }
 
 bool App::finish(std::string* error) {
-    if (!options.record_dir.empty() && frame > 0 && !options.frames) std::fputc('\n', stderr);
+    if (!recorder.stop(error)) return false; // the video's trailer: playable after Esc or SIGTERM too
     if (!options.screenshot.empty()) {
         if (platform->headless()) platform->read_pixels(&pixels);
         if (pixels.empty()) {

@@ -14,6 +14,7 @@ AppActions app_actions_from_input(const InputFrame& in) {
     a.toggle_overlay = in.was_pressed(Key::O);
     a.toggle_mouse = in.was_pressed(Key::Tab);
     a.screenshot = in.was_pressed(Key::F12);
+    a.toggle_recording = in.was_pressed(Key::F9);
     return a;
 }
 
@@ -29,19 +30,20 @@ const HelpLine kKeyHelp[] = {
     {"H or F1", "this help"},
     {"O", "overlay on / off"},
     {"F12", "screenshot (file name on stderr)"},
+    {"F9", "start / stop recording a video with the music"},
     {"Esc", "quit"},
 };
 const int kKeyHelpCount = int(sizeof kKeyHelp / sizeof kKeyHelp[0]);
 
-std::string unused_screenshot_path(const std::string& dir, std::time_t now) {
+std::string unused_screenshot_path(const std::string& dir, std::time_t now, const std::string& extension) {
     std::tm local{};
     localtime_r(&now, &local);
     char stamp[32];
     std::strftime(stamp, sizeof stamp, "%Y%m%d-%H%M%S", &local);
     const std::string base = (dir.empty() ? std::string(".") : dir) + "/tribbles-" + stamp;
-    std::string path = base + ".png";
+    std::string path = base + extension;
     struct stat st;
-    for (int n = 2; ::stat(path.c_str(), &st) == 0 && n < 10000; ++n) path = base + "-" + std::to_string(n) + ".png";
+    for (int n = 2; ::stat(path.c_str(), &st) == 0 && n < 10000; ++n) path = base + "-" + std::to_string(n) + extension;
     return path;
 }
 

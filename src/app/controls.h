@@ -1,5 +1,5 @@
 // The demo's own keys: quit, fullscreen, help, overlay, mouse capture and
-// screenshot (the camera reads its keys itself: camera/camera_rig.h), and the
+// screenshot, video recording (the camera reads its keys itself: camera/camera_rig.h), and the
 // key help table the overlay shows, listing every key of both.
 #pragma once
 #include <ctime>
@@ -17,6 +17,7 @@ struct AppActions {
     bool toggle_overlay = false;    // O
     bool toggle_mouse = false;      // Tab
     bool screenshot = false;        // F12
+    bool toggle_recording = false;  // F9
 };
 
 AppActions app_actions_from_input(const InputFrame& input);
@@ -25,8 +26,9 @@ AppActions app_actions_from_input(const InputFrame& input);
 extern const HelpLine kKeyHelp[];
 extern const int kKeyHelpCount;
 
-// "DIR/tribbles-YYYYMMDD-HHMMSS.png" for the local time `now`; "-2", "-3", ...
-// before ".png" when that file exists, so a screenshot never overwrites one.
-std::string unused_screenshot_path(const std::string& dir, std::time_t now);
+// "DIR/tribbles-YYYYMMDD-HHMMSS.png" (or `extension`) for the local time
+// `now`; "-2", "-3", ... before the extension when that file exists, so a
+// screenshot or a recording never overwrites one.
+std::string unused_screenshot_path(const std::string& dir, std::time_t now, const std::string& extension = ".png");
 
 } // namespace tribbles

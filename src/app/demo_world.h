@@ -47,6 +47,7 @@ public:
     const CameraRig& camera() const { return camera_; }
     int body_count() const { return physics_.body_count(); }
     bool music_finished() const { return music_.finished(); }
+    const audio::Music& music() const { return music_; } // a recording takes its track and position
     const PhysicsWorld& physics() const { return physics_; } // the soak test reads its counters
 
 private:

@@ -12,6 +12,7 @@
 #include "audio/track_analysis.h"
 #include "bench/bench_command.h"
 #include "core/data_paths.h"
+#include "record/record_target.h"
 
 using namespace tribbles;
 
@@ -28,15 +29,17 @@ int bad_usage(const std::string& message) {
 bool check_outputs(const Options& o, std::string* created_dir, std::string* error) {
     if (!o.screenshot.empty() && !can_create_file(o.screenshot, error)) return false;
     if (!o.stats_path.empty() && !can_create_file(o.stats_path, error)) return false;
-    if (!o.record_dir.empty()) {
-        if (!is_directory(o.record_dir)) {
-            if (::mkdir(o.record_dir.c_str(), 0777) != 0) {
-                *error = "cannot create the --record directory " + o.record_dir;
+    const record::RecordTarget target = record::classify_record_target(o.record_path, is_directory(o.record_path));
+    if (target.kind == record::RecordTarget::Kind::Video) return can_create_file(o.record_path, error);
+    if (!o.record_path.empty()) {
+        if (!is_directory(o.record_path)) {
+            if (::mkdir(o.record_path.c_str(), 0777) != 0) {
+                *error = "cannot create the --record directory " + o.record_path;
                 return false;
             }
-            *created_dir = o.record_dir;
+            *created_dir = o.record_path;
         }
-        if (!can_create_file(o.record_dir + "/frame_000000.png", error)) return false;
+        if (!can_create_file(o.record_path + "/frame_000000.png", error)) return false;
     }
     return true;
 }
@@ -68,6 +71,8 @@ int main(int argc, char** argv) {
         const std::string cache = settings.get_bool("music.cache") ? audio::beat_cache_dir() : std::string();
         return audio::print_beat_times(options.beats_path, cache, stdout);
     }
+    const record::RecordTarget target = record::classify_record_target(options.record_path, is_directory(options.record_path));
+    if (target.kind == record::RecordTarget::Kind::Unknown) return bad_usage(record::unknown_container_message(target));
     DataPaths paths;
     std::string created_dir;
     if (!find_data_paths(argv[0], &paths, &error) || !check_outputs(options, &created_dir, &error)) {

@@ -79,7 +79,8 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
                       },
                       "free, flight or follow"}},
         {"--screenshot", {[&](const std::string& v) { return !v.empty() && (o->screenshot = v, true); }, "a PNG path"}},
-        {"--record", {[&](const std::string& v) { return !v.empty() && (o->record_dir = v, true); }, "a directory"}},
+        {"--record", {[&](const std::string& v) { return !v.empty() && (o->record_path = v, true); },
+                      "a directory or a video file (.mp4, .mkv, .webm)"}},
         {"--stats", {[&](const std::string& v) { return !v.empty() && (o->stats_path = v, true); }, "a JSON path"}},
         {"--beats", {[&](const std::string& v) { return !v.empty() && (o->beats_path = v, true); }, "a path to an OGG file"}},
         {"--out", {[&](const std::string& v) { return !v.empty() && (o->bench_out = v, true); }, "a directory"}},
@@ -125,6 +126,10 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
         *error = "--music and --no-music contradict each other";
         return false;
     }
+    if (!o->record_path.empty() && o->bench) {
+        *error = "--record does not apply to --bench (the benchmark renders its own frames)";
+        return false;
+    }
     if (out_given && !o->bench) {
         *error = "--out only applies to --bench";
         return false;
@@ -153,13 +158,16 @@ Furry balls bouncing to music: shell fur, shadow maps, normal maps, Bullet.
   --camera MODE          free | flight | follow (default free)
   --fullscreen           start fullscreen
   --screenshot PATH      write a PNG of the last frame
-  --record DIR           write a PNG of every frame into DIR (progress on stderr)
+  --record DIR|FILE      DIR: a PNG of every frame; FILE.mp4/.mkv (H.264 + AAC) or
+                         FILE.webm (VP9 + Opus): a video at --fps with the music
+                         (progress on stderr on a terminal)
   --stats PATH           write a JSON summary at exit (also on Esc, close, SIGINT/SIGTERM)
   --beats PATH           print the beat times detected in an OGG file and exit
   --bench [--out DIR]    run the run-time-against-error benchmark (default DIR: bench;
                          with --size default 640x360, --frames default 120)
 
-Keys: Esc quit, W/A/S/D move, Q up, E down, mouse look, Shift faster.
+Keys: Esc quit, W/A/S/D move, Q up, E down, mouse look, Shift faster,
+F9 start / stop recording a video (H or F1: every key).
 Exit status: 0 success, 1 runtime failure, 2 bad command line.
 )";
 }

@@ -26,7 +26,8 @@ struct Options {
     bool no_music = false;
     CameraMode camera = CameraMode::Free;
     bool fullscreen = false;
-    std::string screenshot, record_dir, stats_path, beats_path;
+    std::string screenshot, stats_path, beats_path;
+    std::string record_path; // --record: a folder (PNG per frame) or a video file (.mp4 .mkv .webm)
     bool bench = false;
     std::string bench_out = "bench";
 };

@@ -35,6 +35,7 @@ bool map_key(int glfw_key, Key* out) {
     case GLFW_KEY_H: *out = Key::H; return true;
     case GLFW_KEY_F1: *out = Key::F1; return true;
     case GLFW_KEY_F12: *out = Key::F12; return true;
+    case GLFW_KEY_F9: *out = Key::F9; return true;
     case GLFW_KEY_TAB: *out = Key::Tab; return true;
     case GLFW_KEY_N: *out = Key::N; return true;
     case GLFW_KEY_SPACE: *out = Key::Space; return true;

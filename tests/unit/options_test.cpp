@@ -62,7 +62,7 @@ TEST(Options, ParsesEveryFlag) {
     EXPECT_EQ(o.camera, CameraMode::Follow);
     EXPECT_TRUE(o.fullscreen);
     EXPECT_EQ(o.screenshot, "a.png");
-    EXPECT_EQ(o.record_dir, "rec");
+    EXPECT_EQ(o.record_path, "rec");
     EXPECT_EQ(o.stats_path, "s.json");
     EXPECT_TRUE(o.list_settings);
 }

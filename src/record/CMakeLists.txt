@@ -1,0 +1,20 @@
+# Recording what the demo renders: a folder of PNG frames, or a video file
+# with the music muxed in (FFmpeg's libraries: libavformat muxes, libavcodec
+# encodes, libswscale converts RGBA to YUV, libswresample converts the
+# track's samples to what the audio encoder takes). tribbles_record_target is
+# the pure part (which container a path asks for), linked by the option tests.
+pkg_check_modules(FFMPEG REQUIRED IMPORTED_TARGET
+  libavformat>=59 libavcodec>=59 libswscale>=6 libswresample>=4 libavutil>=57)
+
+add_library(tribbles_record STATIC
+  record_target.cpp
+  av_error.cpp
+  media_file.cpp
+  video_stream_encoder.cpp
+  audio_stream_encoder.cpp
+  audio_track_source.cpp
+  video_recorder.cpp
+  png_sequence.cpp
+  record_progress.cpp
+  recorder.cpp)
+target_link_libraries(tribbles_record PUBLIC tribbles_core tribbles_audio PRIVATE PkgConfig::FFMPEG)

@@ -1,0 +1,68 @@
+#include "record/video_recorder.h"
+
+#include <cmath>
+
+#include "record/av_error.h"
+
+namespace tribbles::record {
+
+bool VideoRecorder::open(const VideoRecorderDesc& desc, std::string* warning, std::string* error) {
+    desc_ = desc;
+    quiet_ffmpeg_log();
+    const ContainerSpec& spec = container_spec(desc.container);
+    if (!file_.create(desc.path, spec.muxer, error)) return false;
+    VideoStreamDesc vd;
+    vd.codec = spec.video_codec;
+    vd.width = desc.width;
+    vd.height = desc.height;
+    vd.fps = desc.fps;
+    vd.crf = desc.container == Container::Webm ? 32 : 20; // about the same look (VP9's scale runs to 63)
+    if (!video_.open(vd, &file_, error) || !open_audio(warning, error)) return false;
+    return file_.begin(error);
+}
+
+bool VideoRecorder::open_audio(std::string* warning, std::string* error) {
+    if (desc_.music.path.empty()) return true;
+    std::string why;
+    if (!music_.open(desc_.music, &why)) {
+        *warning = "the video has no sound: " + why;
+        return true;
+    }
+    AudioStreamDesc ad;
+    ad.codec = container_spec(desc_.container).audio_codec;
+    ad.sample_rate = music_.sample_rate();
+    ad.channels = music_.channels();
+    audio_ = std::make_unique<AudioStreamEncoder>();
+    return audio_->open(ad, &file_, error);
+}
+
+bool VideoRecorder::audio_up_to(std::int64_t video_frames, std::string* error) {
+    if (!audio_) return true;
+    // Samples are counted from the start, so rounding never accumulates.
+    const std::int64_t target = std::llround(double(video_frames) / desc_.fps * music_.sample_rate());
+    constexpr int kChunk = 4096;
+    while (audio_samples_ < target) {
+        const int n = int(std::min<std::int64_t>(kChunk, target - audio_samples_));
+        if (!music_.read(n, error) || !audio_->encode(music_.planes(), n, error)) return false;
+        audio_samples_ += n;
+    }
+    return true;
+}
+
+bool VideoRecorder::add_frame(const Image& frame, std::int64_t index, std::string* error) {
+    if (index < next_index_) return true; // two frames in one slot of a real-time clock: keep the first
+    if (!video_.encode(frame, index, error)) return false;
+    next_index_ = index + 1;
+    return audio_up_to(next_index_, error);
+}
+
+bool VideoRecorder::finish(std::string* error) {
+    const bool ok = video_.flush(error) && (!audio_ || audio_->flush(error));
+    if (!ok) {
+        file_.discard();
+        return false;
+    }
+    return file_.finish(error);
+}
+
+} // namespace tribbles::record
