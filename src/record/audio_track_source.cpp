@@ -9,13 +9,20 @@ bool AudioTrackSource::open(const MusicClip& clip, std::string* error) {
     if (!reader_.open(clip.path, error)) return false;
     loop_ = clip.loop;
     channels_ = std::min(reader_.channels(), 2);
-    // Skip to the start by decoding (the reader streams; a few ms per minute).
-    std::int64_t skip = std::llround(std::max(0.0, clip.start_s) * reader_.sample_rate());
-    while (skip > 0 && !ended_) {
-        if (block_used_ == block_frames_ && !refill(error)) return false;
-        const int n = int(std::min<std::int64_t>(skip, block_frames_ - block_used_));
+    return skip(clip.start_s, error);
+}
+
+bool AudioTrackSource::skip(double seconds, std::string* error) {
+    // By decoding: the reader streams, and decoding is a few ms per minute.
+    std::int64_t left = std::llround(std::max(0.0, seconds) * reader_.sample_rate());
+    while (left > 0 && !ended_) {
+        if (block_used_ == block_frames_) {
+            if (!refill(error)) return false;
+            continue;
+        }
+        const int n = int(std::min<std::int64_t>(left, block_frames_ - block_used_));
         block_used_ += n;
-        skip -= n;
+        left -= n;
     }
     return true;
 }

@@ -26,6 +26,8 @@ public:
     int sample_rate() const { return reader_.sample_rate(); }
     int channels() const { return channels_; } // the track's, capped at 2 (stereo mixdown)
 
+    // Moves on by `seconds` of music without handing it out.
+    bool skip(double seconds, std::string* error);
     // Fills planes[c][0..frames) for each of channels(); past a non-looping
     // end, with silence. Returns false only when the data is damaged.
     bool read(int frames, std::string* error);

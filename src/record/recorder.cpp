@@ -63,9 +63,15 @@ bool Recorder::add_frame(const Image& frame, double now, std::string* error) {
     const double t0 = now_ms();
     bool ok = true;
     if (is_video_) {
+        // A window's first frame is the video's start: the music moves on
+        // by the time that frame took to come, so it stays in sync.
+        if (desc_.real_time && frames_ == 0) {
+            ok = video_->skip_music(now - start_seconds_, error);
+            start_seconds_ = now;
+        }
         const std::int64_t slot = desc_.real_time ? std::llround((now - start_seconds_) * desc_.fps)
                                                   : std::int64_t(frames_);
-        ok = video_->add_frame(frame, slot, error);
+        ok = ok && video_->add_frame(frame, slot, error);
     } else {
         ok = png_.add_frame(frame, frames_, error);
     }

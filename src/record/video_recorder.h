@@ -36,6 +36,10 @@ public:
     // On failure the half-written file is removed.
     bool finish(std::string* error);
 
+    // Before the first frame: the music starts `seconds` later into the
+    // track (a window's first frame came that long after open()).
+    bool skip_music(double seconds, std::string* error) { return !audio_ || music_.skip(seconds, error); }
+
     bool has_audio() const { return audio_ != nullptr; }
     const char* video_codec() const { return container_spec(desc_.container).video_codec; }
     const char* audio_codec() const { return has_audio() ? container_spec(desc_.container).audio_codec : nullptr; }
