@@ -125,6 +125,7 @@ add_test(NAME cli.no_link_time_gl_symbols
 set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
 add_subdirectory(reliability) # more bad input: outputs, old OpenGL, no audio device
+add_subdirectory(record)      # --record FILE.mp4 / .mkv / .webm, read back with ffprobe
 
 # --- music: --beats, bad music files, headless beat on the virtual clock ------
 set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)
