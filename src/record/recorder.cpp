@@ -93,7 +93,9 @@ bool Recorder::stop(std::string* error) {
     active_ = false;
     progress_.end();
     if (!video_) return true;
+    const double t0 = now_ms();
     const bool ok = video_->finish(error);
+    finish_ms_ += now_ms() - t0;
     video_.reset();
     return ok;
 }
@@ -112,6 +114,7 @@ void Recorder::write_stats(JsonWriter& j) const {
     if (is_video_ && !audio_codec_.empty()) j.value("audio_codec", audio_codec_);
     else j.null("audio_codec");
     j.begin_object("encode_ms").value("median", ms.median).value("p95", ms.p95).value("mean", ms.mean).end_object();
+    j.value("finish_ms", finish_ms_); // the encoders' delayed frames and the trailer
 }
 
 } // namespace tribbles::record

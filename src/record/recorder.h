@@ -64,6 +64,7 @@ private:
     // Over the run, for --stats.
     std::uint64_t recordings_ = 0, frames_total_ = 0;
     std::vector<double> add_ms_; // per frame: conversion, encoding, muxing (or PNG writing)
+    double finish_ms_ = 0;       // flushing the encoders, the trailer
     std::string video_codec_, audio_codec_;
 };
 
