@@ -147,18 +147,7 @@ bool AudioStreamEncoder::flush(std::string* error) {
 }
 
 bool AudioStreamEncoder::send(AVFrame* frame, std::string* error) {
-    int code = avcodec_send_frame(codec_, frame);
-    if (code < 0) {
-        *error = "the audio encoder refused a frame: " + av_error_text(code);
-        return false;
-    }
-    while ((code = avcodec_receive_packet(codec_, packet_)) >= 0)
-        if (!file_->write(packet_, codec_, stream_, error)) return false;
-    if (code != AVERROR(EAGAIN) && code != AVERROR_EOF) {
-        *error = "the audio encoder failed: " + av_error_text(code);
-        return false;
-    }
-    return true;
+    return file_->encode(codec_, frame, stream_, packet_, "audio", error);
 }
 
 } // namespace tribbles::record

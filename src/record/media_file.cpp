@@ -52,6 +52,7 @@ bool MediaFile::begin(std::string* error) {
     opened_ = true;
     code = avformat_write_header(context_, nullptr);
     if (code < 0) return fail("write the header of", code, error);
+    avio_flush(context_->pb); // on disk now: a file that is there has begun
     return true;
 }
 
@@ -64,7 +65,27 @@ bool MediaFile::write(AVPacket* packet, const AVCodecContext* encoder, AVStream*
     return true;
 }
 
+bool MediaFile::encode(AVCodecContext* encoder, AVFrame* frame, AVStream* stream, AVPacket* scratch,
+                       const char* what, std::string* error) {
+    int code = avcodec_send_frame(encoder, frame);
+    if (code < 0) {
+        *error = std::string("the ") + what + " encoder refused a frame: " + av_error_text(code);
+        return false;
+    }
+    while ((code = avcodec_receive_packet(encoder, scratch)) >= 0)
+        if (!write(scratch, encoder, stream, error)) return false;
+    if (code != AVERROR(EAGAIN) && code != AVERROR_EOF) {
+        *error = std::string("the ") + what + " encoder failed: " + av_error_text(code);
+        return false;
+    }
+    return true;
+}
+
 bool MediaFile::finish(std::string* error) {
+    if (!opened_) {
+        discard();
+        return true;
+    }
     int code = av_write_trailer(context_);
     if (code >= 0) code = context_->pb->error;
     const int close_code = avio_closep(&context_->pb);

@@ -8,6 +8,7 @@
 
 extern "C" {
 struct AVFormatContext;
+struct AVFrame;
 struct AVStream;
 struct AVCodecContext;
 struct AVPacket;
@@ -30,9 +31,15 @@ public:
     AVStream* add_stream(const AVCodecContext* encoder, std::string* error);
     // Opens the file and writes the header, once every stream is added.
     bool begin(std::string* error);
+    bool begun() const { return opened_; }
     // Takes the packet (timestamps in the encoder's time base) and unrefs it.
     bool write(AVPacket* packet, const AVCodecContext* encoder, AVStream* stream, std::string* error);
-    // Writes the trailer and closes the file: playable from here on.
+    // Gives `frame` to the encoder (nullptr: end of stream, drain it) and
+    // writes every packet it has ready; `what` names it in messages.
+    bool encode(AVCodecContext* encoder, AVFrame* frame, AVStream* stream, AVPacket* scratch, const char* what,
+                std::string* error);
+    // Writes the trailer and closes the file: playable from here on. Not
+    // begun (no frame came): nothing was written and nothing is.
     bool finish(std::string* error);
     // Closes and deletes a file that failed halfway.
     void discard();

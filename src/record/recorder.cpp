@@ -93,6 +93,8 @@ bool Recorder::stop(std::string* error) {
     active_ = false;
     progress_.end();
     if (!video_) return true;
+    if (!video_->has_frames())
+        std::fprintf(stderr, "tribbles: no frame was recorded, so there is no %s\n", desc_.target.c_str());
     const double t0 = now_ms();
     const bool ok = video_->finish(error);
     finish_ms_ += now_ms() - t0;

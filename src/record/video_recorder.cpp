@@ -17,8 +17,7 @@ bool VideoRecorder::open(const VideoRecorderDesc& desc, std::string* warning, st
     vd.height = desc.height;
     vd.fps = desc.fps;
     vd.crf = desc.container == Container::Webm ? 32 : 20; // about the same look (VP9's scale runs to 63)
-    if (!video_.open(vd, &file_, error) || !open_audio(warning, error)) return false;
-    return file_.begin(error);
+    return video_.open(vd, &file_, error) && open_audio(warning, error);
 }
 
 bool VideoRecorder::open_audio(std::string* warning, std::string* error) {
@@ -51,12 +50,16 @@ bool VideoRecorder::audio_up_to(std::int64_t video_frames, std::string* error) {
 
 bool VideoRecorder::add_frame(const Image& frame, std::int64_t index, std::string* error) {
     if (index < next_index_) return true; // two frames in one slot of a real-time clock: keep the first
+    // The file appears with its first frame: a run stopped before that
+    // leaves none (a video of no frames plays nowhere).
+    if (!file_.begun() && !file_.begin(error)) return false;
     if (!video_.encode(frame, index, error)) return false;
     next_index_ = index + 1;
     return audio_up_to(next_index_, error);
 }
 
 bool VideoRecorder::finish(std::string* error) {
+    if (!file_.begun()) return file_.finish(error); // no frame: no file
     const bool ok = video_.flush(error) && (!audio_ || audio_->flush(error));
     if (!ok) {
         file_.discard();

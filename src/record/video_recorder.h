@@ -27,14 +27,16 @@ struct VideoRecorderDesc {
 
 class VideoRecorder {
 public:
-    // Creates the file, its encoders and its header. A music track that
-    // cannot be read is no error: *warning says so and the video is silent.
+    // Sets up the muxer and the encoders (the file itself is written from
+    // the first frame on). A music track that cannot be read is no error:
+    // *warning says so and the video is silent.
     bool open(const VideoRecorderDesc& desc, std::string* warning, std::string* error);
     // Frame number `index` (indices must grow; gaps show the previous frame longer).
     bool add_frame(const Image& frame, std::int64_t index, std::string* error);
     // Flushes both encoders and writes the trailer: the file is playable.
     // On failure the half-written file is removed.
     bool finish(std::string* error);
+    bool has_frames() const { return next_index_ > 0; }
 
     // Before the first frame: the music starts `seconds` later into the
     // track (a window's first frame came that long after open()).

@@ -128,18 +128,7 @@ bool VideoStreamEncoder::encode(const Image& frame, std::int64_t index, std::str
 bool VideoStreamEncoder::flush(std::string* error) { return send(nullptr, error); }
 
 bool VideoStreamEncoder::send(AVFrame* frame, std::string* error) {
-    int code = avcodec_send_frame(codec_, frame);
-    if (code < 0) {
-        *error = "the video encoder refused a frame: " + av_error_text(code);
-        return false;
-    }
-    while ((code = avcodec_receive_packet(codec_, packet_)) >= 0)
-        if (!file_->write(packet_, codec_, stream_, error)) return false;
-    if (code != AVERROR(EAGAIN) && code != AVERROR_EOF) {
-        *error = "the video encoder failed: " + av_error_text(code);
-        return false;
-    }
-    return true;
+    return file_->encode(codec_, frame, stream_, packet_, "video", error);
 }
 
 } // namespace tribbles::record

@@ -74,7 +74,8 @@ endforeach()
 find_program(XVFB Xvfb)
 find_program(XDOTOOL xdotool)
 if(XVFB AND XDOTOOL)
-  add_test(NAME window.record_f9_escape COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh ${T} ${REC_OUT}/window)
+  add_test(NAME window.record_f9_escape COMMAND ${PROJECT_SOURCE_DIR}/tests/reliability/with_xvfb.sh
+    ${CMAKE_CURRENT_SOURCE_DIR}/window_record.sh ${T} ${REC_OUT}/window)
   set_tests_properties(window.record_f9_escape PROPERTIES LABELS "window;record" TIMEOUT 180 RUN_SERIAL ON
     SKIP_RETURN_CODE 77)
 endif()

@@ -8,11 +8,10 @@ tribbles=$1 video=$2 signal=$3
 rm -f "$video"
 "$tribbles" --headless --size 160x90 --frames 1000000 --record "$video" 2>"$video.err" &
 demo=$!
-# The file exists (its header written) before the first frame; then a few
-# seconds of frames.
+# The file appears with the first frame; then a second of frames.
 i=0
 while [ ! -s "$video" ] && [ $i -lt 600 ]; do sleep 0.1; i=$((i + 1)); done
-sleep 3
+sleep 1
 kill -s "$signal" $demo
 status=0
 wait $demo || status=$?

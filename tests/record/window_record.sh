@@ -3,27 +3,21 @@
 # from the first frame; F9 stops it (the file is finished and playable), F9
 # again starts a new video under a timestamped name in the current folder,
 # and Esc ends the demo with that one finished too. Both carry the music.
-# Usage: window_record.sh TRIBBLES OUT_DIR   (exit 77: skipped, no Xvfb/xdotool)
+# Usage: with_xvfb.sh window_record.sh TRIBBLES OUT_DIR   (exit 77: skipped,
+# no xdotool or ffprobe; with_xvfb.sh gives the X server)
 set -euo pipefail
 tribbles=$(realpath "$1")
 out=$2
-for tool in Xvfb xdotool ffprobe; do
+for tool in xdotool ffprobe; do
   command -v $tool >/dev/null || { echo "SKIP: $tool is not installed"; exit 77; }
 done
 rm -rf "$out"
 mkdir -p "$out"
 out=$(realpath "$out")
 
-exec 3< <(Xvfb -displayfd 1 -screen 0 640x480x24 -nolisten tcp 2>/dev/null)
-xvfb_pid=$!
-read -r -t 20 display <&3 || { echo "Xvfb did not start"; exit 1; }
+[ -n "${DISPLAY:-}" ] || { echo "no DISPLAY: run under tests/reliability/with_xvfb.sh"; exit 1; }
 demo=
-cleanup() {
-  [ -n "$demo" ] && kill "$demo" 2>/dev/null || true
-  kill "$xvfb_pid" 2>/dev/null || true
-}
-trap cleanup EXIT
-export DISPLAY=:$display
+trap '[ -n "$demo" ] && kill "$demo" 2>/dev/null || true' EXIT
 fail() { echo "FAIL: $*"; cat "$out/demo.err" 2>/dev/null; exit 1; }
 
 # No sound card here: the music's clock is the demo's, its track still goes
@@ -33,9 +27,23 @@ demo=$!
 window=$(timeout 30 xdotool search --sync --name '^Tribbles$' | head -1)
 [ -n "$window" ] || fail "no Tribbles window appeared"
 xdotool windowfocus --sync "$window" 2>/dev/null || true
-sleep 2
-xdotool key F9; sleep 1    # stops first.mkv
-xdotool key F9; sleep 2    # a new video
+# Each step waits for the demo to show it has acted (keys pressed while it
+# is still starting would arrive in one frame, and F9 twice in one frame is
+# one press). A video file appears with its first frame.
+wait_for() { # what, test...
+  local what=$1 i=0; shift
+  while ! "$@" && [ $i -lt 300 ]; do sleep 0.1; i=$((i + 1)); done
+  "$@" || fail "waited 30 s for $what"
+}
+wait_for "first.mkv" test -s "$out/first.mkv"
+sleep 1
+xdotool key F9             # stops first.mkv
+wait_for "F9 to stop first.mkv" grep -q "video saved to first.mkv" "$out/demo.err"
+xdotool key F9             # a new video
+wait_for "F9 to start a video" grep -q "recording to " "$out/demo.err"
+keyed=$out/$(sed -n 's|.*recording to \./\(tribbles-.*\.mp4\) (F9 stops).*|\1|p' "$out/demo.err")
+wait_for "$keyed" test -s "$keyed"
+sleep 1
 xdotool key Escape
 status=0
 wait "$demo" || status=$?
@@ -51,9 +59,5 @@ plays() { # file, codecs: ffprobe reads it, with video frames, and the audio cod
   echo "$probe" | grep -q '^aac,' || fail "$1 has no AAC stream: $probe"
   echo "$1: $frames frames, with the music"
 }
-grep -q "video saved to first.mkv" "$out/demo.err" || fail "F9 did not say it stopped first.mkv"
 plays "$out/first.mkv"
-keyed=$(ls "$out"/tribbles-*.mp4 2>/dev/null | head -1)
-[ -n "$keyed" ] || fail "F9 wrote no tribbles-*.mp4"
-grep -q "recording to ./$(basename "$keyed") (F9 stops)" "$out/demo.err" || fail "F9 did not name its file"
 plays "$keyed"
