@@ -117,6 +117,9 @@ void Recorder::write_stats(JsonWriter& j) const {
     else j.null("audio_codec");
     j.begin_object("encode_ms").value("median", ms.median).value("p95", ms.p95).value("mean", ms.mean).end_object();
     j.value("finish_ms", finish_ms_); // the encoders' delayed frames and the trailer
+    // What a frame really costs: x264 holds ~40 frames back (lookahead) and
+    // encodes them at the end, so the per-call times alone understate it.
+    j.value("ms_per_frame", frames_total_ ? (ms.mean * double(add_ms_.size()) + finish_ms_) / double(frames_total_) : 0.0);
 }
 
 } // namespace tribbles::record
