@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(tribbles_unit_tests
   unit/options_test.cpp
+  unit/gpu_timing_test.cpp
   unit/settings_test.cpp
   unit/fixed_step_clock_test.cpp
   unit/image_compare_test.cpp
@@ -125,6 +126,7 @@ add_test(NAME cli.no_link_time_gl_symbols
 set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
 add_subdirectory(reliability) # more bad input: outputs, old OpenGL, no audio device
+add_subdirectory(egl)         # --headless=egl: same pixels as OSMesa, failures, the GPU check
 add_subdirectory(record)      # --record FILE.mp4 / .mkv / .webm, read back with ffprobe
 
 # --- music: --beats, bad music files, headless beat on the virtual clock ------

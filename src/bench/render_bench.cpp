@@ -5,8 +5,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
 #include "core/image_compare.h"
 #include "core/ssim.h"
 #include "platform/platform.h"
@@ -17,22 +16,19 @@ namespace {
 
 // One renderer drawing the shared frames with its own settings.
 struct Contestant {
-    Settings settings;
+    Tunables tunables, preset;                  // the row's, and its preset's
     Renderer renderer;
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
     std::vector<double> ms, gpu_ms, fragments;
-    std::vector<PassTimes> passes;
+    std::vector<PassTimes> passes, gpu_passes;
     double draw_calls = 0, shells = 0;
 };
 
 bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, bool overlay,
                      Contestant* c, std::string* error) {
-    if (!row_settings(spec, desc.assignments, &c->settings, error)) return false;
-    RendererDesc rd;
-    rd.shader_dir = desc.shader_dir;
-    rd.room = &room;
-    rd.settings = &c->settings;
+    if (!row_tunables(spec, desc.assignments, &c->tunables, error, &c->preset)) return false;
+    RendererDesc rd = renderer_desc(c->tunables, desc.shader_dir, room);
     rd.wait_for_counters = true;
     rd.overlay = overlay;
     c->overlay = overlay;
@@ -55,7 +51,8 @@ void draw_timed(Contestant& c, FrameView& view, Platform& platform, bool read_ba
     const gl::GpuFrameResult gpu = c.renderer.collect_counters();
     if (gpu.valid) {
         c.fragments.push_back(gpu.fragments);
-        if (c.renderer.has_gpu_time()) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_passes.push_back(gpu_pass_times(gpu));
     }
     c.draw_calls += counters.draw_calls;
     c.shells += counters.shells_drawn;
@@ -79,17 +76,31 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
             median(&PassTimes::overlay_ms)};
 }
 
-RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
+// The row's result: its timings and counts, and its errors against the
+// reference frame by frame.
+RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, const std::vector<double>& psnr,
+                     const std::vector<double>& ssim, int frames) {
     RowResult r;
     r.spec = spec;
+    r.changed = tunable_differences(c.preset, c.tunables);
     r.ms = c.ms;
     r.gpu_ms = c.gpu_ms;
     r.fragments = c.fragments;
     r.ms_summary = summarize(c.ms);
-    if (!c.gpu_ms.empty()) r.gpu_ms_median = summarize(c.gpu_ms).median;
+    if (!c.gpu_ms.empty()) {
+        const Summary gpu = summarize(c.gpu_ms);
+        r.gpu_ms_median = gpu.median;
+        r.gpu_ms_p95 = gpu.p95;
+    }
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
+    r.psnr = psnr;
+    r.ssim = ssim;
+    r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
+    r.psnr_mean = mean_of(r.psnr);
+    r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
+    r.ssim_mean = mean_of(r.ssim);
     return r;
 }
 
@@ -99,6 +110,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     PlatformDesc pd;
     pd.width = desc.width;
     pd.height = desc.height;
+    pd.headless_api = desc.headless_api;
     std::unique_ptr<Platform> platform = create_headless_platform(pd, error);
     if (!platform) return false;
 
@@ -109,11 +121,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
     Settings world_settings;
-    register_tunables(world_settings);
     for (const std::string& a : desc.assignments)
         if (!world_settings.set_assignment(a, error)) return false;
+    Tunables world_tunables = world_settings.values();
     // Frames are far apart in time: let physics take every step between them.
-    world_settings.override_value("physics.max_steps", 100);
+    world_tunables.physics.max_steps = 100;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
@@ -130,9 +142,11 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
         !make_contestant(high, desc, world.room(), false, &cache_off, error))
         return false;
     passes.renderer.set_pass_timing(true);
-    cache_on.settings.override_value("shadow.cache", 1);
-    cache_off.settings.override_value("shadow.cache", 0);
-    if (!world.init(world_settings, error)) return false;
+    cache_on.tunables.shadow.cache = true;
+    cache_on.renderer.set_shadow(cache_on.tunables.shadow);
+    cache_off.tunables.shadow.cache = false;
+    cache_off.renderer.set_shadow(cache_off.tunables.shadow);
+    if (!world.init(world_tunables, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
     out->width = desc.width;
@@ -143,9 +157,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
 
     std::vector<Contestant*> order;
     for (auto& r : rows) order.push_back(r.get());
-    order.push_back(&passes);
-    order.push_back(&cache_on);
-    order.push_back(&cache_off);
+    order.insert(order.end(), {&passes, &cache_on, &cache_off});
     std::vector<std::vector<double>> psnr(rows.size()), similarity(rows.size());
     FrameView view, still;
     const InputFrame no_input;
@@ -166,17 +178,16 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     }
 
     out->rows.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        RowResult r = finish_row(specs[i], *rows[i], desc.frames);
-        r.psnr = psnr[i];
-        r.ssim = similarity[i];
-        r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
-        r.psnr_mean = mean_of(r.psnr);
-        r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
-        r.ssim_mean = mean_of(r.ssim);
-        out->rows.push_back(std::move(r));
-    }
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        out->rows.push_back(finish_row(specs[i], *rows[i], psnr[i], similarity[i], desc.frames));
     out->high_passes = median_passes(passes.passes);
+    // GPU passes from the high row itself: the pass-timed renderer's
+    // glFinish between passes would leave the GPU idle inside its stamps.
+    std::size_t high_row = 0;
+    while (specs[high_row].name != high.name) ++high_row;
+    out->gpu_timed = rows[high_row]->renderer.has_gpu_time();
+    out->gpu_reason = rows[high_row]->renderer.gpu_time_reason();
+    if (!rows[high_row]->gpu_passes.empty()) out->high_passes_gpu = median_passes(rows[high_row]->gpu_passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;
     out->shadow_cache.renders_on = cache_on.renderer.shadow_stats().renders;

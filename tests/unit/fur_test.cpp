@@ -9,6 +9,7 @@
 #include <glm/geometric.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "core/finite.h"
 #include "core/rng.h"
 #include "fur/fur_bend.h"
 #include "fur/fur_lod.h"
@@ -22,8 +23,6 @@ namespace {
 const glm::vec3 kGravity(0, -9.81f, 0);
 const float kNaN = std::numeric_limits<float>::quiet_NaN();
 const float kInf = std::numeric_limits<float>::infinity();
-
-bool finite(const glm::vec3& v) { return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z); }
 
 glm::quat random_orientation(Rng& rng) {
     return glm::normalize(glm::quat(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1)));

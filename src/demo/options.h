@@ -1,4 +1,4 @@
-// The command line of SPEC §3, parsed and validated in one place. Parsing is
+// The command line (docs/design.md, `tribbles --help`), parsed and validated in one place. Parsing is
 // pure (no I/O) so every bad value is unit-tested; main() decides what to do.
 #pragma once
 #include <cstdint>
@@ -7,13 +7,15 @@
 #include <vector>
 
 #include "camera/camera_mode.h"
-#include "core/settings.h"
+#include "core/tunable.h"
+#include "platform/platform.h"
 
 namespace tribbles {
 
 struct Options {
     bool help = false, version = false, list_settings = false;
     bool headless = false;
+    HeadlessApi headless_api = HeadlessApi::OsMesa; // --headless=osmesa|egl
     std::optional<std::uint64_t> frames; // stop after N frames; unset: until quit
     double fps = 60.0;                   // virtual clock rate (headless)
     int width = 1280, height = 720;
