@@ -4,4 +4,4 @@ add_library(tribbles_app STATIC
   quit_signal.cpp
   controls.cpp
   app.cpp)
-target_link_libraries(tribbles_app PUBLIC tribbles_demo tribbles_platform)
+target_link_libraries(tribbles_app PUBLIC tribbles_demo tribbles_platform tribbles_record)
