@@ -38,6 +38,7 @@ if(TRIBBLES_DOUBLE_PRECISION)
 else()
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 endif()
+include(cmake/TribblesImgui.cmake) # Dear ImGui: the tweak panel
 
 # Where the running program finds shaders/ and assets/ when it is not installed.
 set(TRIBBLES_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

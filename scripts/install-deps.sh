@@ -3,7 +3,7 @@
 # tests use), skipping what is already there. Runs apt-get as root, or
 # through sudo.
 set -euo pipefail
-packages=(build-essential cmake pkg-config
+packages=(build-essential cmake pkg-config libimgui-dev
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
           libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
 if [ "${1:-}" = "--test" ]; then

@@ -13,6 +13,7 @@
 
 #include "app/controls.h"
 #include "app/demo_world.h"
+#include "app/panel_host.h"
 #include "app/quit_signal.h"
 #include "app/run_stats.h"
 #include "core/image.h"
@@ -28,12 +29,14 @@ struct App {
         : options(o), settings(s), paths(p), world(demo_world_desc(o, p)) {}
 
     const Options& options;
-    const Settings& settings;
+    Settings settings; // a copy: the tweak panel changes it
     const DataPaths& paths;
 
     std::unique_ptr<Platform> platform;
     DemoWorld world;
+    RendererDesc renderer_desc; // kept: the panel rebuilds the renderer from it
     Renderer renderer;
+    PanelHost panel;            // F2; never created headless
     InputFrame input;
     FrameView view;
     RunStats stats;
@@ -47,10 +50,13 @@ struct App {
     bool overlay_allowed = false, overlay_on = true, help_on = false;
     FrameRateMeter frame_rate;
     bool screenshot_requested = false; // F12
+    bool press_next_tribble = false;   // the panel's button, as N next frame
 
     bool init(std::string* error);
     void handle_keys();
     void update(double dt);
+    void apply(const PanelWork& work);
+    void rebuild_renderer();
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
     bool finish(std::string* error);
@@ -66,7 +72,7 @@ bool App::init(std::string* error) {
     if (!platform) return false;
     if (settings.get_bool("gl.debug")) gl::enable_debug_output();
 
-    RendererDesc rd;
+    RendererDesc& rd = renderer_desc;
     rd.shader_dir = paths.shaders();
     rd.room = &world.room();
     rd.settings = &settings;
@@ -77,6 +83,10 @@ bool App::init(std::string* error) {
     // The world (and its music) starts once the renderer is ready: a broken
     // shader fails before any music is analysed or played.
     if (!world.init(settings, error)) return false;
+
+    std::string panel_error; // no panel is no reason to stop
+    if (!platform->headless() && !panel.init(platform.get(), &settings, &panel_error) && !panel_error.empty())
+        std::fprintf(stderr, "tribbles: no tweak panel: %s\n", panel_error.c_str());
 
     view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;
@@ -114,7 +124,8 @@ void App::handle_keys() {
     const AppActions a = app_actions_from_input(input);
     if (a.toggle_fullscreen) platform->set_fullscreen(!platform->fullscreen());
     if (a.toggle_mouse) platform->set_mouse_captured(!platform->mouse_captured());
-    if (a.toggle_help) help_on = !help_on;
+    if (a.toggle_panel) panel.toggle();
+    if (a.toggle_help) panel.open() ? panel.toggle_keys() : void(help_on = !help_on);
     if (a.toggle_overlay) overlay_on = !overlay_on;
     if (a.screenshot) screenshot_requested = true;
 }
@@ -123,7 +134,7 @@ void App::update(double dt) {
     world.update(dt, input, platform->width(), platform->height(), &view);
 
     OverlayView& o = view.overlay;
-    o.visible = overlay_allowed && overlay_on;
+    o.visible = overlay_allowed && overlay_on && !panel.open(); // the panel shows all it shows
     o.help = help_on;
     o.frame_ms = frame_rate.ms;
     o.fps = frame_rate.fps;
@@ -133,6 +144,30 @@ void App::update(double dt) {
                           ? int(camera.follow().target_id) : -1;
     o.tribbles = int(view.bodies.size());
     o.mouse_captured = platform->headless() || platform->mouse_captured();
+    apply(panel.update(&world, o));
+}
+
+void App::apply(const PanelWork& work) {
+    if (work.rebuild_renderer) rebuild_renderer();
+    if (work.retune_world) world.retune(settings);
+    press_next_tribble = work.next_tribble;
+}
+
+// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
+// renderer from the changed settings; the old one goes on if that fails.
+void App::rebuild_renderer() {
+    overlay_allowed = settings.get_bool("overlay.enabled"); // the panel lives only in a window
+    renderer_desc.overlay = overlay_allowed;
+    Renderer fresh;
+    std::string error;
+    if (!fresh.init(renderer_desc, &error)) {
+        panel.set_renderer_error("rebuild failed, the old renderer goes on: " + error);
+        gl::drain_errors("renderer rebuild");
+        return;
+    }
+    renderer = std::move(fresh);
+    panel.set_renderer_error("");
+    gl::drain_errors("renderer rebuild");
 }
 
 // F12: the frame just drawn (with its overlay), under a fresh name in the
@@ -204,6 +239,8 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
     while (!options.frames || app.frame < *options.frames) {
         const double frame_start = app.platform->seconds();
         app.platform->poll(&app.input);
+        app.panel.filter_input(&app.input);
+        if (app.press_next_tribble) app.input.pressed.push_back(Key::N);
         if (app_actions_from_input(app.input).quit || quit_signal_received()) break;
         app.handle_keys();
 
@@ -220,7 +257,9 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
             continue;
         }
         RenderCounters counters;
+        app.renderer.set_pass_timing(app.panel.times_passes());
         app.renderer.draw(app.view, &counters);
+        app.panel.draw(); // after the scene, before outputs: F12 shows it
         gl::drain_errors("frame");
         const bool last = options.frames && app.frame + 1 == *options.frames;
         if (!app.frame_outputs(last, &error)) {
@@ -229,9 +268,11 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         }
         if (app.screenshot_requested) app.save_key_screenshot();
         app.platform->present();
-        app.stats.add_gpu(app.renderer.collect_counters());
-        const double frame_seconds = app.platform->seconds() - frame_start;
+        const gl::GpuFrameResult gpu = app.renderer.collect_counters();
+        app.stats.add_gpu(gpu);
+        const double frame_end = app.platform->seconds(), frame_seconds = frame_end - frame_start;
         app.stats.add_frame(frame_seconds * 1000.0, counters);
+        app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
         ++app.frame;
     }

@@ -12,6 +12,7 @@ AppActions app_actions_from_input(const InputFrame& in) {
     a.toggle_fullscreen = in.was_pressed(Key::F);
     a.toggle_help = in.was_pressed(Key::H) || in.was_pressed(Key::F1);
     a.toggle_overlay = in.was_pressed(Key::O);
+    a.toggle_panel = in.was_pressed(Key::F2);
     a.toggle_mouse = in.was_pressed(Key::Tab);
     a.screenshot = in.was_pressed(Key::F12);
     return a;
@@ -27,6 +28,7 @@ const HelpLine kKeyHelp[] = {
     {"F", "fullscreen on / off"},
     {"Tab", "release / capture the mouse (or click)"},
     {"H or F1", "this help"},
+    {"F2", "tweak panel: tunables live, frame graph (mouse works it)"},
     {"O", "overlay on / off"},
     {"F12", "screenshot (file name on stderr)"},
     {"Esc", "quit"},

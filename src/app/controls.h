@@ -1,5 +1,5 @@
-// The demo's own keys: quit, fullscreen, help, overlay, mouse capture and
-// screenshot (the camera reads its keys itself: camera/camera_rig.h), and the
+// The demo's own keys: quit, fullscreen, help, tweak panel, overlay, mouse
+// capture and screenshot (the camera reads its keys itself: camera/camera_rig.h), and the
 // key help table the overlay shows, listing every key of both.
 #pragma once
 #include <ctime>
@@ -14,6 +14,7 @@ struct AppActions {
     bool quit = false;              // Esc (or the window's close button)
     bool toggle_fullscreen = false; // F
     bool toggle_help = false;       // H or F1
+    bool toggle_panel = false;      // F2: the tweak panel
     bool toggle_overlay = false;    // O
     bool toggle_mouse = false;      // Tab
     bool screenshot = false;        // F12

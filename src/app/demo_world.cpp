@@ -47,9 +47,13 @@ bool DemoWorld::init(const Settings& settings, std::string* error) {
     PhysicsDesc physics_desc = physics_desc_from_settings(settings, desc_.seed, desc_.tribbles, room_);
     physics_desc.keep_clear.push_back(camera_keep_clear(camera_.pose().position, pose_forward(camera_.pose())));
     if (!physics_.init(physics_desc, error)) return false;
+    retune(settings);
+    return true;
+}
+
+void DemoWorld::retune(const Settings& settings) {
     camera_.blend_seconds = settings.get_float("camera.blend_seconds");
     light_.configure(light_desc_from(settings));
-    return true;
 }
 
 void DemoWorld::update(double dt, const InputFrame& input, int width, int height, FrameView* view) {
@@ -64,7 +68,10 @@ void DemoWorld::update(double dt, const InputFrame& input, int width, int height
 
     // Every mode runs on the demo clock; the mouse only moves while captured
     // (the platform reports no movement otherwise).
-    camera_.update(input, CameraWorld{view->time, &view->bodies}, dt);
+    const CameraWorld camera_world{view->time, &view->bodies};
+    if (has_requested_mode_) camera_.set_mode(requested_mode_, camera_world);
+    has_requested_mode_ = false;
+    camera_.update(input, camera_world, dt);
 
     // Size and projection follow the framebuffer every frame, so a resize or
     // fullscreen switch needs nothing else.

@@ -40,6 +40,11 @@ public:
     // Advances the demo by dt seconds (real or virtual) and fills *view for a
     // width x height framebuffer: bodies, camera, light, beat (not the overlay).
     void update(double dt, const InputFrame& input, int width, int height, FrameView* view);
+    // The tweak panel changed tunables the light path or the camera rig read:
+    // they take the new values at once (the rest of the world keeps its own).
+    void retune(const Settings& settings);
+    // The tweak panel's camera choice: the next update switches, as M would.
+    void request_camera_mode(CameraMode mode) { requested_mode_ = mode; has_requested_mode_ = true; }
     // The "physics", "audio" and "light" sections of --stats.
     void add_stats_sections(RunInfo* info, const FrameView* last_view) const;
 
@@ -48,6 +53,7 @@ public:
     int body_count() const { return physics_.body_count(); }
     bool music_finished() const { return music_.finished(); }
     const PhysicsWorld& physics() const { return physics_; } // the soak test reads its counters
+    const audio::Music& music() const { return music_; }      // the tweak panel shows beat and tempo
 
 private:
     DemoWorldDesc desc_;
@@ -58,6 +64,8 @@ private:
     audio::Music music_;
     FixedStepClock clock_{120, 16};
     int most_steps_in_a_frame_ = 0;
+    CameraMode requested_mode_ = CameraMode::Free;
+    bool has_requested_mode_ = false;
 };
 
 } // namespace tribbles

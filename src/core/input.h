@@ -8,7 +8,7 @@
 namespace tribbles {
 
 enum class Key {
-    W, A, S, D, Q, E, Shift, Escape, F, M, H, F1, F12, Tab, N, Space, O, Count
+    W, A, S, D, Q, E, Shift, Escape, F, M, H, F1, F2, F12, Tab, N, Space, O, Count
 };
 
 struct InputFrame {

@@ -5,4 +5,4 @@ add_library(tribbles_platform STATIC
   osmesa_platform.cpp)
 target_link_libraries(tribbles_platform
   PUBLIC tribbles_core tribbles_gfx
-  PRIVATE glfw PkgConfig::OSMESA)
+  PRIVATE glfw PkgConfig::OSMESA tribbles::imgui) # ImGui's GLFW backend

@@ -2,8 +2,13 @@
 // fullscreen on the window's own monitor and back to the exact old geometry.
 // The mouse is captured for looking around; losing focus releases it (and
 // regaining focus gives it back), a click into the window captures it again.
+// Dear ImGui's GLFW backend gets this window's events only while the tweak
+// panel is open (forwarded from the callbacks here, not installed by ImGui),
+// so a closed panel costs nothing.
 #define GLFW_INCLUDE_NONE // GL comes from gfx/gl.h
 #include <GLFW/glfw3.h>
+#include <backends/imgui_impl_glfw.h>
+#include <imgui.h>
 
 #include <cstdio>
 
@@ -34,6 +39,7 @@ bool map_key(int glfw_key, Key* out) {
     case GLFW_KEY_M: *out = Key::M; return true;
     case GLFW_KEY_H: *out = Key::H; return true;
     case GLFW_KEY_F1: *out = Key::F1; return true;
+    case GLFW_KEY_F2: *out = Key::F2; return true;
     case GLFW_KEY_F12: *out = Key::F12; return true;
     case GLFW_KEY_TAB: *out = Key::Tab; return true;
     case GLFW_KEY_N: *out = Key::N; return true;
@@ -46,6 +52,7 @@ bool map_key(int glfw_key, Key* out) {
 class GlfwPlatform final : public Platform {
 public:
     ~GlfwPlatform() override {
+        ui_shutdown();
         if (window_) glfwDestroyWindow(window_);
         glfwTerminate();
     }
@@ -70,23 +77,37 @@ public:
             return false;
         }
         glfwSetWindowUserPointer(window_, this);
-        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int, int action, int) {
-            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_key(key, action);
+        glfwSetKeyCallback(window_, [](GLFWwindow* w, int key, int scancode, int action, int mods) {
+            auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
+            self->on_key(key, action);
+            if (self->ui_active_) ImGui_ImplGlfw_KeyCallback(w, key, scancode, action, mods);
+        });
+        glfwSetCharCallback(window_, [](GLFWwindow* w, unsigned int c) {
+            if (static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->ui_active_) ImGui_ImplGlfw_CharCallback(w, c);
+        });
+        glfwSetScrollCallback(window_, [](GLFWwindow* w, double dx, double dy) {
+            if (static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->ui_active_)
+                ImGui_ImplGlfw_ScrollCallback(w, dx, dy);
         });
         glfwSetCursorPosCallback(window_, [](GLFWwindow* w, double x, double y) {
             static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_cursor(x, y);
         });
         // GLFW reports the real pointer position when it enters the window,
         // even while the cursor is disabled (virtual): not a movement.
-        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int) {
-            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->have_cursor_ = false;
+        glfwSetCursorEnterCallback(window_, [](GLFWwindow* w, int entered) {
+            auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
+            self->have_cursor_ = false;
+            if (self->ui_ready_) ImGui_ImplGlfw_CursorEnterCallback(w, entered); // where the pointer is
         });
         glfwSetWindowFocusCallback(window_, [](GLFWwindow* w, int focused) {
-            static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w))->on_focus(focused == GLFW_TRUE);
-        });
-        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int) {
             auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
-            if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !self->mouse_captured())
+            self->on_focus(focused == GLFW_TRUE);
+            if (self->ui_ready_) ImGui_ImplGlfw_WindowFocusCallback(w, focused);
+        });
+        glfwSetMouseButtonCallback(window_, [](GLFWwindow* w, int button, int action, int mods) {
+            auto* self = static_cast<GlfwPlatform*>(glfwGetWindowUserPointer(w));
+            if (self->ui_active_) ImGui_ImplGlfw_MouseButtonCallback(w, button, action, mods); // the panel's click
+            else if (button == GLFW_MOUSE_BUTTON_LEFT && action == GLFW_PRESS && !self->mouse_captured())
                 self->set_mouse_captured(true);
         });
         glfwMakeContextCurrent(window_);
@@ -144,6 +165,10 @@ public:
     bool fullscreen() const override { return glfwGetWindowMonitor(window_) != nullptr; }
 
     void set_mouse_captured(bool on) override {
+        if (ui_active_ && on) { // the panel keeps the pointer; capture when it closes
+            captured_before_ui_ = true;
+            return;
+        }
         captured_ = on;
         released_by_focus_ = false;
         glfwSetInputMode(window_, GLFW_CURSOR, on ? GLFW_CURSOR_DISABLED : GLFW_CURSOR_NORMAL);
@@ -154,6 +179,34 @@ public:
         have_cursor_ = true;
     }
     bool mouse_captured() const override { return captured_; }
+
+    // install_callbacks = false: the callbacks above forward to ImGui.
+    bool ui_init() override {
+        if (!ui_ready_) ui_ready_ = ImGui_ImplGlfw_InitForOpenGL(window_, false);
+        return ui_ready_;
+    }
+    void ui_new_frame() override {
+        if (ui_ready_) ImGui_ImplGlfw_NewFrame();
+    }
+    void ui_shutdown() override {
+        if (ui_ready_) ImGui_ImplGlfw_Shutdown();
+        ui_ready_ = ui_active_ = false;
+    }
+    void set_ui_active(bool on) override {
+        if (!ui_ready_ || on == ui_active_) return;
+        if (on) {
+            captured_before_ui_ = captured_;
+            set_mouse_captured(false);
+            // Keys that went up while the panel was closed never reached ImGui.
+            ImGuiIO& io = ImGui::GetIO();
+            for (bool& down : io.KeysDown) down = false;
+            io.ClearInputCharacters();
+            ui_active_ = true;
+        } else {
+            ui_active_ = false;
+            set_mouse_captured(captured_before_ui_);
+        }
+    }
 
     // Switching to another window frees the mouse; coming back returns it,
     // unless it was released on purpose (Tab) before.
@@ -208,6 +261,8 @@ private:
     GLFWwindow* window_ = nullptr;
     InputFrame* input_ = nullptr; // valid only inside poll()
     bool captured_ = false, have_cursor_ = false, released_by_focus_ = false;
+    bool ui_ready_ = false, ui_active_ = false; // ImGui's GLFW half initialised / the panel open
+    bool captured_before_ui_ = false;           // the capture to restore when the panel closes
     double cursor_x_ = 0, cursor_y_ = 0;
     int saved_x_ = 0, saved_y_ = 0, saved_w_ = 0, saved_h_ = 0;
 };

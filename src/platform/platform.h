@@ -41,6 +41,17 @@ public:
     virtual bool fullscreen() const = 0;
     virtual void set_mouse_captured(bool on) = 0;
     virtual bool mouse_captured() const = 0;
+
+    // Dear ImGui's platform half (pointer, buttons, wheel, keys, text, cursor
+    // shapes) for the tweak panel: only a window has one. ui_init needs a
+    // current ImGui context; the default (headless) has no UI input.
+    virtual bool ui_init() { return false; }
+    virtual void ui_new_frame() {}
+    virtual void ui_shutdown() {}
+    // While the UI is active the pointer is free and visible, input reaches
+    // ImGui as well as the demo, and a click or regained focus does not
+    // capture the mouse; switching it off restores the capture from before.
+    virtual void set_ui_active(bool on) {}
 };
 
 // Both return nullptr with one line in *error when no context can be had.

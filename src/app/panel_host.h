@@ -1,0 +1,62 @@
+// The tweak panel in the frame loop (ui/tweak_panel.h draws it): F2 opens and
+// closes it (window only: headless runs never create it, so their frames
+// are unchanged); while open it frees the pointer, times the passes, keeps
+// the last seconds of frames, and turns what the user changed into work for
+// the app (rebuild the renderer, retune the world, switch the camera).
+// Closed, it costs one branch a frame.
+#pragma once
+#include <string>
+
+#include "app/demo_world.h"
+#include "core/settings.h"
+#include "gfx/gpu_counters.h"
+#include "platform/platform.h"
+#include "render/pass_times.h"
+#include "ui/frame_history.h"
+#include "ui/imgui_layer.h"
+#include "ui/tunable_view.h"
+#include "ui/tweak_panel.h"
+
+namespace tribbles {
+
+// What the panel asks the app to do after this frame's update.
+struct PanelWork {
+    bool rebuild_renderer = false; // a tunable the renderer reads at init changed
+    bool retune_world = false;     // a light or camera tunable changed
+    bool next_tribble = false;     // as if N were pressed next frame
+};
+
+class PanelHost {
+public:
+    // False without a panel (headless, or ImGui could not start: *error says why).
+    bool init(Platform* platform, Settings* settings, std::string* error);
+    bool available() const { return layer_.ready(); }
+    bool open() const { return open_; }
+    void toggle();      // F2
+    void toggle_keys(); // H or F1 while open: the panel's key list
+    // While a panel field takes typing, the keys are not the demo's (F2 still is).
+    void filter_input(InputFrame* input) const;
+    // Update phase (no GL): this frame's figures into the panel's widgets.
+    PanelWork update(DemoWorld* world, const OverlayView& overlay);
+    bool times_passes() const { return open_ && state_.time_passes; }
+    void set_renderer_error(const std::string& e) { renderer_error_ = e; }
+    // After the scene; timed with the passes (its time joins the overlay's).
+    void draw();
+    // After present: one frame for the graphs (only while open).
+    void record(double end_s, double frame_ms, const PassTimes& passes, const gl::GpuFrameResult& gpu);
+
+private:
+    Platform* platform_ = nullptr;
+    ImguiLayer layer_;
+    std::unique_ptr<TunableView> tunables_;
+    FrameHistory history_;
+    PanelState state_;
+    bool open_ = false;
+    double panel_ms_ = 0; // the last draw(), when passes are timed
+    float last_fragments_ = -1;
+    std::uint64_t last_steps_ = 0;
+    double last_awake_sum_ = 0;
+    std::string renderer_error_;
+};
+
+} // namespace tribbles
