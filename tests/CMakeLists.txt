@@ -187,6 +187,10 @@ if(XVFB AND XDOTOOL AND IMPORT)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
             ${TEST_OUT}/window_music)
   set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
+  add_test(NAME window.tweak_panel
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
+  set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()

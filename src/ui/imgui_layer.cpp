@@ -13,8 +13,7 @@ bool ImguiLayer::init(Platform* platform, std::string* error) {
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr; // no imgui.ini in the current folder: every run starts alike
     io.LogFilename = nullptr;
-    ImGui::StyleColorsDark();
-    ImGui::GetStyle().Alpha = 0.94f;
+    ImGui::StyleColorsDark(); // tests/window/panel_test.sh finds the slider grabs by its colour
     if (!platform->ui_init()) { // headless: no panel
         ImGui::DestroyContext();
         return false;
