@@ -31,8 +31,10 @@ add_executable(tribbles_unit_tests
   unit/light_path_test.cpp
   unit/light_basis_test.cpp
   unit/shadow_frustum_test.cpp
-  unit/sine_relief_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB)
+  unit/sine_relief_test.cpp
+  unit/tweak_panel_test.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB
+  tribbles::imgui)
 target_include_directories(tribbles_unit_tests PRIVATE tools)
 target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   TRIBBLES_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
@@ -171,6 +173,12 @@ add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp
 target_link_libraries(render_tests PRIVATE tribbles_app GTest::gtest_main)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
+
+# A missing or broken Dear ImGui stops the configure with a message naming the package.
+add_test(NAME cmake.imgui_package_message
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${TEST_OUT}/imgui_package
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/imgui_package_test.cmake)
+set_tests_properties(cmake.imgui_package_message PROPERTIES LABELS "cmake;panel" TIMEOUT 120)
 
 # --- the window under Xvfb --------------------------------------------------
 find_program(XVFB Xvfb)
