@@ -158,15 +158,17 @@ void App::apply(const PanelWork& work) {
 void App::rebuild_renderer() {
     overlay_allowed = settings.get_bool("overlay.enabled"); // the panel lives only in a window
     renderer_desc.overlay = overlay_allowed;
+    const double start = platform->seconds();
     Renderer fresh;
     std::string error;
-    if (!fresh.init(renderer_desc, &error)) {
-        panel.set_renderer_error("rebuild failed, the old renderer goes on: " + error);
-        gl::drain_errors("renderer rebuild");
-        return;
+    if (fresh.init(renderer_desc, &error)) {
+        renderer = std::move(fresh);
+        char note[64];
+        std::snprintf(note, sizeof note, "renderer rebuilt in %.0f ms", (platform->seconds() - start) * 1000.0);
+        panel.set_renderer_status(note, false);
+    } else {
+        panel.set_renderer_status("rebuild failed, the old renderer goes on: " + error, true);
     }
-    renderer = std::move(fresh);
-    panel.set_renderer_error("");
     gl::drain_errors("renderer rebuild");
 }
 

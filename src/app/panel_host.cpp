@@ -46,7 +46,8 @@ PanelWork PanelHost::update(DemoWorld* world, const OverlayView& overlay) {
     f.history = &history_;
     f.keys = overlay.help_lines;
     f.key_count = overlay.help_count;
-    f.renderer_error = renderer_error_;
+    f.renderer_status = renderer_status_;
+    f.renderer_failed = renderer_failed_;
 
     layer_.begin_frame();
     const PanelRequests asked = build_tweak_panel(f, tunables_.get(), &state_);

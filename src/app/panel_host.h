@@ -39,7 +39,10 @@ public:
     // Update phase (no GL): this frame's figures into the panel's widgets.
     PanelWork update(DemoWorld* world, const OverlayView& overlay);
     bool times_passes() const { return open_ && state_.time_passes; }
-    void set_renderer_error(const std::string& e) { renderer_error_ = e; }
+    void set_renderer_status(const std::string& text, bool failed) {
+        renderer_status_ = text;
+        renderer_failed_ = failed;
+    }
     // After the scene; timed with the passes (its time joins the overlay's).
     void draw();
     // After present: one frame for the graphs (only while open).
@@ -56,7 +59,8 @@ private:
     float last_fragments_ = -1;
     std::uint64_t last_steps_ = 0;
     double last_awake_sum_ = 0;
-    std::string renderer_error_;
+    std::string renderer_status_; // the last rebuild: its time, or why it failed
+    bool renderer_failed_ = false;
 };
 
 } // namespace tribbles

@@ -105,7 +105,7 @@ void format_status(const OverlayView& o, char* buf, int size) {
     const float ms = std::isfinite(o.frame_ms) ? o.frame_ms : 0.0f, fps = std::isfinite(o.fps) ? o.fps : 0.0f;
     std::snprintf(buf, std::size_t(size), "%.1f ms  %.0f fps\ncamera: %s%s\ntribbles: %d\n%s\n", double(ms),
                   double(fps), o.camera_mode ? o.camera_mode : "", target, o.tribbles,
-                  o.mouse_captured ? "H: help   M: camera mode" : "mouse free: Tab or click to capture");
+                  o.mouse_captured ? "H: help  F2: panel  M: camera" : "mouse free: Tab or click to capture");
 }
 
 int build_overlay(const OverlayView& overlay, float beat, int width, int height, int max_quads,

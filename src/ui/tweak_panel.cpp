@@ -135,7 +135,8 @@ PanelRequests build_tweak_panel(const PanelFigures& f, TunableView* tunables, Pa
     if (f.overlay) ImGui::Text("%.1f ms  %.0f fps   %s camera", double(f.overlay->frame_ms), double(f.overlay->fps),
                                f.overlay->camera_mode);
     quality_row(tunables);
-    if (!f.renderer_error.empty()) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", f.renderer_error.c_str());
+    if (f.renderer_failed) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", f.renderer_status.c_str());
+    else ImGui::TextDisabled("%s", f.renderer_status.empty() ? "renderer as started" : f.renderer_status.c_str());
     if (f.history) {
         frame_time_graph(*f.history, 70, state->time_passes);
         fragments_graph(*f.history, 36);

@@ -27,7 +27,8 @@ struct PanelFigures {
     const FrameHistory* history = nullptr;
     const HelpLine* keys = nullptr;
     int key_count = 0;
-    std::string renderer_error;           // the last rebuild failed (the old renderer goes on)
+    std::string renderer_status;          // the last renderer rebuild: its time, or why it failed
+    bool renderer_failed = false;         // (the old renderer goes on)
 };
 
 // What the user asked for this frame besides tunables (those go through the view).

@@ -145,8 +145,8 @@ TEST(FrameRateMeter, AveragesOverItsWindow) {
 
 TEST(Controls, HelpListsEveryKey) {
     // Every key the demo reads, as written in the help panel's first column.
-    const char* keys[] = {"W", "A", "S", "D", "Q", "E", "mouse", "Shift", "M", "N", "F", "Tab", "H", "F1", "O", "F12",
-                          "Esc"};
+    const char* keys[] = {"W", "A", "S", "D", "Q", "E", "mouse", "Shift", "M", "N", "F", "Tab", "H", "F1", "F2", "O",
+                          "F12", "Esc"};
     for (const char* key : keys) {
         bool found = false;
         for (int i = 0; i < kKeyHelpCount; ++i) {
@@ -166,6 +166,9 @@ TEST(Controls, KeysMapToActions) {
     EXPECT_FALSE(a.quit);
     in.pressed = {Key::H};
     EXPECT_TRUE(app_actions_from_input(in).toggle_help);
+    EXPECT_FALSE(app_actions_from_input(in).toggle_panel);
+    in.pressed = {Key::F2};
+    EXPECT_TRUE(app_actions_from_input(in).toggle_panel);
     in.pressed = {Key::Escape};
     EXPECT_TRUE(app_actions_from_input(in).quit);
     in.pressed.clear();
