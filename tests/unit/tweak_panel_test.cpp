@@ -15,11 +15,13 @@ using namespace tribbles;
 
 namespace {
 
-Settings demo_settings() {
+// The demo's own tunables, as the app registers them.
+struct WithTunables : ::testing::Test {
+    WithTunables() { register_tunables(s); }
     Settings s;
-    register_tunables(s);
-    return s;
-}
+};
+using DemoTunableView = WithTunables;
+using DemoTweakPanel = WithTunables;
 
 int row_of(const TunableView& v, const std::string& name) {
     for (std::size_t i = 0; i < v.rows().size(); ++i)
@@ -51,8 +53,7 @@ TEST(FrameHistory, WrapsAtItsCapacityAndAveragesKnownFragmentsOnly) {
     EXPECT_FLOAT_EQ(h.mean().fragments, 100.0f);
 }
 
-TEST(TunableView, ShowsEveryTunableGroupedBySubsystem) {
-    Settings s = demo_settings();
+TEST_F(DemoTunableView, ShowsEveryTunableGroupedBySubsystem) {
     TunableView v(&s);
     ASSERT_EQ(v.rows().size(), s.entries().size());
     const TunableRow& shells = v.rows()[std::size_t(row_of(v, "fur.shells"))];
@@ -81,8 +82,7 @@ TEST(TunableView, SaysHowEachChangeReachesTheDemo) {
     EXPECT_EQ(tunable_effect("gl.debug"), TunableEffect::Restart);
 }
 
-TEST(TunableView, ChangesClampAndPendUntilTaken) {
-    Settings s = demo_settings();
+TEST_F(DemoTunableView, ChangesClampAndPendUntilTaken) {
     TunableView v(&s);
     EXPECT_EQ(v.set(row_of(v, "fur.shells"), 500), TunableEffect::Renderer);
     EXPECT_EQ(s.get_int("fur.shells"), 128); // clamped to the range
@@ -98,8 +98,7 @@ TEST(TunableView, ChangesClampAndPendUntilTaken) {
     EXPECT_FALSE(v.take_pending().renderer);
 }
 
-TEST(TunableView, PresetsAndResetReachEveryTunableEvenSetOnes) {
-    Settings s = demo_settings();
+TEST_F(DemoTunableView, PresetsAndResetReachEveryTunableEvenSetOnes) {
     std::string error;
     ASSERT_TRUE(s.set("fur.shells", "7", &error)); // as --set would
     TunableView v(&s);
@@ -116,7 +115,7 @@ TEST(TunableView, PresetsAndResetReachEveryTunableEvenSetOnes) {
 }
 
 // Dear ImGui with no backend: the panel's widgets build frames of draw data.
-TEST(TweakPanel, BuildsOnANullImGuiFrame) {
+TEST_F(DemoTweakPanel, BuildsOnANullImGuiFrame) {
     ImGui::CreateContext();
     ImGuiIO& io = ImGui::GetIO();
     io.IniFilename = nullptr;
@@ -124,7 +123,6 @@ TEST(TweakPanel, BuildsOnANullImGuiFrame) {
     unsigned char* pixels = nullptr;
     int w = 0, h = 0;
     io.Fonts->GetTexDataAsRGBA32(&pixels, &w, &h); // the atlas a renderer would upload
-    Settings s = demo_settings();
     TunableView v(&s);
     FrameHistory history;
     for (int i = 0; i < 50; ++i) history.add({i * 0.02, 16, 2, 5, 8, 1, 1e6f});
