@@ -84,9 +84,7 @@ bool App::init(std::string* error) {
     // shader fails before any music is analysed or played.
     if (!world.init(settings, error)) return false;
 
-    std::string panel_error; // no panel is no reason to stop
-    if (!platform->headless() && !panel.init(platform.get(), &settings, &panel_error) && !panel_error.empty())
-        std::fprintf(stderr, "tribbles: no tweak panel: %s\n", panel_error.c_str());
+    if (!platform->headless()) panel.init(platform.get(), &settings);
 
     view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;

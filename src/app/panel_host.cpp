@@ -1,18 +1,24 @@
 #include "app/panel_host.h"
 
 #include <algorithm>
+#include <cstdio>
 
 namespace tribbles {
 
-bool PanelHost::init(Platform* platform, Settings* settings, std::string* error) {
-    if (!layer_.init(platform, error)) return false;
+void PanelHost::init(Platform* platform, Settings* settings) {
     platform_ = platform;
-    tunables_ = std::make_unique<TunableView>(settings);
-    return true;
+    settings_ = settings;
 }
 
 void PanelHost::toggle() {
-    if (!available()) return;
+    if (!platform_) return;
+    if (!tried_) {
+        tried_ = true;
+        std::string error;
+        if (layer_.init(platform_, &error)) tunables_ = std::make_unique<TunableView>(settings_);
+        else std::fprintf(stderr, "tribbles: no tweak panel: %s\n", error.empty() ? "this platform has none" : error.c_str());
+    }
+    if (!layer_.ready()) return;
     open_ = !open_;
     platform_->set_ui_active(open_);
 }

@@ -3,7 +3,8 @@
 // are unchanged); while open it frees the pointer, times the passes, keeps
 // the last seconds of frames, and turns what the user changed into work for
 // the app (rebuild the renderer, retune the world, switch the camera).
-// Closed, it costs one branch a frame.
+// Dear ImGui starts at the first F2, so a run that never opens the panel
+// never touches it; closed, it costs one branch a frame.
 #pragma once
 #include <string>
 
@@ -28,11 +29,10 @@ struct PanelWork {
 
 class PanelHost {
 public:
-    // False without a panel (headless, or ImGui could not start: *error says why).
-    bool init(Platform* platform, Settings* settings, std::string* error);
-    bool available() const { return layer_.ready(); }
+    // A window's panel, on `settings` (headless runs do not call this).
+    void init(Platform* platform, Settings* settings);
     bool open() const { return open_; }
-    void toggle();      // F2
+    void toggle();      // F2: the first one starts Dear ImGui (a failure is said once on stderr)
     void toggle_keys(); // H or F1 while open: the panel's key list
     // While a panel field takes typing, the keys are not the demo's (F2 still is).
     void filter_input(InputFrame* input) const;
@@ -50,6 +50,8 @@ public:
 
 private:
     Platform* platform_ = nullptr;
+    Settings* settings_ = nullptr;
+    bool tried_ = false; // ImGui started, or failed to, at the first F2
     ImguiLayer layer_;
     std::unique_ptr<TunableView> tunables_;
     FrameHistory history_;

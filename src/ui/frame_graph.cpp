@@ -69,18 +69,16 @@ void frame_time_graph(const FrameHistory& h, float height, bool passes_timed) {
 
 void fragments_graph(const FrameHistory& h, float height) {
     const FrameSample m = h.mean();
-    if (m.fragments < 0) {
-        ImGui::TextDisabled("fragments per frame: not counted by this GL");
-        return;
-    }
     auto value = [](void* data, int i) {
         const float f = static_cast<const FrameHistory*>(data)->at(std::size_t(i)).fragments;
         return f < 0 ? 0.0f : f / 1e6f;
     };
+    // The same height whether or not counts have come in, so the panel's rows stay put.
     char overlay[64];
-    std::snprintf(overlay, sizeof overlay, "fragments %.2f M/frame", double(m.fragments) / 1e6);
-    ImGui::PlotLines("##fragments", value, const_cast<FrameHistory*>(&h), int(h.size()), 0, overlay, 0.0f, FLT_MAX,
-                     ImVec2(ImGui::GetContentRegionAvail().x, height));
+    if (m.fragments < 0) std::snprintf(overlay, sizeof overlay, "fragments per frame: not counted (yet)");
+    else std::snprintf(overlay, sizeof overlay, "fragments %.2f M/frame", double(m.fragments) / 1e6);
+    ImGui::PlotLines("##fragments", value, const_cast<FrameHistory*>(&h), m.fragments < 0 ? 0 : int(h.size()), 0,
+                     overlay, 0.0f, FLT_MAX, ImVec2(ImGui::GetContentRegionAvail().x, height));
 }
 
 } // namespace tribbles

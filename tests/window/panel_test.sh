@@ -74,7 +74,12 @@ read -r grab_x grab_y < <(first_grab "$out/slider_before.png") || fail "no slide
 above "$grab_x" 30 || fail "the shell slider's grab is at x=$grab_x, not in the middle (32 of 1..128)"
 # A click at the slider's left end sets its least value; let go, the renderer
 # is rebuilt with it.
-xdotool mousemove --window "$window" 18 $((grab_y + 6)) click 1; sleep 1.5
+# ImGui reads the pointer once a frame and a loaded machine may draw 2 a
+# second: the pointer rests before the press, the button stays down a while.
+# Then the pointer leaves the panel, so no tooltip covers the slider.
+xdotool mousemove --window "$window" 18 $((grab_y + 6)); sleep 1
+xdotool mousedown 1; sleep 1; xdotool mouseup 1; sleep 1
+xdotool mousemove --window "$window" 600 300; sleep 1.5
 import -window root "$out/slider.png"
 read -r x y < <(first_grab "$out/slider.png") || fail "no slider after the click"
 [ "$y" = "$grab_y" ] && above 30 "$x" || fail "the click did not move the shell slider to its left end (grab at $x,$y)"
