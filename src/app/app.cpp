@@ -123,7 +123,8 @@ void App::handle_keys() {
     if (a.toggle_fullscreen) platform->set_fullscreen(!platform->fullscreen());
     if (a.toggle_mouse) platform->set_mouse_captured(!platform->mouse_captured());
     if (a.toggle_panel) panel.toggle();
-    if (a.toggle_help) panel.open() ? panel.toggle_keys() : void(help_on = !help_on);
+    if (a.toggle_help && panel.open()) panel.toggle_keys(); // the panel lists the keys itself
+    else if (a.toggle_help) help_on = !help_on;
     if (a.toggle_overlay) overlay_on = !overlay_on;
     if (a.screenshot) screenshot_requested = true;
 }

@@ -68,9 +68,16 @@ first_grab() {
 }
 start_demo slider --set fur.lod=0 --set shadow.enabled=0 --tribbles 12
 wait_drawn
-xdotool key F2; sleep 1.5
-import -window root "$out/slider_before.png"
-read -r grab_x grab_y < <(first_grab "$out/slider_before.png") || fail "no slider in the panel"
+xdotool key F2
+grab_in() { # screenshot name: waits (up to 30 s) for a frame with a slider grab, sets grab_x, grab_y
+  for _ in $(seq 60); do
+    sleep 0.5
+    import -window root "$out/$1"
+    read -r grab_x grab_y < <(first_grab "$out/$1") && return
+  done
+  return 1
+}
+grab_in slider_before.png || fail "no slider in the panel"
 above "$grab_x" 30 || fail "the shell slider's grab is at x=$grab_x, not in the middle (32 of 1..128)"
 # A click at the slider's left end sets its least value; let go, the renderer
 # is rebuilt with it.
@@ -79,10 +86,14 @@ above "$grab_x" 30 || fail "the shell slider's grab is at x=$grab_x, not in the 
 # Then the pointer leaves the panel, so no tooltip covers the slider.
 xdotool mousemove --window "$window" 18 $((grab_y + 6)); sleep 1
 xdotool mousedown 1; sleep 1; xdotool mouseup 1; sleep 1
-xdotool mousemove --window "$window" 600 300; sleep 1.5
-import -window root "$out/slider.png"
-read -r x y < <(first_grab "$out/slider.png") || fail "no slider after the click"
-[ "$y" = "$grab_y" ] && above 30 "$x" || fail "the click did not move the shell slider to its left end (grab at $x,$y)"
+xdotool mousemove --window "$window" 600 300
+y=$grab_y
+for _ in $(seq 20); do # until a frame shows the grab moved (or 10 s)
+  grab_in slider.png || fail "no slider after the click"
+  above 30 "$grab_x" && break
+done
+[ "$grab_y" = "$y" ] && above 30 "$grab_x" ||
+  fail "the click did not move the shell slider to its left end (grab at $grab_x,$grab_y)"
 sleep 6
 quit_demo
 per_tribble=$(awk '/"shells_drawn"/{gsub(/[,]/,""); s=$2} /"tribbles_drawn"/{gsub(/[,]/,""); t=$2} END{print (t > 0 ? s / t : -1)}' \
