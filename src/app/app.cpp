@@ -12,6 +12,7 @@
 #include <memory>
 
 #include "app/controls.h"
+#include "app/panel_host.h"
 #include "demo/demo_world.h"
 #include "app/quit_signal.h"
 #include "demo/run_stats.h"
@@ -29,12 +30,13 @@ struct App {
         : options(o), settings(s), paths(p), world(demo_world_desc(o, p)) {}
 
     const Options& options;
-    const Settings& settings;
+    Settings settings; // a copy: the tweak panel changes it
     const DataPaths& paths;
 
     std::unique_ptr<Platform> platform;
     DemoWorld world;
     Renderer renderer;
+    PanelHost panel;            // F2; never created headless
     InputFrame input;
     FrameView view;
     RunStats stats;
@@ -50,10 +52,13 @@ struct App {
     bool screenshot_requested = false; // F12
     record::Recorder recorder;          // --record from the first frame, or F9
     bool recording_from_key = false;    // F9's recording: a failure stops it, not the demo
+    bool press_next_tribble = false;   // the panel's button, as N next frame
 
     bool init(std::string* error);
     void handle_keys();
     void update(double dt);
+    void apply(const PanelWork& work);
+    void rebuild_renderer();
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
     record::RecordDesc record_desc(const std::string& target) const;
@@ -82,6 +87,8 @@ bool App::init(std::string* error) {
     // shader fails before any music is analysed or played.
     if (!world.init(t, error)) return false;
 
+    if (!platform->headless()) panel.init(platform.get(), &settings);
+
     view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;
     view.overlay.help_count = kKeyHelpCount;
@@ -108,7 +115,9 @@ void App::handle_keys() {
     const AppActions a = app_actions_from_input(input);
     if (a.toggle_fullscreen) platform->set_fullscreen(!platform->fullscreen());
     if (a.toggle_mouse) platform->set_mouse_captured(!platform->mouse_captured());
-    if (a.toggle_help) help_on = !help_on;
+    if (a.toggle_panel) panel.toggle();
+    if (a.toggle_help && panel.open()) panel.toggle_keys(); // the panel lists the keys itself
+    else if (a.toggle_help) help_on = !help_on;
     if (a.toggle_overlay) overlay_on = !overlay_on;
     if (a.screenshot) screenshot_requested = true;
     if (a.toggle_recording) toggle_key_recording();
@@ -150,7 +159,7 @@ void App::update(double dt) {
     world.update(dt, input, platform->width(), platform->height(), &view);
 
     OverlayView& o = view.overlay;
-    o.visible = overlay_allowed && overlay_on;
+    o.visible = overlay_allowed && overlay_on && !panel.open(); // the panel shows all it shows
     o.help = help_on;
     o.frame_ms = frame_rate.ms;
     o.fps = frame_rate.fps;
@@ -160,6 +169,34 @@ void App::update(double dt) {
                           ? int(camera.follow().target_id) : -1;
     o.tribbles = int(view.bodies.size());
     o.mouse_captured = platform->headless() || platform->mouse_captured();
+    apply(panel.update(&world, o));
+}
+
+void App::apply(const PanelWork& work) {
+    if (work.rebuild_renderer) rebuild_renderer();
+    if (work.retune_world) world.retune(settings.values());
+    press_next_tribble = work.next_tribble;
+}
+
+// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
+// renderer from the changed settings; the old one goes on if that fails.
+void App::rebuild_renderer() {
+    overlay_allowed = settings.values().render.overlay; // the panel lives only in a window
+    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), world.room());
+    rd.wait_for_counters = platform->headless();
+    rd.overlay = overlay_allowed;
+    const double start = platform->seconds();
+    Renderer fresh;
+    std::string error;
+    if (fresh.init(rd, &error)) {
+        renderer = std::move(fresh);
+        char note[64];
+        std::snprintf(note, sizeof note, "renderer rebuilt in %.0f ms", (platform->seconds() - start) * 1000.0);
+        panel.set_renderer_status(note, false);
+    } else {
+        panel.set_renderer_status("rebuild failed, the old renderer goes on: " + error, true);
+    }
+    gl::drain_errors("renderer rebuild");
 }
 
 // F12: the frame just drawn (with its overlay), under a fresh name in the
@@ -226,6 +263,8 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
     while (!options.frames || app.frame < *options.frames) {
         const double frame_start = app.platform->seconds();
         app.platform->poll(&app.input);
+        app.panel.filter_input(&app.input);
+        if (app.press_next_tribble) app.input.pressed.push_back(Key::N);
         if (app_actions_from_input(app.input).quit || quit_signal_received()) break;
         app.handle_keys();
 
@@ -243,7 +282,9 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         }
         RenderCounters counters;
         app.renderer.set_shadow(settings.values().shadow); // shadow.* may change while running
+        app.renderer.set_pass_timing(app.panel.times_passes());
         app.renderer.draw(app.view, &counters);
+        app.panel.draw(); // after the scene, before outputs: F12 shows it
         gl::drain_errors("frame");
         const bool last = options.frames && app.frame + 1 == *options.frames;
         if (!app.frame_outputs(last, &error)) {
@@ -252,9 +293,11 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         }
         if (app.screenshot_requested) app.save_key_screenshot();
         app.platform->present();
-        app.stats.add_gpu(app.renderer.collect_counters());
-        const double frame_seconds = app.platform->seconds() - frame_start;
+        const gl::GpuFrameResult gpu = app.renderer.collect_counters();
+        app.stats.add_gpu(gpu);
+        const double frame_end = app.platform->seconds(), frame_seconds = frame_end - frame_start;
         app.stats.add_frame(frame_seconds * 1000.0, counters);
+        app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
         ++app.frame;
     }
