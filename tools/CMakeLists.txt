@@ -20,6 +20,16 @@ if(VORBISENC_FOUND)
   target_link_libraries(tribbles-music-bench PRIVATE tribbles_ogg_encoder tribbles_music_bench)
   target_compile_definitions(tribbles-music-bench PRIVATE
     TRIBBLES_DEFAULT_TRACK="${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg")
+  # The real-music beat corpus (tests/audio/music_corpus.txt): tracker modules
+  # from Debian packages rendered with libopenmpt (libopenmpt-dev, a tool
+  # and test dependency only; the demo never links it).
+  pkg_check_modules(OPENMPT IMPORTED_TARGET libopenmpt)
+  if(OPENMPT_FOUND)
+    add_executable(tribbles-music-corpus music_corpus/main.cpp)
+    target_link_libraries(tribbles-music-corpus PRIVATE tribbles_ogg_encoder PkgConfig::OPENMPT)
+  else()
+    message(STATUS "libopenmpt (libopenmpt-dev) not found: tribbles-music-corpus and the real-music tests are skipped")
+  endif()
 else()
   message(STATUS "libvorbisenc (libvorbis-dev) not found: tribbles-music-gen and tribbles-music-bench are not built")
 endif()

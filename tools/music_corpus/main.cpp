@@ -1,0 +1,208 @@
+// tribbles-music-corpus: the real-music beat corpus, made from tracker
+// modules that Debian packages ship. Each module is rendered with libopenmpt
+// and encoded to Ogg Vorbis (as a listener would have the track), and its
+// true beats are read from the module's own row timing as it plays: speed
+// and tempo changes, pattern breaks, jumps and loops all land where the
+// player puts them, so the beats are exact to the rendering block (16
+// frames, < 0.4 ms). A beat is a row whose index in its pattern is a multiple
+// of the rows per beat: the IT/MPTM row highlight where the module has one,
+// else 4, unless the manifest states the level (see tests/audio/music_corpus.txt).
+//
+// Usage: tribbles-music-corpus MANIFEST OUT_DIR
+// Writes OUT_DIR/<name>.ogg, OUT_DIR/<name>.beats.txt and OUT_DIR/corpus.tsv
+// (one line a track: name, file, package, module, format, rows per beat,
+// BPM, seconds, tempo changes, where the level came from).
+#include <sys/stat.h>
+
+#include <libopenmpt/libopenmpt.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "ogg_encoder.h"
+
+using namespace tribbles;
+
+namespace {
+
+constexpr float kQuality = 0.4f;  // ~128 kbit/s stereo at 44.1 kHz, as the default track
+constexpr int kBlock = 16;        // frames per render call: the resolution of the row times
+constexpr double kMaxSeconds = 60; // the song's end or its first loop, at most this
+
+// The three formats the corpus comes in, one after the other by track.
+struct Format {
+    int rate, channels;
+    const char* name;
+};
+constexpr Format kFormats[] = {{44100, 2, "44.1k stereo"}, {48000, 2, "48k stereo"}, {22050, 1, "22.05k mono"}};
+
+struct Entry {
+    std::string package, module;
+    int rows_per_beat = 0; // 0: the module's highlight, else 4
+};
+
+struct Rendered {
+    std::vector<double> beats;
+    double seconds = 0, bpm = 0;
+    int tempo_changes = 0, rows_per_beat = 4;
+    std::string level_from;
+};
+
+std::vector<Entry> read_manifest(const std::string& path, std::string* error) {
+    std::vector<Entry> out;
+    std::ifstream in(path);
+    if (!in) {
+        *error = "cannot read " + path;
+        return out;
+    }
+    std::string line;
+    while (std::getline(in, line)) {
+        if (line.empty() || line[0] == '#') continue;
+        std::istringstream fields(line);
+        Entry e;
+        if (!(fields >> e.package >> e.module)) continue;
+        fields >> e.rows_per_beat;
+        out.push_back(e);
+    }
+    return out;
+}
+
+std::vector<char> read_file(const std::string& path) {
+    std::ifstream in(path, std::ios::binary);
+    return std::vector<char>((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+}
+
+// The IT (and MPTM, which extends IT) header stores the tracker's row
+// highlight: rows per beat at 0x1E, rows per measure at 0x1F.
+int it_rows_per_beat(const std::vector<char>& data) {
+    if (data.size() < 0x20 || std::string(data.data(), 4) != "IMPM") return 0;
+    return static_cast<unsigned char>(data[0x1E]);
+}
+
+std::string name_of(const Entry& e) {
+    std::string stem = e.module.substr(e.module.find_last_of('/') + 1);
+    stem = stem.substr(0, stem.find_last_of('.'));
+    std::transform(stem.begin(), stem.end(), stem.begin(), [](unsigned char c) { return std::tolower(c); });
+    std::string package = e.package.substr(0, e.package.find("-data"));
+    return package + "-" + stem;
+}
+
+// Renders the module into `writer`, noting the time each beat row starts.
+bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::OggWriter& writer, Rendered* r) {
+    std::vector<float> left(kBlock), right(kBlock);
+    const float* planes[2] = {left.data(), right.data()};
+    const auto max_frames = std::int64_t(kMaxSeconds * fmt.rate);
+    std::int64_t frame = 0;
+    int last_row = -1, last_order = -1, last_speed = -1, last_tempo = -1;
+    bool ok = true;
+    while (frame < max_frames) {
+        const std::size_t n = fmt.channels == 2
+                                  ? openmpt_module_read_float_stereo(mod, fmt.rate, kBlock, left.data(), right.data())
+                                  : openmpt_module_read_float_mono(mod, fmt.rate, kBlock, left.data());
+        if (n == 0) break; // the song's end (libopenmpt stops at the first loop back)
+        // The row the player is on after this block started inside it: its
+        // time is the block's middle (the error is below half a block).
+        const int row = openmpt_module_get_current_row(mod), order = openmpt_module_get_current_order(mod);
+        if (row != last_row || order != last_order) {
+            if (row % rows_per_beat == 0) r->beats.push_back((double(frame) + 0.5 * double(n)) / fmt.rate);
+            last_row = row;
+            last_order = order;
+            const int speed = openmpt_module_get_current_speed(mod), tempo = openmpt_module_get_current_tempo(mod);
+            if (last_speed >= 0 && (speed != last_speed || tempo != last_tempo)) ++r->tempo_changes;
+            last_speed = speed;
+            last_tempo = tempo;
+        }
+        ok = ok && writer.write(planes, int(n));
+        frame += std::int64_t(n);
+    }
+    r->seconds = double(frame) / fmt.rate;
+    std::vector<double> d;
+    for (std::size_t i = 1; i < r->beats.size(); ++i) d.push_back(r->beats[i] - r->beats[i - 1]);
+    if (!d.empty()) {
+        std::nth_element(d.begin(), d.begin() + std::ptrdiff_t(d.size() / 2), d.end());
+        r->bpm = 60.0 / d[d.size() / 2];
+    }
+    return ok;
+}
+
+bool make_track(const Entry& e, const Format& fmt, const std::string& out_dir, const std::string& name, Rendered* r,
+                std::string* error) {
+    const std::vector<char> data = read_file(e.module);
+    if (data.empty()) {
+        *error = e.module + " not found (package " + e.package + ": scripts/install-deps.sh --test installs it)";
+        return false;
+    }
+    int err = 0;
+    const char* message = nullptr;
+    openmpt_module* mod =
+        openmpt_module_create_from_memory2(data.data(), data.size(), nullptr, nullptr, nullptr, nullptr, &err, &message, nullptr);
+    if (!mod) {
+        *error = e.module + ": libopenmpt cannot read it";
+        return false;
+    }
+    openmpt_module_set_repeat_count(mod, 0);
+    const int highlight = it_rows_per_beat(data);
+    r->rows_per_beat = e.rows_per_beat > 0 ? e.rows_per_beat : highlight > 0 ? highlight : 4;
+    r->level_from = e.rows_per_beat > 0 ? "manifest" : highlight > 0 ? "highlight" : "default";
+    tools::OggWriter writer;
+    bool ok = writer.open(out_dir + "/" + name + ".ogg", fmt.rate, fmt.channels, kQuality, name, e.package, error);
+    ok = ok && render(mod, fmt, r->rows_per_beat, writer, r);
+    ok = writer.finish(error) && ok;
+    openmpt_module_destroy(mod);
+    if (!ok) return false;
+    std::FILE* f = std::fopen((out_dir + "/" + name + ".beats.txt").c_str(), "w");
+    if (!f) {
+        *error = "cannot write " + out_dir + "/" + name + ".beats.txt";
+        return false;
+    }
+    for (double t : r->beats) std::fprintf(f, "%.5f\n", t);
+    return std::fclose(f) == 0;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    if (argc != 3) {
+        std::fprintf(stderr, "usage: %s MANIFEST OUT_DIR\n", argv[0]);
+        return 2;
+    }
+    const std::string out_dir = argv[2];
+    std::string error;
+    const std::vector<Entry> entries = read_manifest(argv[1], &error);
+    if (entries.empty()) {
+        std::fprintf(stderr, "tribbles-music-corpus: %s\n", error.empty() ? "no tracks in the manifest" : error.c_str());
+        return 1;
+    }
+    ::mkdir(out_dir.c_str(), 0755);
+    std::ostringstream table;
+    table << "# name\tfile\tpackage\tmodule\tformat\trows_per_beat\tbpm\tseconds\ttempo_changes\tlevel_from\n";
+    for (std::size_t i = 0; i < entries.size(); ++i) {
+        const Entry& e = entries[i];
+        const Format& fmt = kFormats[i % 3];
+        const std::string name = name_of(e);
+        Rendered r;
+        if (!make_track(e, fmt, out_dir, name, &r, &error)) {
+            std::fprintf(stderr, "tribbles-music-corpus: %s\n", error.c_str());
+            return 1;
+        }
+        char line[512];
+        std::snprintf(line, sizeof line, "%s\t%s.ogg\t%s\t%s\t%s\t%d\t%.2f\t%.1f\t%d\t%s\n", name.c_str(), name.c_str(),
+                      e.package.c_str(), e.module.c_str(), fmt.name, r.rows_per_beat, r.bpm, r.seconds, r.tempo_changes,
+                      r.level_from.c_str());
+        table << line;
+        std::fprintf(stderr, "%s", line);
+    }
+    std::FILE* f = std::fopen((out_dir + "/corpus.tsv").c_str(), "w");
+    if (!f || std::fputs(table.str().c_str(), f) < 0 || std::fclose(f) != 0) {
+        std::fprintf(stderr, "tribbles-music-corpus: cannot write %s/corpus.tsv\n", out_dir.c_str());
+        return 1;
+    }
+    return 0;
+}
