@@ -10,6 +10,7 @@ target_link_libraries(tribbles_synth PUBLIC tribbles_core)
 add_library(tribbles_audio STATIC
   analysis/real_fft.cpp
   analysis/onset_envelope.cpp
+  analysis/tempo_path.cpp
   analysis/beat_tracker.cpp
   analysis/beat_track.cpp
   analysis/beat_analyzer.cpp

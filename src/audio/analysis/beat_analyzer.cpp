@@ -13,6 +13,17 @@ constexpr float kStrengthRangeDb = 30;
 // Every audible beat moves the fur a little; accents move it fully.
 constexpr float kBaseStrength = 0.3f;
 
+// Weight of the low bands' onsets (below 200 Hz) added to all bands'.
+constexpr float kLowWeight = 1.0f;
+
+void rescale_to_unit_rms(std::vector<float>& x) {
+    double sum2 = 0;
+    for (float v : x) sum2 += double(v) * v;
+    if (sum2 <= 0) return;
+    const float k = float(1.0 / std::sqrt(sum2 / double(x.size())));
+    for (float& v : x) v *= k;
+}
+
 float percentile(std::vector<float> v, double q) {
     if (v.empty()) return 0;
     const std::size_t k = std::min(v.size() - 1, std::size_t(q * double(v.size())));
@@ -63,16 +74,20 @@ BeatTrack BeatAnalyzer::finish() const {
     BeatTrack track;
     track.duration_s = double(frames_) / sample_rate_;
     const double rate = envelope_.frame_rate();
-    const std::vector<float> all = normalise_onsets(envelope_.onset(), rate);
+    std::vector<float> all = normalise_onsets(envelope_.onset(), rate);
     const std::vector<float> snare = normalise_onsets(envelope_.snare(), rate);
     const std::vector<float> low = normalise_onsets(envelope_.low(), rate);
+    // Kick and bass mark the beat more than what plays between: the low
+    // bands' onsets count once more in what the beats are placed on.
+    for (std::size_t i = 0; i < all.size(); ++i) all[i] += kLowWeight * low[i];
+    rescale_to_unit_rms(all);
     const OnsetSet set{&all, &snare, &low, &envelope_.level_db(), rate};
     const Meter meter = estimate_meter(set);
     track.bpm = meter.bpm;
     track.backbeat = meter.backbeat;
     track.decay_s = BeatTrack::kDecayOfPeriod * 60.0 / meter.bpm;
 
-    const std::vector<double> frames = track_beats(all, meter.period, meter.phase);
+    const std::vector<double> frames = track_beats(all, meter.period, meter.phase, rate);
     std::vector<float> onset, level;
     for (double f : frames) {
         const double t = envelope_.frame_time(f);

@@ -1,5 +1,7 @@
 #include "audio/analysis/beat_tracker.h"
 
+#include "audio/analysis/tempo_path.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -26,25 +28,6 @@ constexpr float kQuietBarDb = 12;
 // Period candidates: this many autocorrelation peaks, each with its octaves.
 constexpr int kPeakCandidates = 4;
 
-// Autocorrelation r[l] = mean of o[i] o[i+l], lags 0..max_lag.
-std::vector<double> autocorrelation(const std::vector<float>& o, int max_lag) {
-    const int n = int(o.size());
-    std::vector<double> r(std::size_t(max_lag + 1), 0.0);
-    for (int l = 0; l <= max_lag && l < n; ++l) {
-        // Four partial sums: a reduction the compiler can vectorise.
-        double s[4] = {0, 0, 0, 0};
-        const float* a = o.data();
-        const float* b = o.data() + l;
-        const int m = n - l;
-        int i = 0;
-        for (; i + 4 <= m; i += 4)
-            for (int k = 0; k < 4; ++k) s[k] += double(a[i + k]) * b[i + k];
-        for (; i < m; ++i) s[0] += double(a[i]) * b[i];
-        r[std::size_t(l)] = (s[0] + s[1] + s[2] + s[3]) / m;
-    }
-    return r;
-}
-
 // Listeners tap most readily near 120 BPM (Moelants 2002): a log-normal
 // weight, one octave wide, that ranks tempo octaves when nothing else does.
 double tempo_prior(double period, double frame_rate) {
@@ -52,20 +35,24 @@ double tempo_prior(double period, double frame_rate) {
     return std::exp(-0.5 * octaves * octaves);
 }
 
-// Fractional position of the peak of r near `lag` (+-radius): a parabola
-// through the largest sample and its neighbours.
+// The vertex of the parabola through (-1, a), (0, b), (1, c), in -0.5..0.5
+// (0 where the three do not bend down): sub-frame peak positions.
+double parabola_vertex(double a, double b, double c) {
+    const double curvature = a - 2 * b + c;
+    return curvature < 0 ? std::clamp(0.5 * (a - c) / curvature, -0.5, 0.5) : 0.0;
+}
+
+// Fractional position of the peak of r near `lag` (+-radius).
 double refine_peak(const std::vector<double>& r, double lag, int radius) {
     const int c = int(std::lround(lag));
     int best = std::clamp(c, 1, int(r.size()) - 2);
     for (int l = c - radius; l <= c + radius; ++l)
         if (l > 0 && l + 1 < int(r.size()) && r[std::size_t(l)] > r[std::size_t(best)]) best = l;
-    const double a = r[std::size_t(best - 1)], b = r[std::size_t(best)], d = r[std::size_t(best + 1)];
-    const double curvature = a - 2 * b + d;
-    return curvature < 0 ? best + std::clamp(0.5 * (a - d) / curvature, -0.5, 0.5) : best;
+    return best + parabola_vertex(r[std::size_t(best - 1)], r[std::size_t(best)], r[std::size_t(best + 1)]);
 }
 
 // Moves each beat to the onset peak within +-radius frames, to sub-frame
-// precision (a parabola through the peak and its neighbours).
+// precision.
 void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int radius) {
     const int n = int(o.size());
     for (double& b : beats) {
@@ -74,15 +61,15 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
         for (int k = c - radius; k <= c + radius; ++k)
             if (k >= 0 && k < n && o[std::size_t(k)] > o[std::size_t(j)]) j = k;
         if (j <= 0 || j + 1 >= n || o[std::size_t(j)] <= 0) continue; // no onset here: keep the grid
-        const double a = o[std::size_t(j - 1)], v = o[std::size_t(j)], d = o[std::size_t(j + 1)];
-        const double curvature = a - 2 * v + d;
-        b = curvature < 0 ? j + std::clamp(0.5 * (a - d) / curvature, -0.5, 0.5) : j;
+        b = j + parabola_vertex(o[std::size_t(j - 1)], o[std::size_t(j)], o[std::size_t(j + 1)]);
     }
 }
 
-// The dynamic-programming path: beat frames maximising the onset strength
-// at the beats minus the spacing cost, from the first to the last clear onset.
-std::vector<double> dp_path(const std::vector<float>& o, double period) {
+// The dynamic-programming path (Ellis 2007): beat frames maximising the
+// onset strength at the beats minus the spacing cost, from the first to the
+// last clear onset. The spacing is held to the period at each frame
+// (`periods`, tempo_path.h), or to `period` throughout where it is empty.
+std::vector<double> dp_path(const std::vector<float>& o, double period, const std::vector<float>& periods = {}) {
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
@@ -93,18 +80,22 @@ std::vector<double> dp_path(const std::vector<float>& o, double period) {
     while (last > first && o[std::size_t(last)] < 1.0f) --last;
     if (first >= n) return beats;
 
-    const int lo = std::max(1, int(std::floor(period / 2))), hi = int(std::ceil(2 * period));
-    std::vector<double> cost(std::size_t(hi + 1), 0.0);
-    for (int d = lo; d <= hi; ++d) cost[std::size_t(d)] = kTightness * std::pow(std::log(d / period), 2);
+    double longest = period;
+    for (float p : periods) longest = std::max(longest, double(p));
+    std::vector<double> log_d(std::size_t(std::ceil(2 * longest)) + 1, 0.0);
+    for (std::size_t d = 1; d < log_d.size(); ++d) log_d[d] = std::log(double(d));
     std::vector<double> score(std::size_t(n), 0.0);
     std::vector<int> back(std::size_t(n), -1);
     const int start = std::max(0, first - int(period / 2));
     const int stop = std::min(n - 1, last + int(period / 2));
     for (int i = start; i <= stop; ++i) {
+        const double p = periods.empty() ? period : double(periods[std::size_t(i)]), log_p = std::log(p);
+        const int lo = std::max(1, int(std::floor(p / 2))), hi = int(std::ceil(2 * p));
         double best = 0; // a path may start at any frame
         int arg = -1;
         for (int d = lo; d <= hi && i - d >= start; ++d) {
-            const double v = score[std::size_t(i - d)] - cost[std::size_t(d)];
+            const double x = log_d[std::size_t(d)] - log_p;
+            const double v = score[std::size_t(i - d)] - kTightness * x * x;
             if (v > best) best = v, arg = i - d;
         }
         score[std::size_t(i)] = o[std::size_t(i)] + best;
@@ -216,20 +207,21 @@ Meter estimate_meter(const OnsetSet& env) {
     const std::vector<float>& o = *env.all;
     const double rate = env.frame_rate;
     const double lo = rate * 60.0 / kMaxBpm, hi = rate * 60.0 / kMinBpm;
-    const std::vector<double> r = autocorrelation(o, int(std::ceil(4 * hi)) + 2);
+    const std::vector<double> r = autocorrelation(o.data(), int(o.size()), int(std::ceil(4 * hi)) + 2);
     Meter m;
     m.period = rate * 0.5;
     if (r[0] <= 0) { // no onsets at all
         m.bpm = 120;
         return m;
     }
-    // 1. Candidate periods: the strongest autocorrelation peaks under the
-    //    tempo prior, each refined to sub-frame precision on its fourth
+    // 1. Candidate periods: the autocorrelation peaks that best explain the
+    //    periodicity with their multiples (comb_score: the beat's multiples
+    //    fill the bar, a 3:2 relative's do not) under the tempo prior, each refined to sub-frame precision on its fourth
     //    multiple (where a lag error is a quarter as large).
     std::vector<std::pair<double, double>> peaks; // (score, period)
     for (int c = std::max(2, int(std::ceil(lo))); c <= int(hi); ++c)
         if (r[std::size_t(c)] >= r[std::size_t(c - 1)] && r[std::size_t(c)] > r[std::size_t(c + 1)])
-            peaks.push_back({r[std::size_t(c)] * tempo_prior(c, rate), double(c)});
+            peaks.push_back({comb_score(r, c) * tempo_prior(c, rate), double(c)});
     if (peaks.empty()) peaks.push_back({0.0, rate * 0.5});
     std::sort(peaks.begin(), peaks.end(), [](auto& a, auto& b) { return a.first > b.first; });
     peaks.resize(std::min<std::size_t>(peaks.size(), kPeakCandidates));
@@ -269,9 +261,10 @@ Meter estimate_meter(const OnsetSet& env) {
         if (seen) continue;
         tried.push_back(period);
         const std::vector<double> path = dp_path(o, period);
-        // The path may sit on any 16th of the beat when syncopation and
-        // off-beat parts outweigh the beats: try all four.
-        for (double phase : {0.0, 0.25, 0.5, 0.75}) {
+        // The path may sit on the off-beat when off-beat parts outweigh the
+        // beats: try both. (Quarter-beat shifts found "backbeats" in real
+        // music's syncopations and put the beats between the rows.)
+        for (double phase : {0.0, 0.5}) {
             const double b = backbeat_strength(env, shift_beats(path, period, phase));
             if (b > 0) levels.push_back({period, phase, b});
         }
@@ -297,8 +290,9 @@ Meter estimate_meter(const OnsetSet& env) {
     return m;
 }
 
-std::vector<double> track_beats(const std::vector<float>& o, double period, double phase) {
-    std::vector<double> beats = shift_beats(dp_path(o, period), period, phase);
+std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
+    const std::vector<float> periods = local_periods(o, period, frame_rate);
+    std::vector<double> beats = shift_beats(dp_path(o, period, periods), period, phase);
     // The grid's frames are whole; the onsets are not.
     snap_to_peaks(o, beats, phase != 0 ? 2 : 1);
     return beats;

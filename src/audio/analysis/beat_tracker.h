@@ -1,8 +1,9 @@
-// Tempo and beat times from onset envelopes: autocorrelation proposes beat
-// periods, the backbeat (snare on beats 2 and 4) picks the metrical level and
-// the phase among them, and Ellis's dynamic-programming tracker ("Beat
-// tracking by dynamic programming", J. New Music Research 2007) places the
-// beats.
+// Tempo and beat times from onset envelopes: autocorrelation, combed over
+// each period's multiples and weighted by a tempo prior, proposes beat
+// periods; the backbeat (snare on beats 2 and 4) picks the metrical level and
+// the phase among them where there is one; Ellis's dynamic-programming
+// tracker ("Beat tracking by dynamic programming", J. New Music Research
+// 2007) places the beats on a tempo-varying grid (tempo_path.h).
 #pragma once
 #include <vector>
 
@@ -34,9 +35,9 @@ std::vector<float> normalise_onsets(const std::vector<float>& flux, double frame
 Meter estimate_meter(const OnsetSet& onsets);
 
 // Beat positions in fractional envelope frames, from where the music starts
-// to where it ends: the dynamic-programming path at `period`, moved by
-// `phase` of a beat.
-std::vector<double> track_beats(const std::vector<float>& onsets, double period, double phase = 0);
+// to where it ends: the dynamic-programming path over the tempo-varying
+// grid near `period` (tempo_path.h), moved by `phase` of a beat.
+std::vector<double> track_beats(const std::vector<float>& onsets, double period, double phase, double frame_rate);
 
 // The backbeat contrast of a beat sequence (0 below the threshold): how far
 // snare onsets on beats 2 and 4 stand above those on beats 1 and 3.
