@@ -8,6 +8,10 @@ packages=(build-essential cmake pkg-config
           libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev)
+  # The real-music beat corpus: libopenmpt renders the tracker modules these
+  # game-data packages ship; aubio is the peer in the music benchmark.
+  packages+=(libopenmpt-dev aubio-tools ironseed-data pekka-kana-2-data gl-117-data freedroid-data biniax2-data
+             bomberclone-data rafkill-data pachi-data madbomber-data circuslinux-data)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -1,0 +1,102 @@
+// The MIR beat metrics (beat_eval.h) on beat lists whose scores are known by
+// construction, and the tempo-varying grid (tempo_path.h) following a tempo
+// change that a single period cannot.
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <vector>
+
+#include "audio/analysis/beat_eval.h"
+#include "audio/analysis/beat_tracker.h"
+#include "audio/analysis/tempo_path.h"
+
+using namespace tribbles::audio;
+
+namespace {
+
+std::vector<double> grid(double start, double period, int count) {
+    std::vector<double> v;
+    for (int i = 0; i < count; ++i) v.push_back(start + i * period);
+    return v;
+}
+
+} // namespace
+
+TEST(BeatMetrics, ThePerfectTrackerScoresOneEverywhere) {
+    const std::vector<double> truth = grid(0, 0.5, 120); // 120 BPM, 60 s
+    const BeatEvaluation e = evaluate_beats(truth, truth, 120);
+    EXPECT_DOUBLE_EQ(e.f, 1);
+    EXPECT_DOUBLE_EQ(e.f_allowed, 1);
+    EXPECT_DOUBLE_EQ(e.cmlt, 1);
+    EXPECT_DOUBLE_EQ(e.amlt, 1);
+    EXPECT_DOUBLE_EQ(e.p_score, 1);
+    EXPECT_TRUE(e.tempo_annotated);
+    EXPECT_NEAR(e.true_bpm, 120, 1e-9);
+}
+
+TEST(BeatMetrics, DoubleTempoCountsOnlyAtTheAllowedLevels) {
+    const std::vector<double> truth = grid(0, 0.5, 120);
+    const BeatEvaluation e = evaluate_beats(grid(0, 0.25, 240), truth, 240);
+    EXPECT_NEAR(e.f, 2.0 / 3.0, 0.01); // every true beat hit, half the detections extra
+    EXPECT_NEAR(e.f_allowed, 1, 0.01); // (one detection past the last true beat)
+    EXPECT_LT(e.cmlt, 0.01);           // the intervals are half the true ones
+    EXPECT_NEAR(e.amlt, 1, 0.01);
+    EXPECT_FALSE(e.tempo_annotated);
+    EXPECT_TRUE(e.tempo_allowed);
+}
+
+TEST(BeatMetrics, HalfTempoInEitherPhaseIsAllowed) {
+    const std::vector<double> truth = grid(0, 0.5, 120);
+    for (double start : {0.0, 0.5}) {
+        const BeatEvaluation e = evaluate_beats(grid(start, 1.0, 60), truth, 60);
+        EXPECT_NEAR(e.f, 2.0 / 3.0, 0.01) << start;
+        EXPECT_DOUBLE_EQ(e.f_allowed, 1) << start;
+        EXPECT_DOUBLE_EQ(e.amlt, 1) << start;
+    }
+}
+
+TEST(BeatMetrics, TheOffBeatFailsFAndCmlButPassesAml) {
+    const std::vector<double> truth = grid(0, 0.5, 120);
+    const BeatEvaluation e = evaluate_beats(grid(0.25, 0.5, 120), truth, 120);
+    EXPECT_DOUBLE_EQ(e.f, 0);
+    EXPECT_NEAR(e.f_allowed, 2.0 / 3.0, 0.01); // off-beats are not an allowed level: they only match half of double tempo
+    EXPECT_DOUBLE_EQ(e.cmlt, 0);
+    EXPECT_NEAR(e.amlt, 1, 0.01);              // they are among AMLt's
+    EXPECT_DOUBLE_EQ(e.p_score, 0);   // 25% of the interval away: outside P-score's 20%
+    EXPECT_TRUE(e.tempo_annotated);
+}
+
+TEST(BeatMetrics, ContinuityCountsEveryCorrectBeat) {
+    // A quarter of the beats a third of a beat late: those fail, the rest count.
+    const std::vector<double> truth = grid(0, 0.5, 120);
+    std::vector<double> detected = truth;
+    for (std::size_t i = 60; i < 90; ++i) detected[i] += 0.5 / 3;
+    const BeatEvaluation e = evaluate_beats(detected, truth, 120, 0);
+    EXPECT_NEAR(e.cmlt, 0.75, 0.02); // the first shifted beat and the one after it have odd intervals
+    EXPECT_NEAR(e.f, 0.75, 0.01);
+}
+
+TEST(BeatMetrics, FirstSecondsAreSkipped) {
+    const std::vector<double> truth = grid(0, 0.5, 120);
+    std::vector<double> detected = grid(0.25, 0.5, 10); // wrong during the first 5 s ...
+    for (double t : grid(5, 0.5, 110)) detected.push_back(t); // ... right after
+    EXPECT_DOUBLE_EQ(evaluate_beats(detected, truth, 120).f, 1);
+    EXPECT_LT(evaluate_beats(detected, truth, 120, 0).f, 0.95);
+}
+
+TEST(TempoPath, FollowsATempoChange) {
+    // Clicks at 120 BPM for 30 s, then 150 BPM for 30 s (25%: inside the grid's +-30%).
+    const double rate = 86.13;
+    std::vector<double> beats = grid(0.3, 0.5, 60);
+    for (double t : grid(beats.back() + 60.0 / 150, 60.0 / 150, 74)) beats.push_back(t);
+    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    for (double t : beats) onsets[std::size_t(std::lround(t * rate))] = 4.0f;
+    const std::vector<float> periods = local_periods(onsets, 0.5 * rate, rate);
+    ASSERT_EQ(periods.size(), onsets.size());
+    EXPECT_NEAR(periods[std::size_t(10 * rate)], 0.5 * rate, 0.02 * 0.5 * rate);
+    EXPECT_NEAR(periods[std::size_t(50 * rate)], 60.0 / 150 * rate, 0.03 * 0.5 * rate); // the grid is 1.4% a step
+    // The beats follow it: F over the whole minute, as frames turned into seconds.
+    std::vector<double> found;
+    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    EXPECT_GE(score_beats(found, beats).f, 0.97);
+}
