@@ -10,10 +10,13 @@ namespace {
 
 // How strongly the tracker holds beat spacing to the period: the cost of a
 // step d is kTightness * log(d / period)^2 against onsets of unit RMS (a
-// drum hit is 4-8). A half-beat phase jump then costs what the onsets of
-// about ten beats bring, so the path keeps its phase through an intro or a
-// break instead of hopping onto a run of off-beat accents.
-constexpr double kTightness = 300;
+// drum hit is 4-8). With the tempo-varying grid following real tempo
+// changes, the spacing can be held hard: drifting half a beat over eight
+// beats (6% each) costs ~30, what the onsets of several beats bring, so the
+// path keeps its phase through a section with off-beat accents instead of
+// sliding onto them (300 let it slide: real-music corpus F* 0.849 -> 0.864,
+// random grooves 5 -> 3 below F 0.9).
+constexpr double kTightness = 1000;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
