@@ -27,5 +27,5 @@ target_link_libraries(tribbles_audio PUBLIC tribbles_core PRIVATE PkgConfig::STB
 
 # The music benchmark (bench.json's "music" section): accuracy and speed of
 # the analysis, peak memory, aubio for comparison.
-add_library(tribbles_music_bench STATIC bench/music_bench.cpp bench/corpus_bench.cpp)
+add_library(tribbles_music_bench STATIC bench/music_bench.cpp bench/corpus_bench.cpp bench/aubio_peer.cpp)
 target_link_libraries(tribbles_music_bench PUBLIC tribbles_audio tribbles_synth)

@@ -16,7 +16,10 @@ constexpr double kMaxWindowSeconds = 0.06;
 constexpr double kLowHz = 30, kHighHz = 5000;
 constexpr double kSnareLowHz = 1000; // snare and clap bands: 1 kHz up
 constexpr double kBassHighHz = 200;  // kick and bass bands: up to 200 Hz
-// Added to the loudness reference: -70 dB below a full-scale sine, so digital
+// Memory of each band's peak follower (adaptive whitening): 3 s scored
+// better on the real-music corpus than 1 s (mean F 0.787 against 0.748).
+constexpr double kWhiteningSeconds = 3;
+// Added to each band's peak: -70 dB below a full-scale sine, so digital
 // silence and codec noise divide by something and produce no flux.
 constexpr float kMagnitudeFloor = 3e-4f;
 
@@ -82,7 +85,8 @@ OnsetEnvelope::OnsetEnvelope(int sample_rate)
         snare_band_count_ += band_is_snare_[b];
         low_band_count_ += band_is_low_[b];
     }
-    reference_release_ = float(std::exp(-1.0 / frame_rate()));
+    band_peak_.assign(std::size_t(band_count_), 0.0f);
+    peak_release_ = float(std::exp(-1.0 / (kWhiteningSeconds * frame_rate())));
 }
 
 double OnsetEnvelope::frame_time(double frame) const {
@@ -134,18 +138,17 @@ void OnsetEnvelope::analyse_frame() {
         const int b = bin_band_[k];
         if (b >= 0) band_power_[std::size_t(b)] += p;
     }
-    // The loudness the flux is measured against: a peak follower of the mean
-    // band power that falls by 1/e in a second, so a quiet intro is judged
-    // against itself within a bar, not against the chorus.
-    float mean_power = 0;
-    for (std::size_t b = 0; b < band_power_.size(); ++b) mean_power += band_power_[b] / float(band_bins_[b]);
-    mean_power /= float(band_count_);
-    reference_ = std::max(mean_power, reference_ * reference_release_);
-    const float norm = 1.0f / (std::sqrt(reference_) + kMagnitudeFloor);
+    // Adaptive whitening (Stowell and Plumbley, "Adaptive whitening for
+    // improved real-time audio onset detection", ICMC 2007): each band's rise
+    // is measured against that band's own recent peak (a follower falling by
+    // 1/e in kWhiteningSeconds), so a quiet intro is judged against itself,
+    // and a loud sustained bass or pad does not drown the drum hits of the
+    // other bands.
     float flux = 0, snare = 0, low = 0;
     for (std::size_t b = 0; b < band_power_.size(); ++b) {
         band_mag_[b] = std::sqrt(band_power_[b] / float(band_bins_[b]));
-        const float rise = std::max(0.0f, band_mag_[b] - prev_mag_[b]);
+        band_peak_[b] = std::max(band_mag_[b], band_peak_[b] * peak_release_);
+        const float rise = std::max(0.0f, band_mag_[b] - prev_mag_[b]) / (band_peak_[b] + kMagnitudeFloor);
         flux += rise;
         if (band_is_snare_[b]) snare += rise;
         if (band_is_low_[b]) low += rise;
@@ -154,9 +157,9 @@ void OnsetEnvelope::analyse_frame() {
     // Until the window is full, it fills with the music's start: that is not
     // an onset (noise from the first sample would be one).
     if (flux_.size() < std::size_t(fft_size_ / hop_)) flux = snare = low = 0;
-    flux_.push_back(flux * norm / float(band_count_));
-    snare_.push_back(snare * norm / float(std::max(1, snare_band_count_)));
-    low_.push_back(low * norm / float(std::max(1, low_band_count_)));
+    flux_.push_back(flux / float(band_count_));
+    snare_.push_back(snare / float(std::max(1, snare_band_count_)));
+    low_.push_back(low / float(std::max(1, low_band_count_)));
     level_.push_back(10.0f * std::log10(total + 1e-12f));
 }
 

@@ -12,11 +12,13 @@
 //  - magnitudes are summed into ~24 mel-spaced bands before the flux: a note
 //    change or a drum hit moves a whole band; noise flickering from bin to
 //    bin mostly cancels inside one.
-//  - the flux is of linear magnitude, divided by the music's recent loudness
-//    (a peak follower with a 1 s release). Linear, so a loud kick outweighs
-//    a quiet off-beat hi-hat or bass note, as it does for a listener (log
-//    flux counted them alike and locked onto off-beats); normalised, so a
-//    quiet intro marks its beats as clearly as the chorus.
+//  - the flux is of linear magnitude, each band's rise divided by that
+//    band's recent peak (adaptive whitening, Stowell and Plumbley 2007: a
+//    peak follower with a 3 s release). Linear within a band, so a loud kick
+//    outweighs a quiet bass note between the beats (log flux counted them
+//    alike and locked onto off-beats); whitened, so a quiet intro marks its
+//    beats as clearly as the chorus and a band that is loud throughout does
+//    not drown the others.
 // Two more envelopes hold the flux of the 1-5 kHz bands, where snares and
 // claps crack, and of the bands below 200 Hz, where kick and bass thump: the
 // tempo estimate looks at them for the backbeat.
@@ -68,7 +70,8 @@ private:
     std::vector<char> band_is_low_;    // band reaches below 200 Hz
     int band_count_ = 0, snare_band_count_ = 0, low_band_count_ = 0;
     std::vector<float> band_power_, band_mag_, prev_mag_;
-    float reference_ = 0, reference_release_ = 0;
+    std::vector<float> band_peak_; // adaptive whitening: each band's recent peak magnitude
+    float peak_release_ = 0;
     std::vector<float> flux_, snare_, low_, level_;
 };
 

@@ -7,6 +7,7 @@
 #include <set>
 #include <sstream>
 
+#include "audio/bench/aubio_peer.h"
 #include "audio/track_analysis.h"
 
 namespace tribbles::audio {
@@ -18,18 +19,6 @@ std::vector<double> read_times(const std::string& path) {
     double t;
     while (in >> t) v.push_back(t);
     return v;
-}
-
-// aubio's beat tracker on the file itself (aubio decodes OGG through libav).
-std::vector<double> aubio_beats(const std::string& path) {
-    std::vector<double> beats;
-    const std::string cmd = "aubio beat '" + path + "' 2>/dev/null";
-    if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
-        double t;
-        while (std::fscanf(p, "%lf", &t) == 1) beats.push_back(t);
-        ::pclose(p);
-    }
-    return beats;
 }
 
 double bpm_of(const std::vector<double>& beats) {
@@ -73,7 +62,7 @@ bool run_corpus_bench(const std::string& dir, bool compare_aubio, CorpusBenchRes
         return false;
     }
     r->dir = dir;
-    r->aubio_run = compare_aubio && std::system("command -v aubio >/dev/null 2>&1") == 0;
+    r->aubio_run = compare_aubio && have_aubio();
     std::set<std::string> packages;
     double audio = 0, analysis = 0;
     std::string line;

@@ -14,6 +14,7 @@
 
 #include "audio/analysis/beat_analyzer.h"
 #include "audio/analysis/beat_eval.h"
+#include "audio/bench/aubio_peer.h"
 #include "audio/synth/test_tracks.h"
 #include "audio/track_analysis.h"
 #include "audio/vorbis_reader.h"
@@ -57,20 +58,6 @@ bool write_wav16(const std::string& path, const std::vector<float>& pcm, int rat
         std::fwrite(&s, 2, 1, f);
     }
     return std::fclose(f) == 0;
-}
-
-bool have_aubio() { return std::system("command -v aubio >/dev/null 2>&1") == 0; }
-
-// aubio's beat tracker on a WAV file: its beat times.
-std::vector<double> aubio_beats(const std::string& wav) {
-    std::vector<double> beats;
-    const std::string cmd = "aubio beat '" + wav + "' 2>/dev/null";
-    if (std::FILE* p = ::popen(cmd.c_str(), "r")) {
-        double t;
-        while (std::fscanf(p, "%lf", &t) == 1) beats.push_back(t);
-        ::pclose(p);
-    }
-    return beats;
 }
 
 long status_kib(const char* key) {
