@@ -159,21 +159,24 @@ endforeach()
 add_test(NAME music.headless_beat_is_reproducible COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   -DOUT=${TEST_OUT}/music_stats -P ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_stats.cmake)
 file(MAKE_DIRECTORY ${TEST_OUT}/music_stats)
-# The real-music corpus (tests/audio/music_corpus.txt: tracker modules of
-# Debian packages, scripts/install-deps.sh --test) rendered with their true
-# beats, then scored: the floors hold what the tracker reaches (README, Music).
-if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
-  set(REAL_CORPUS ${TEST_OUT}/real_corpus)
-  add_test(NAME music.real_corpus.setup COMMAND tribbles-music-corpus
-    ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
-  set_tests_properties(music.real_corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600)
-  add_test(NAME music.real_corpus_beats COMMAND sh -c
-    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.76;music.corpus.ours.mean_f_allowed>0.84;music.corpus.ours.mean_amlt>0.8;music.corpus.ours.tempo_acc2>0.9' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
-  set_tests_properties(music.real_corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600)
-endif()
 get_property(music_tests DIRECTORY PROPERTY TESTS)
 list(FILTER music_tests INCLUDE REGEX "^music\\.")
 set_tests_properties(${music_tests} PROPERTIES LABELS music)
+
+# The real-music corpus (tests/audio/music_corpus.txt: tracker modules of
+# Debian packages, scripts/install-deps.sh --test) rendered with their true
+# beats, then scored: the floors hold what the tracker reaches (README, Music).
+# Label realmusic, not music: the sanitizer build (label music) does not
+# build the corpus tools, and the analysis code is under it through --beats.
+if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
+  set(REAL_CORPUS ${TEST_OUT}/real_corpus)
+  add_test(NAME realmusic.corpus.setup COMMAND tribbles-music-corpus
+    ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
+  set_tests_properties(realmusic.corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600 LABELS realmusic)
+  add_test(NAME realmusic.corpus_beats COMMAND sh -c
+    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.76;music.corpus.ours.mean_f_allowed>0.84;music.corpus.ours.mean_amlt>0.8;music.corpus.ours.tempo_acc2>0.9' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+  set_tests_properties(realmusic.corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600 LABELS realmusic)
+endif()
 
 # --- headless frames: golden images, determinism, stats ----------------------
 add_subdirectory(golden)
