@@ -10,6 +10,7 @@ target_link_libraries(tribbles_synth PUBLIC tribbles_core)
 add_library(tribbles_audio STATIC
   analysis/real_fft.cpp
   analysis/onset_envelope.cpp
+  analysis/tempo_path.cpp
   analysis/beat_tracker.cpp
   analysis/beat_track.cpp
   analysis/beat_analyzer.cpp
@@ -26,5 +27,5 @@ target_link_libraries(tribbles_audio PUBLIC tribbles_core PRIVATE PkgConfig::STB
 
 # The music benchmark (bench.json's "music" section): accuracy and speed of
 # the analysis, peak memory, aubio for comparison.
-add_library(tribbles_music_bench STATIC bench/music_bench.cpp)
+add_library(tribbles_music_bench STATIC bench/music_bench.cpp bench/corpus_bench.cpp bench/aubio_peer.cpp)
 target_link_libraries(tribbles_music_bench PUBLIC tribbles_audio tribbles_synth)
