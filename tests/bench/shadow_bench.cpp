@@ -50,32 +50,11 @@ int fail(const std::string& message) {
     return 1;
 }
 
-} // namespace
+using Rows = std::vector<std::unique_ptr<Row>>;
 
-int main(int argc, char** argv) {
-    int width = 640, height = 360, frames = 60;
-    std::string out;
-    for (int i = 1; i < argc; ++i) {
-        const std::string a = argv[i];
-        if (a == "--size" && i + 1 < argc && std::sscanf(argv[i + 1], "%dx%d", &width, &height) == 2) ++i;
-        else if (a == "--frames" && i + 1 < argc && (frames = std::atoi(argv[i + 1])) > 0) ++i;
-        else if (a == "--out" && i + 1 < argc) out = argv[++i];
-        else {
-            std::fprintf(stderr, "usage: tribbles_shadow_bench [--size WxH] [--frames N] [--out FILE.tsv]\n");
-            return 2;
-        }
-    }
-    std::string error;
-    PlatformDesc pd;
-    pd.width = width;
-    pd.height = height;
-    std::unique_ptr<Platform> platform = create_headless_platform(pd, &error);
-    if (!platform) return fail(error);
-    DataPaths paths;
-    if (!find_data_paths(argv[0], &paths, &error)) return fail(error);
-
-    Room room;
-    std::vector<std::unique_ptr<Row>> rows;
+// The sweep's renderers: the reference, shadows off, every size x pcf, and
+// (in *still) 2048/3 with the cache off and on for the still scene.
+bool make_rows(const DataPaths& paths, const Room& room, Rows* rows, Rows* still, std::string* error) {
     const auto add = [&](const std::string& name, bool enabled, int size, int pcf) {
         auto r = std::make_unique<Row>();
         r->name = name;
@@ -87,33 +66,36 @@ int main(int argc, char** argv) {
         r->tunables.shadow.pcf = pcf;
         r->tunables.shadow.cache = false; // every frame measured as if the light moved
         RendererDesc rd = renderer_desc(r->tunables, paths.shaders(), room);
-        if (!r->renderer.init(rd, &error)) return false;
-        rows.push_back(std::move(r));
+        if (!r->renderer.init(rd, error)) return false;
+        rows->push_back(std::move(r));
         return true;
     };
-    if (!add("reference 4096/5", true, 4096, 5) || !add("off", false, 512, 1)) return fail(error);
+    if (!add("reference 4096/5", true, 4096, 5) || !add("off", false, 512, 1)) return false;
     for (int size : {512, 1024, 2048, 4096})
         for (int pcf : {1, 3, 5})
             if (!(size == 4096 && pcf == 5) && !add(std::to_string(size) + "/" + std::to_string(pcf), true, size, pcf))
-                return fail(error);
-
-    // The still scene (same frame every time) at 2048/3, cache off and on.
-    std::vector<std::unique_ptr<Row>> still;
+                return false;
     for (int cache : {0, 1}) {
-        if (!add(cache ? "2048/3 still, cache on" : "2048/3 still, cache off", true, 2048, 3)) return fail(error);
-        rows.back()->tunables.shadow.cache = cache;
-        rows.back()->renderer.set_shadow(rows.back()->tunables.shadow);
-        still.push_back(std::move(rows.back()));
-        rows.pop_back();
+        if (!add(cache ? "2048/3 still, cache on" : "2048/3 still, cache off", true, 2048, 3)) return false;
+        rows->back()->tunables.shadow.cache = cache;
+        rows->back()->renderer.set_shadow(rows->back()->tunables.shadow);
+        still->push_back(std::move(rows->back()));
+        rows->pop_back();
     }
+    return true;
+}
 
+// Every row draws every frame (the order rotating), the moving rows compared
+// with the reference; the still rows draw frame 0 again and again.
+bool run_frames(Platform& platform, const Room& room, int width, int height, int frames, Rows& rows, Rows& still,
+                std::string* error) {
     PhysicsDesc physics_desc;
     physics_desc.seed = 1;
     physics_desc.tribbles = 24;
     physics_desc.room = room;
     physics_desc.scripted = default_scripted_path(room);
     PhysicsWorld bodies;
-    if (!bodies.init(physics_desc, &error)) return fail(error);
+    if (!bodies.init(physics_desc, error)) return false;
     FreeFlyCamera camera;
     LightPath light; // one loop per minute: frame f is second f * 60 / frames of the loop
     FrameView view;
@@ -147,7 +129,7 @@ int main(int argc, char** argv) {
             r.renderer.draw(i < rows.size() ? view : still_view, &counters);
             glFinish();
             r.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
-            if (i < rows.size()) platform->read_pixels(&r.image);
+            if (i < rows.size()) platform.read_pixels(&r.image);
         }
         for (auto& r : rows) {
             const double p = compare_images(rows[0]->image, r->image, 8).psnr_db;
@@ -156,9 +138,12 @@ int main(int argc, char** argv) {
         std::fprintf(stderr, "\rframe %d/%d", f + 1, frames);
     }
     std::fputc('\n', stderr);
+    return true;
+}
 
+bool print_results(const Rows& rows, const Rows& still, int frames, const std::string& out) {
     FILE* tsv = out.empty() ? nullptr : std::fopen(out.c_str(), "w");
-    if (!out.empty() && !tsv) return fail("cannot write " + out);
+    if (!out.empty() && !tsv) return false;
     if (tsv) std::fprintf(tsv, "config\tsize\tpcf\tms_median\tms_p95\tpsnr_mean_db\tpsnr_min_db\n");
     std::printf("| config | ms median | ms p95 | PSNR mean (dB) | PSNR min (dB) |\n|---|---|---|---|---|\n");
     for (const auto& r : rows) {
@@ -176,5 +161,36 @@ int main(int argc, char** argv) {
                     (unsigned long long)r->renderer.shadow_stats().renders, frames);
     }
     if (tsv) std::fclose(tsv);
+    return true;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int width = 640, height = 360, frames = 60;
+    std::string out;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--size" && i + 1 < argc && std::sscanf(argv[i + 1], "%dx%d", &width, &height) == 2) ++i;
+        else if (a == "--frames" && i + 1 < argc && (frames = std::atoi(argv[i + 1])) > 0) ++i;
+        else if (a == "--out" && i + 1 < argc) out = argv[++i];
+        else {
+            std::fprintf(stderr, "usage: tribbles_shadow_bench [--size WxH] [--frames N] [--out FILE.tsv]\n");
+            return 2;
+        }
+    }
+    std::string error;
+    PlatformDesc pd;
+    pd.width = width;
+    pd.height = height;
+    std::unique_ptr<Platform> platform = create_headless_platform(pd, &error);
+    if (!platform) return fail(error);
+    DataPaths paths;
+    if (!find_data_paths(argv[0], &paths, &error)) return fail(error);
+    Room room;
+    Rows rows, still;
+    if (!make_rows(paths, room, &rows, &still, &error)) return fail(error);
+    if (!run_frames(*platform, room, width, height, frames, rows, still, &error)) return fail(error);
+    if (!print_results(rows, still, frames, out)) return fail("cannot write " + out);
     return 0;
 }

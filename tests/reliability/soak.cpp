@@ -16,6 +16,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <fstream>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -140,6 +141,182 @@ bool parse_args(int argc, char** argv, Args* a) {
     return a->render_every >= 1 && a->fps >= 1;
 }
 
+// What a run saw: frame times, memory, GL objects, physics.
+struct SoakResult {
+    long long frames = 0, drawn = 0, nonfinite_bodies = 0;
+    double wall_s = 0;
+    std::vector<double> draw_ms, update_ms; // per drawn frame
+    Memory start_memory, warm_memory, end_memory;
+    std::vector<Memory> trace; // at every tenth of the run
+    GlObjects warm_gl, end_gl;
+    PhysicsStats physics;
+    double draw_first = 0, draw_last = 0, update_first = 0, update_last = 0; // medians of the first/last tenth
+    double rss_growth() const { return end_memory.rss_mib - warm_memory.rss_mib; }
+    double peak_growth() const { return end_memory.peak_mib - warm_memory.peak_mib; }
+};
+
+// The demo's world and renderer on an OSMesa context, as the app wires them.
+struct SoakScene {
+    std::unique_ptr<Platform> platform;
+    std::unique_ptr<DemoWorld> world;
+    Renderer renderer;
+};
+
+bool make_scene(const Args& args, const char* argv0, SoakScene* scene, std::string* error) {
+    Settings settings;
+    Quality quality;
+    if (!parse_quality(args.quality, &quality)) {
+        *error = "unknown quality '" + args.quality + "'";
+        return false;
+    }
+    settings.apply_quality(quality);
+    DataPaths paths;
+    if (!find_data_paths(argv0, &paths, error)) return false;
+    PlatformDesc pd;
+    pd.width = args.width;
+    pd.height = args.height;
+    scene->platform = create_headless_platform(pd, error);
+    if (!scene->platform) return false;
+    DemoWorldDesc wd;
+    wd.tribbles = args.tribbles;
+    wd.music_path = paths.assets() + "/music/tribble_groove.ogg"; // beat on the virtual clock, looping
+    scene->world = std::make_unique<DemoWorld>(wd);
+    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), scene->world->room());
+    rd.wait_for_counters = true;
+    return scene->renderer.init(rd, error) && scene->world->init(settings.values(), error);
+}
+
+// Advances the world every frame, draws every render_every'th.
+SoakResult run_soak(const Args& args, SoakScene& scene) {
+    SoakResult r;
+    Platform& platform = *scene.platform;
+    DemoWorld& world = *scene.world;
+    r.frames = (long long)std::llround(args.minutes * 60.0 * args.fps);
+    const long long warmup_frame = (long long)(double(r.frames) * args.warmup_fraction);
+    const long long frames_per_mode = std::max(1LL, (long long)std::llround(args.mode_seconds * args.fps));
+    const double dt = 1.0 / args.fps;
+    FrameView view;
+    view.bodies.reserve(std::size_t(world.body_count()));
+    InputFrame input;
+    r.start_memory = read_memory();
+    double update_sum_ms = 0;
+    const double t0 = platform.seconds();
+    for (long long f = 0; f < r.frames; ++f) {
+        input.begin_frame();
+        if (f > 0 && f % frames_per_mode == 0) input.pressed.push_back(Key::M); // next camera mode
+        const double u0 = platform.seconds();
+        world.update(dt, input, args.width, args.height, &view);
+        const double u1 = platform.seconds();
+        update_sum_ms += (u1 - u0) * 1000.0;
+        if (f % args.render_every == 0) {
+            for (const BodyInstance& b : view.bodies)
+                if (!std::isfinite(b.position.x) || !std::isfinite(b.position.y) || !std::isfinite(b.position.z))
+                    ++r.nonfinite_bodies;
+            RenderCounters counters;
+            scene.renderer.draw(view, &counters);
+            gl::drain_errors("soak frame");
+            platform.present();
+            scene.renderer.collect_counters();
+            r.draw_ms.push_back((platform.seconds() - u1) * 1000.0);
+            r.update_ms.push_back(update_sum_ms);
+            update_sum_ms = 0;
+            ++r.drawn;
+        }
+        if ((f + 1) % std::max(1LL, r.frames / 10) == 0) r.trace.push_back(read_memory());
+        if (f == warmup_frame) {
+            r.warm_memory = read_memory();
+            r.warm_gl = count_gl_objects();
+        }
+    }
+    r.wall_s = platform.seconds() - t0;
+    r.end_memory = read_memory();
+    r.end_gl = count_gl_objects();
+    gl::drain_errors("soak end");
+    r.physics = world.physics().stats();
+    const std::size_t tenth = std::max<std::size_t>(1, r.draw_ms.size() / 10);
+    auto part = [&](const std::vector<double>& v, bool first) {
+        return first ? std::vector<double>(v.begin(), v.begin() + std::ptrdiff_t(tenth))
+                     : std::vector<double>(v.end() - std::ptrdiff_t(tenth), v.end());
+    };
+    r.draw_first = median(part(r.draw_ms, true));
+    r.draw_last = median(part(r.draw_ms, false));
+    r.update_first = median(part(r.update_ms, true));
+    r.update_last = median(part(r.update_ms, false));
+    return r;
+}
+
+void print_report(const Args& args, const SoakResult& r) {
+    const PhysicsStats& ps = r.physics;
+    std::printf("soak: %.1f simulated minutes, %lld frames at %d fps, %lld drawn at %dx%d (%s), %.0f s wall\n",
+                args.minutes, r.frames, args.fps, r.drawn, args.width, args.height, args.quality.c_str(), r.wall_s);
+    std::printf("  memory MiB        start %.1f   after warm-up rss %.1f peak %.1f   end rss %.1f peak %.1f"
+                "   growth rss %+.2f peak %+.2f\n",
+                r.start_memory.rss_mib, r.warm_memory.rss_mib, r.warm_memory.peak_mib, r.end_memory.rss_mib,
+                r.end_memory.peak_mib, r.rss_growth(), r.peak_growth());
+    std::printf("  rss MiB by tenth ");
+    for (const Memory& m : r.trace) std::printf(" %.1f", m.rss_mib);
+    std::printf("\n  peak MiB by tenth");
+    for (const Memory& m : r.trace) std::printf(" %.1f", m.peak_mib);
+    std::printf("\n");
+    std::printf("  GL objects        after warm-up %d   end %d\n", r.warm_gl.total(), r.end_gl.total());
+    for (int k = 0; k < GlObjects::kKinds; ++k)
+        std::printf("    %-14s  %4d -> %4d   (next name %u -> %u)\n", kKindNames[k], r.warm_gl.count[k],
+                    r.end_gl.count[k], r.warm_gl.next_name[k], r.end_gl.next_name[k]);
+    std::printf("  physics           steps %llu   nan_count %llu   escaped %llu   non-finite bodies drawn %lld\n",
+                (unsigned long long)ps.steps, (unsigned long long)ps.nan_count, (unsigned long long)ps.escaped,
+                r.nonfinite_bodies);
+    std::printf("  GL errors         %llu\n", (unsigned long long)gl::error_count());
+    std::printf("  draw ms (median)  first tenth %.2f   last tenth %.2f   (x%.2f)\n", r.draw_first, r.draw_last,
+                r.draw_first > 0 ? r.draw_last / r.draw_first : 0.0);
+    std::printf("  update ms per drawn frame (median, %d world frames)  first %.2f   last %.2f   (x%.2f)\n",
+                args.render_every, r.update_first, r.update_last,
+                r.update_first > 0 ? r.update_last / r.update_first : 0.0);
+}
+
+void write_json(const Args& args, const SoakResult& r) {
+    JsonWriter j;
+    j.begin_object();
+    j.value("minutes", args.minutes).value("frames", r.frames).value("drawn", r.drawn).value("wall_s", r.wall_s);
+    j.begin_object("memory_mib");
+    j.value("start_rss", r.start_memory.rss_mib).value("warm_rss", r.warm_memory.rss_mib)
+        .value("warm_peak", r.warm_memory.peak_mib).value("end_rss", r.end_memory.rss_mib)
+        .value("end_peak", r.end_memory.peak_mib).value("rss_growth", r.rss_growth())
+        .value("peak_growth", r.peak_growth());
+    j.end_object();
+    j.begin_object("gl_objects");
+    j.value("warm", r.warm_gl.total()).value("end", r.end_gl.total());
+    j.end_object();
+    j.value("nan_count", (long long)r.physics.nan_count).value("escaped", (long long)r.physics.escaped)
+        .value("gl_errors", (long long)gl::error_count());
+    j.begin_object("draw_ms");
+    j.value("first_tenth", r.draw_first).value("last_tenth", r.draw_last);
+    j.end_object();
+    j.begin_object("update_ms");
+    j.value("first_tenth", r.update_first).value("last_tenth", r.update_last);
+    j.end_object();
+    j.end_object();
+    std::ofstream(args.json) << j.str() << "\n";
+}
+
+bool checks_pass(const Args& args, const SoakResult& r) {
+    bool ok = true;
+    auto check = [&](bool pass, const char* what) {
+        if (!pass) std::fprintf(stderr, "tribbles-soak: FAIL: %s\n", what);
+        ok = ok && pass;
+    };
+    // The peak is the measure: resident memory itself swings by ~15 MiB from
+    // frame to frame (llvmpipe's scene buffers), so two samples of it say
+    // little; a leak raises the peak.
+    check(r.peak_growth() < args.max_rss_growth_mib, "peak memory (VmHWM) grew after warm-up");
+    bool gl_flat = true;
+    for (int k = 0; k < GlObjects::kKinds; ++k) gl_flat = gl_flat && r.end_gl.count[k] <= r.warm_gl.count[k];
+    check(gl_flat, "GL objects grew after warm-up");
+    check(r.physics.nan_count == 0 && r.nonfinite_bodies == 0, "non-finite physics");
+    check(r.physics.escaped == 0, "tribbles escaped the room");
+    check(gl::error_count() == 0, "GL errors");
+    return ok;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -150,159 +327,14 @@ int main(int argc, char** argv) {
                      "[--quality Q] [--warmup FRACTION] [--mode-seconds S] [--max-rss-growth-mib X] [--json PATH]\n");
         return 2;
     }
+    SoakScene scene;
     std::string error;
-    Settings settings;
-    Quality quality;
-    if (!parse_quality(args.quality, &quality)) {
-        std::fprintf(stderr, "tribbles-soak: unknown quality '%s'\n", args.quality.c_str());
-        return 2;
-    }
-    settings.apply_quality(quality);
-    DataPaths paths;
-    if (!find_data_paths(argv[0], &paths, &error)) {
+    if (!make_scene(args, argv[0], &scene, &error)) {
         std::fprintf(stderr, "tribbles-soak: %s\n", error.c_str());
-        return 1;
+        return error.rfind("unknown quality", 0) == 0 ? 2 : 1;
     }
-
-    PlatformDesc pd;
-    pd.width = args.width;
-    pd.height = args.height;
-    std::unique_ptr<Platform> platform = create_headless_platform(pd, &error);
-    if (!platform) {
-        std::fprintf(stderr, "tribbles-soak: %s\n", error.c_str());
-        return 1;
-    }
-    DemoWorldDesc wd;
-    wd.tribbles = args.tribbles;
-    wd.music_path = paths.assets() + "/music/tribble_groove.ogg"; // beat on the virtual clock, looping
-    DemoWorld world(wd);
-    Renderer renderer;
-    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), world.room());
-    rd.wait_for_counters = true;
-    if (!renderer.init(rd, &error) || !world.init(settings.values(), &error)) {
-        std::fprintf(stderr, "tribbles-soak: %s\n", error.c_str());
-        return 1;
-    }
-
-    const long long frames = (long long)std::llround(args.minutes * 60.0 * args.fps);
-    const long long warmup_frame = (long long)(double(frames) * args.warmup_fraction);
-    const long long frames_per_mode = std::max(1LL, (long long)std::llround(args.mode_seconds * args.fps));
-    const double dt = 1.0 / args.fps;
-    FrameView view;
-    view.bodies.reserve(std::size_t(world.body_count()));
-    InputFrame input;
-    std::vector<double> draw_ms, update_ms;
-    Memory warm_memory, start_memory = read_memory();
-    std::vector<Memory> trace; // at every tenth of the run
-    GlObjects warm_gl;
-    long long nonfinite_bodies = 0, drawn = 0;
-    double update_sum_ms = 0;
-    const double t0 = platform->seconds();
-    for (long long f = 0; f < frames; ++f) {
-        input.begin_frame();
-        if (f > 0 && f % frames_per_mode == 0) input.pressed.push_back(Key::M); // next camera mode
-        const double u0 = platform->seconds();
-        world.update(dt, input, args.width, args.height, &view);
-        const double u1 = platform->seconds();
-        update_sum_ms += (u1 - u0) * 1000.0;
-        if (f % args.render_every == 0) {
-            for (const BodyInstance& b : view.bodies)
-                if (!std::isfinite(b.position.x) || !std::isfinite(b.position.y) || !std::isfinite(b.position.z))
-                    ++nonfinite_bodies;
-            RenderCounters counters;
-            renderer.draw(view, &counters);
-            gl::drain_errors("soak frame");
-            platform->present();
-            renderer.collect_counters();
-            draw_ms.push_back((platform->seconds() - u1) * 1000.0);
-            update_ms.push_back(update_sum_ms);
-            update_sum_ms = 0;
-            ++drawn;
-        }
-        if ((f + 1) % std::max(1LL, frames / 10) == 0) trace.push_back(read_memory());
-        if (f == warmup_frame) {
-            warm_memory = read_memory();
-            warm_gl = count_gl_objects();
-        }
-    }
-    const double wall_s = platform->seconds() - t0;
-    const Memory end_memory = read_memory();
-    const GlObjects end_gl = count_gl_objects();
-    gl::drain_errors("soak end");
-    const PhysicsStats& ps = world.physics().stats();
-
-    const std::size_t tenth = std::max<std::size_t>(1, draw_ms.size() / 10);
-    auto part = [&](const std::vector<double>& v, bool first) {
-        return first ? std::vector<double>(v.begin(), v.begin() + std::ptrdiff_t(tenth))
-                     : std::vector<double>(v.end() - std::ptrdiff_t(tenth), v.end());
-    };
-    const double draw_first = median(part(draw_ms, true)), draw_last = median(part(draw_ms, false));
-    const double update_first = median(part(update_ms, true)), update_last = median(part(update_ms, false));
-    const double rss_growth = end_memory.rss_mib - warm_memory.rss_mib;
-    const double peak_growth = end_memory.peak_mib - warm_memory.peak_mib;
-
-    std::printf("soak: %.1f simulated minutes, %lld frames at %d fps, %lld drawn at %dx%d (%s), %.0f s wall\n",
-                args.minutes, frames, args.fps, drawn, args.width, args.height, args.quality.c_str(), wall_s);
-    std::printf("  memory MiB        start %.1f   after warm-up rss %.1f peak %.1f   end rss %.1f peak %.1f"
-                "   growth rss %+.2f peak %+.2f\n",
-                start_memory.rss_mib, warm_memory.rss_mib, warm_memory.peak_mib, end_memory.rss_mib,
-                end_memory.peak_mib, rss_growth, peak_growth);
-    std::printf("  rss MiB by tenth ");
-    for (const Memory& m : trace) std::printf(" %.1f", m.rss_mib);
-    std::printf("\n  peak MiB by tenth");
-    for (const Memory& m : trace) std::printf(" %.1f", m.peak_mib);
-    std::printf("\n");
-    std::printf("  GL objects        after warm-up %d   end %d\n", warm_gl.total(), end_gl.total());
-    for (int k = 0; k < GlObjects::kKinds; ++k)
-        std::printf("    %-14s  %4d -> %4d   (next name %u -> %u)\n", kKindNames[k], warm_gl.count[k], end_gl.count[k],
-                    warm_gl.next_name[k], end_gl.next_name[k]);
-    std::printf("  physics           steps %llu   nan_count %llu   escaped %llu   non-finite bodies drawn %lld\n",
-                (unsigned long long)ps.steps, (unsigned long long)ps.nan_count, (unsigned long long)ps.escaped,
-                nonfinite_bodies);
-    std::printf("  GL errors         %llu\n", (unsigned long long)gl::error_count());
-    std::printf("  draw ms (median)  first tenth %.2f   last tenth %.2f   (x%.2f)\n", draw_first, draw_last,
-                draw_first > 0 ? draw_last / draw_first : 0.0);
-    std::printf("  update ms per drawn frame (median, %d world frames)  first %.2f   last %.2f   (x%.2f)\n",
-                args.render_every, update_first, update_last, update_first > 0 ? update_last / update_first : 0.0);
-
-    if (!args.json.empty()) {
-        JsonWriter j;
-        j.begin_object();
-        j.value("minutes", args.minutes).value("frames", frames).value("drawn", drawn).value("wall_s", wall_s);
-        j.begin_object("memory_mib");
-        j.value("start_rss", start_memory.rss_mib).value("warm_rss", warm_memory.rss_mib)
-            .value("warm_peak", warm_memory.peak_mib).value("end_rss", end_memory.rss_mib)
-            .value("end_peak", end_memory.peak_mib).value("rss_growth", rss_growth).value("peak_growth", peak_growth);
-        j.end_object();
-        j.begin_object("gl_objects");
-        j.value("warm", warm_gl.total()).value("end", end_gl.total());
-        j.end_object();
-        j.value("nan_count", (long long)ps.nan_count).value("escaped", (long long)ps.escaped)
-            .value("gl_errors", (long long)gl::error_count());
-        j.begin_object("draw_ms");
-        j.value("first_tenth", draw_first).value("last_tenth", draw_last);
-        j.end_object();
-        j.begin_object("update_ms");
-        j.value("first_tenth", update_first).value("last_tenth", update_last);
-        j.end_object();
-        j.end_object();
-        std::ofstream(args.json) << j.str() << "\n";
-    }
-
-    bool ok = true;
-    auto check = [&](bool pass, const char* what) {
-        if (!pass) std::fprintf(stderr, "tribbles-soak: FAIL: %s\n", what);
-        ok = ok && pass;
-    };
-    // The peak is the measure: resident memory itself swings by ~15 MiB from
-    // frame to frame (llvmpipe's scene buffers), so two samples of it say
-    // little; a leak raises the peak.
-    check(peak_growth < args.max_rss_growth_mib, "peak memory (VmHWM) grew after warm-up");
-    bool gl_flat = true;
-    for (int k = 0; k < GlObjects::kKinds; ++k) gl_flat = gl_flat && end_gl.count[k] <= warm_gl.count[k];
-    check(gl_flat, "GL objects grew after warm-up");
-    check(ps.nan_count == 0 && nonfinite_bodies == 0, "non-finite physics");
-    check(ps.escaped == 0, "tribbles escaped the room");
-    check(gl::error_count() == 0, "GL errors");
-    return ok ? 0 : 1;
+    const SoakResult result = run_soak(args, scene);
+    print_report(args, result);
+    if (!args.json.empty()) write_json(args, result);
+    return checks_pass(args, result) ? 0 : 1;
 }
