@@ -206,22 +206,15 @@ double backbeat_strength(const OnsetSet& env, const std::vector<double>& beats) 
     return median >= kBackbeatMinimum ? median : 0;
 }
 
-Meter estimate_meter(const OnsetSet& env) {
-    const std::vector<float>& o = *env.all;
-    const double rate = env.frame_rate;
-    const double lo = rate * 60.0 / kMaxBpm, hi = rate * 60.0 / kMinBpm;
-    const std::vector<double> r = autocorrelation(o.data(), int(o.size()), int(std::ceil(4 * hi)) + 2);
-    Meter m;
-    m.period = rate * 0.5;
-    if (r[0] <= 0) { // no onsets at all
-        m.bpm = 120;
-        return m;
-    }
-    // 1. Candidate periods: the autocorrelation peaks that best explain the
-    //    periodicity with their multiples (comb_score: the beat's multiples
-    //    fill the bar, a 3:2 relative's do not) under the tempo prior, each refined to sub-frame precision on its fourth
-    //    multiple (where a lag error is a quarter as large).
-    std::vector<std::pair<double, double>> peaks; // (score, period)
+namespace {
+
+// 1. Candidate periods: the autocorrelation peaks that best explain the
+//    periodicity with their multiples (comb_score: the beat's multiples fill
+//    the bar, a 3:2 relative's do not) under the tempo prior, best first, each
+//    refined to sub-frame precision on its fourth multiple (where a lag error
+//    is a quarter as large). Pairs of (score, period).
+std::vector<std::pair<double, double>> tempo_peaks(const std::vector<double>& r, double lo, double hi, double rate) {
+    std::vector<std::pair<double, double>> peaks;
     for (int c = std::max(2, int(std::ceil(lo))); c <= int(hi); ++c)
         if (r[std::size_t(c)] >= r[std::size_t(c - 1)] && r[std::size_t(c)] > r[std::size_t(c + 1)])
             peaks.push_back({comb_score(r, c) * tempo_prior(c, rate), double(c)});
@@ -232,21 +225,28 @@ Meter estimate_meter(const OnsetSet& env) {
         const double four = refine_peak(r, 4 * p.second, 3) / 4;
         if (std::fabs(four - p.second) < 1.0) p.second = four;
     }
-    m.period = peaks.front().second;
+    return peaks;
+}
 
-    // 2. The metrical level and phase. Autocorrelation cannot tell 70 from
-    //    140 BPM, or 90 from 180: every multiple of the beat repeats too; and
-    //    off-beat bass or hi-hats can outweigh the beats in the onsets. In
-    //    rock, pop, funk, hip-hop and dance music the snare or clap marks
-    //    beats 2 and 4, so among the candidates and their octaves, at both
-    //    phases, the beat sequence with the clearest backbeat is the one a
-    //    drummer would count (Goto, "An audio-based real-time beat tracking
-    //    system for music with or without drum-sounds", J. New Music
-    //    Research 2001, used the same cue). Without one, the prior's choice
-    //    stands.
-    struct Level {
-        double period, phase, backbeat;
-    };
+// A metrical level tried in step 2: its period, phase (0 or half a beat) and
+// how clear a backbeat its beats show.
+struct Level {
+    double period, phase, backbeat;
+};
+
+// 2. The metrical level and phase. Autocorrelation cannot tell 70 from 140
+//    BPM, or 90 from 180: every multiple of the beat repeats too; and
+//    off-beat bass or hi-hats can outweigh the beats in the onsets. In rock,
+//    pop, funk, hip-hop and dance music the snare or clap marks beats 2 and
+//    4, so among the candidates and their octaves, at both phases, the beat
+//    sequence with the clearest backbeat is the one a drummer would count
+//    (Goto, "An audio-based real-time beat tracking system for music with or
+//    without drum-sounds", J. New Music Research 2001, used the same cue).
+//    Without one, the prior's choice stands. These are every level that shows
+//    a backbeat.
+std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::pair<double, double>>& peaks,
+                                   double lo, double hi) {
+    const std::vector<float>& o = *env.all;
     std::vector<Level> levels;
     const double first = peaks.front().second;
     std::vector<double> candidates;
@@ -272,19 +272,42 @@ Meter estimate_meter(const OnsetSet& env) {
             if (b > 0) levels.push_back({period, phase, b});
         }
     }
-    // The clearest backbeat wins; but a backbeat recurs at three times its
-    // period (snares on beats 2 and 4 of 12 fall on "beats" 1 and 3 of 4),
-    // so a level a third as long with at least half the clarity is the beat.
+    return levels;
+}
+
+// The clearest backbeat wins; but a backbeat recurs at three times its period
+// (snares on beats 2 and 4 of 12 fall on "beats" 1 and 3 of 4), so a level a
+// third as long with at least half the clarity is the beat. Null: none.
+const Level* pick_level(const std::vector<Level>& levels) {
     const Level* best = nullptr;
     for (const Level& l : levels)
         if (!best || l.backbeat > best->backbeat) best = &l;
-    if (best) {
-        const Level* third = nullptr;
-        for (const Level& l : levels)
-            if (std::fabs(l.period * 3 / best->period - 1) < 0.03 && l.backbeat >= 0.5 * best->backbeat &&
-                (!third || l.backbeat > third->backbeat))
-                third = &l;
-        if (third) best = third;
+    if (!best) return nullptr;
+    const Level* third = nullptr;
+    for (const Level& l : levels)
+        if (std::fabs(l.period * 3 / best->period - 1) < 0.03 && l.backbeat >= 0.5 * best->backbeat &&
+            (!third || l.backbeat > third->backbeat))
+            third = &l;
+    return third ? third : best;
+}
+
+} // namespace
+
+Meter estimate_meter(const OnsetSet& env) {
+    const std::vector<float>& o = *env.all;
+    const double rate = env.frame_rate;
+    const double lo = rate * 60.0 / kMaxBpm, hi = rate * 60.0 / kMinBpm;
+    const std::vector<double> r = autocorrelation(o.data(), int(o.size()), int(std::ceil(4 * hi)) + 2);
+    Meter m;
+    m.period = rate * 0.5;
+    if (r[0] <= 0) { // no onsets at all
+        m.bpm = 120;
+        return m;
+    }
+    const std::vector<std::pair<double, double>> peaks = tempo_peaks(r, lo, hi, rate);
+    m.period = peaks.front().second;
+    const std::vector<Level> levels = backbeat_levels(env, peaks, lo, hi);
+    if (const Level* best = pick_level(levels)) {
         m.period = best->period;
         m.phase = best->phase;
         m.backbeat = best->backbeat;
