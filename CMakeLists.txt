@@ -16,6 +16,7 @@ option(TRIBBLES_BUILD_TESTS "Build the test suite" ON)
 option(TRIBBLES_DOUBLE_PRECISION "Link Bullet's double-precision libraries" OFF)
 option(TRIBBLES_SANITIZE "Build with AddressSanitizer + UndefinedBehaviorSanitizer" OFF)
 option(TRIBBLES_FUZZ "Build the libFuzzer targets (clang only)" OFF)
+option(TRIBBLES_VIDEO "--record FILE.mp4/.mkv/.webm through FFmpeg (OFF: PNG folders only, no FFmpeg)" ON)
 
 add_compile_options(-Wall -Wextra -Wno-unused-parameter)
 if(TRIBBLES_FUZZ) # coverage feedback from every library, not just the targets

@@ -4,7 +4,9 @@
 # needs and reach no package registry, so the build is made here and carried:
 #
 #   scripts/gpu_check.sh pack [--build DIR] [--no-build] [--dest DIR] [--no-debs]
-#     here: builds tribbles and image_tool in DIR (default build/), copies
+#     here: builds tribbles and image_tool in DIR (default build-gpu/, a lean
+#     build configured with -DTRIBBLES_VIDEO=OFF: FFmpeg and its codecs would
+#     not fit the device tool's 64 MiB), copies
 #     them and every library they load but glibc and the GL loaders into DEST
 #     (default .gpu/, ignored by git), and downloads Debian's GL loader
 #     packages (glvnd's libEGL/libGL/libOpenGL) into DEST/debs.
@@ -41,7 +43,7 @@ system_lib() {
 }
 
 pack() {
-  local build=build dest=.gpu debs=1 make=1
+  local build=build-gpu dest=.gpu debs=1 make=1
   while [ $# -gt 0 ]; do
     case $1 in
     --build) build=$2; shift 2 ;;
@@ -52,7 +54,8 @@ pack() {
     esac
   done
   if [ $make = 1 ]; then
-    [ -f "$build/CMakeCache.txt" ] || cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+    [ -f "$build/CMakeCache.txt" ] ||
+      cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DTRIBBLES_VIDEO=OFF >/dev/null
     cmake --build "$build" -j"$(nproc)" --target tribbles image_tool >/dev/null
   fi
   rm -rf "$dest"

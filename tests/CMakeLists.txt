@@ -130,7 +130,9 @@ set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
 add_subdirectory(reliability) # more bad input: outputs, old OpenGL, no audio device
 add_subdirectory(egl)         # --headless=egl: same pixels as OSMesa, failures, the GPU check
-add_subdirectory(record)      # --record FILE.mp4 / .mkv / .webm, read back with ffprobe
+if(TRIBBLES_VIDEO)
+  add_subdirectory(record)    # --record FILE.mp4 / .mkv / .webm, read back with ffprobe
+endif()
 
 # --- music: --beats, bad music files, headless beat on the virtual clock ------
 set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)

@@ -40,11 +40,8 @@ bool Recorder::start(const RecordDesc& desc, double now, std::string* error) {
         vd.fps = desc.fps;
         vd.music = desc.music;
         std::string warning;
-        video_ = std::make_unique<VideoRecorder>();
-        if (!video_->open(vd, &warning, error)) {
-            video_.reset();
-            return false;
-        }
+        video_ = open_video_sink(vd, &warning, error);
+        if (!video_) return false;
         if (!warning.empty()) std::fprintf(stderr, "tribbles: %s\n", warning.c_str());
         else if (desc.music.path.empty())
             std::fprintf(stderr, "tribbles: %s has no sound (%s)\n", desc.target.c_str(), desc.silent_reason.c_str());

@@ -19,7 +19,7 @@
 #include "core/json_writer.h"
 #include "record/png_sequence.h"
 #include "record/record_progress.h"
-#include "record/video_recorder.h"
+#include "record/video_sink.h"
 
 namespace tribbles::record {
 
@@ -57,7 +57,7 @@ private:
     RecordDesc desc_;
     bool active_ = false, is_video_ = false;
     PngSequence png_;
-    std::unique_ptr<VideoRecorder> video_;
+    std::unique_ptr<VideoSink> video_;
     RecordProgress progress_;
     double start_seconds_ = 0;
     std::uint64_t frames_ = 0; // added since start

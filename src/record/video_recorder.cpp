@@ -68,4 +68,10 @@ bool VideoRecorder::finish(std::string* error) {
     return file_.finish(error);
 }
 
+std::unique_ptr<VideoSink> open_video_sink(const VideoRecorderDesc& desc, std::string* warning, std::string* error) {
+    auto video = std::make_unique<VideoRecorder>();
+    if (!video->open(desc, warning, error)) return nullptr;
+    return video;
+}
+
 } // namespace tribbles::record

@@ -13,38 +13,31 @@
 #include "record/audio_track_source.h"
 #include "record/media_file.h"
 #include "record/record_target.h"
+#include "record/video_sink.h"
 #include "record/video_stream_encoder.h"
 
 namespace tribbles::record {
 
-struct VideoRecorderDesc {
-    std::string path;
-    Container container = Container::Mp4;
-    int width = 0, height = 0; // of the frames to come
-    double fps = 60;
-    MusicClip music;           // music.path empty: video only
-};
-
-class VideoRecorder {
+class VideoRecorder final : public VideoSink {
 public:
     // Sets up the muxer and the encoders (the file itself is written from
     // the first frame on). A music track that cannot be read is no error:
     // *warning says so and the video is silent.
     bool open(const VideoRecorderDesc& desc, std::string* warning, std::string* error);
     // Frame number `index` (indices must grow; gaps show the previous frame longer).
-    bool add_frame(const Image& frame, std::int64_t index, std::string* error);
+    bool add_frame(const Image& frame, std::int64_t index, std::string* error) override;
     // Flushes both encoders and writes the trailer: the file is playable.
     // On failure the half-written file is removed.
-    bool finish(std::string* error);
-    bool has_frames() const { return next_index_ > 0; }
+    bool finish(std::string* error) override;
+    bool has_frames() const override { return next_index_ > 0; }
 
     // Before the first frame: the music starts `seconds` later into the
     // track (a window's first frame came that long after open()).
-    bool skip_music(double seconds, std::string* error) { return !audio_ || music_.skip(seconds, error); }
+    bool skip_music(double seconds, std::string* error) override { return !audio_ || music_.skip(seconds, error); }
 
     bool has_audio() const { return audio_ != nullptr; }
-    const char* video_codec() const { return container_spec(desc_.container).video_codec; }
-    const char* audio_codec() const { return has_audio() ? container_spec(desc_.container).audio_codec : nullptr; }
+    const char* video_codec() const override { return container_spec(desc_.container).video_codec; }
+    const char* audio_codec() const override { return has_audio() ? container_spec(desc_.container).audio_codec : nullptr; }
 
 private:
     bool open_audio(std::string* warning, std::string* error);
