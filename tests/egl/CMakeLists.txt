@@ -34,7 +34,7 @@ set_tests_properties(cli.headless_unknown_api PROPERTIES LABELS "egl;cli")
 # scripts/gpu_check.sh up to the point that needs a GPU: pack, then the quick run.
 add_test(NAME egl.gpu_check_quick COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/gpu_check_quick.sh ${CMAKE_BINARY_DIR}
   ${EGL_OUT}/gpu_check)
-set_tests_properties(egl.gpu_check_quick PROPERTIES LABELS egl TIMEOUT 900 SKIP_RETURN_CODE 77)
+set_tests_properties(egl.gpu_check_quick PROPERTIES LABELS egl TIMEOUT 1800 SKIP_RETURN_CODE 77) # it builds the lean bundle first
 
 # --record through EGL: a PNG per frame, drawn (not blank).
 add_test(NAME egl.record COMMAND sh -c "rm -rf '${EGL_OUT}/record' && \
