@@ -34,7 +34,7 @@ fuzz() { ctest --test-dir build --output-on-failure -L fuzz; }
 asan_cli() {
   cmake --preset asan >/dev/null
   cmake --build build-asan -j"$jobs" --target tribbles make_bad_music beat_score wav_level image_tool
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L 'cli|music'
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L '^(cli|music)$'  # anchored: 'music' would match realmusic, which the ASan build does not build
 }
 asan_all() {
   cmake --build build-asan -j"$jobs"
