@@ -15,4 +15,7 @@ void main() {
     float lit = dot(n, u_light_direction.xyz) > 0.0 ? light_visibility(v_world, n) : 0.0;
     vec3 color = shade_blinn_phong(v_color, n, v_world, 0.35, 30.0, lit);
     o_color = vec4(encode_display(color), 1.0);
+#ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+    o_color = vec4(vec3(dot(n, u_light_direction.xyz) > 0.0 ? lit : 1.0), 1.0);
+#endif
 }

@@ -95,5 +95,8 @@ void main() {
     float lit = v_shadow * facing * occlusion;
     vec3 color = albedo * u_ambient.rgb * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit;
     o_color = vec4(encode_display(color), a);
+#ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+    o_color = vec4(vec3(v_shadow), a);
+#endif
 #endif
 }

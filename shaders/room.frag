@@ -73,4 +73,7 @@ void main() {
     float lit = facing > 0.0 ? light_visibility(v_world, n_geo) * facing : 0.0;
     vec3 color = shade_blinn_phong(albedo * mix(0.7, 1.0, height), n, v_world, specular, shininess, lit);
     o_color = vec4(encode_display(color), 1.0);
+#ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+    o_color = vec4(vec3(facing > 0.0 ? light_visibility(v_world, n_geo) : 1.0), 1.0);
+#endif
 }

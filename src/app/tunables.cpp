@@ -22,6 +22,8 @@ void register_tunables(Settings& s) {
          "fewer shells for tribbles that cover fewer pixels"},
         {"fur.lod_shells_per_pixel", K::Float, 0.1, 4, {0.5,  0.75, 1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
+        {"fur.lod_min_shells", K::Int, 1,   128,   {3,    3,    3,    3},
+         "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
         {"fur.shadow_shells", K::Int, 1,    128,   {1,    2,    3,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
         {"fur.instanced",    K::Bool, 0,    1,     {1,    1,    1,    1},

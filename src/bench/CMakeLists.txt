@@ -2,6 +2,8 @@
 add_library(tribbles_bench STATIC
   plot.cpp
   bench_rows.cpp
+  region_error.cpp
+  perceptual.cpp
   render_bench.cpp
   bench_report.cpp
   bench_command.cpp)

@@ -7,6 +7,7 @@
 #include "app/demo_world.h"
 #include "audio/bench/music_bench.h"
 #include "bench/bench_report.h"
+#include "bench/perceptual.h"
 #include "bench/plot.h"
 #include "bench/render_bench.h"
 #include "core/json_writer.h"
@@ -56,6 +57,13 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     rd.assignments = options.assignments;
     rd.shader_dir = paths.shaders();
     rd.progress = frame_progress;
+    if (butteraugli_available()) {
+        rd.frames_dir = dir + "/frames";
+        if (!is_directory(rd.frames_dir) && ::mkdir(rd.frames_dir.c_str(), 0777) != 0)
+            return fail("cannot create " + rd.frames_dir);
+    } else {
+        std::fprintf(stderr, "bench: no butteraugli on the PATH: no perceptual score\n");
+    }
     RenderBenchResult render;
     if (!run_render_bench(rd, &render, &error)) return fail(error);
     std::printf("render: %s, %dx%d, %d frames over one %.1f s flight\n\n", render.renderer.c_str(), render.width,
@@ -87,10 +95,9 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     j.end_object();
     if (!write_text(json_path, j.str() + "\n", &error)) return fail(error);
 
-    PlotDesc pd;
-    pd.title = "tribbles --bench: " + std::to_string(render.width) + "x" + std::to_string(render.height) + ", " +
-               render.renderer;
-    if (!write_png(png_path, plot_points(render_bench_points(render), pd), &error)) return fail(error);
+    const std::string title = "tribbles --bench: " + std::to_string(render.width) + "x" +
+                              std::to_string(render.height) + ", " + render.renderer;
+    if (!write_png(png_path, render_bench_plot(render, title), &error)) return fail(error);
     std::printf("\nwrote %s and %s\n", json_path.c_str(), png_path.c_str());
     return 0;
 }

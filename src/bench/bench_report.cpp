@@ -1,5 +1,6 @@
 #include "bench/bench_report.h"
 
+#include <algorithm>
 #include <cstdio>
 
 namespace tribbles {
@@ -29,14 +30,19 @@ std::string render_bench_table(const RenderBenchResult& r) {
     const RowResult* naive = find_row(r, "naive");
     const double ref_ms = r.rows.empty() ? 0 : r.rows[0].ms_summary.median;
     std::string t = "| row | ms median | ms p95 | x faster than reference | x faster than naive | "
-                    "fragments (M) | draw calls | shells | PSNR min / mean (dB) | SSIM min / mean |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|\n";
+                    "fragments (M) | draw calls | shells | PSNR min / mean (dB) | SSIM min / mean | "
+                    "fur SSIM min / mean | fur PSNR min / mean (dB) | fur px | shadow SSIM | butteraugli max / mean |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const RowResult& row : r.rows) {
         const double ms = row.ms_summary.median;
+        const ErrorSummary& e = row.err;
         t += "| " + row.spec.name + " | " + format("%.1f | %.1f | ", ms, row.ms_summary.p95) +
              format("%.2f | %.2f | ", ref_ms / ms, naive ? naive->ms_summary.median / ms : 0) +
              format("%.2f | %.0f | %.0f | ", row.fragments_mean / 1e6, row.draw_calls, row.shells) +
-             format("%.1f / %.1f | %.4f / %.4f |\n", row.psnr_min, row.psnr_mean, row.ssim_min, row.ssim_mean);
+             format("%.1f / %.1f | %.4f / %.4f | ", e.psnr_min, e.psnr_mean, e.ssim_min, e.ssim_mean) +
+             format("%.4f / %.4f | %.1f / %.1f | ", e.fur_ssim_min, e.fur_ssim_mean, e.fur_psnr_min, e.fur_psnr_mean) +
+             format("%.0f | %.4f | ", e.fur_pixels, e.shadow_ssim_mean) +
+             (row.butteraugli_frames ? format("%.2f / %.2f |\n", row.butteraugli_max, row.butteraugli_mean) : "- |\n");
     }
     const PassTimes& p = r.high_passes;
     const double total = p.shadow_ms + p.opaque_ms + p.fur_ms + p.overlay_ms;
@@ -89,28 +95,59 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         j.value("fragments", row.fragments_mean)
             .value("draw_calls", row.draw_calls)
             .value("shells", row.shells)
-            .value("psnr_min", row.psnr_min)
-            .value("psnr_mean", row.psnr_mean)
-            .value("ssim_min", row.ssim_min)
-            .value("ssim_mean", row.ssim_mean);
+            .value("psnr_min", row.err.psnr_min)
+            .value("psnr_mean", row.err.psnr_mean)
+            .value("ssim_min", row.err.ssim_min)
+            .value("ssim_mean", row.err.ssim_mean)
+            .value("fur_ssim_min", row.err.fur_ssim_min)
+            .value("fur_ssim_mean", row.err.fur_ssim_mean)
+            .value("fur_psnr_min", row.err.fur_psnr_min)
+            .value("fur_psnr_mean", row.err.fur_psnr_mean)
+            .value("fur_pixels", row.err.fur_pixels)
+            .value("shadow_ssim_mean", row.err.shadow_ssim_mean)
+            .value("shadow_pixels", row.err.shadow_pixels);
+        if (row.butteraugli_frames) {
+            j.value("butteraugli_max", row.butteraugli_max)
+                .value("butteraugli_mean", row.butteraugli_mean)
+                .value("butteraugli_frames", row.butteraugli_frames);
+        } else {
+            j.null("butteraugli_max").null("butteraugli_mean");
+        }
         j.begin_object("settings");
         for (const auto& [name, value] : row.spec.set) j.value(name, value);
         j.end_object();
         write_numbers(j, "ms_frames", row.ms);
-        write_numbers(j, "psnr_frames", row.psnr);
-        write_numbers(j, "ssim_frames", row.ssim);
+        write_numbers(j, "psnr_frames", row.error.psnr);
+        write_numbers(j, "ssim_frames", row.error.ssim);
+        write_numbers(j, "fur_ssim_frames", row.error.fur_ssim);
+        write_numbers(j, "shadow_ssim_frames", row.error.shadow_ssim);
         j.end_object();
     }
     j.end_array();
 }
 
-std::vector<PlotPoint> render_bench_points(const RenderBenchResult& r) {
+std::vector<PlotPoint> render_bench_points(const RenderBenchResult& r, bool fur_region) {
     std::vector<PlotPoint> points;
     // Sweeps and savings crowd around high: only the front among them is named.
     for (const RowResult& row : r.rows)
-        points.push_back({row.spec.name, row.ms_summary.median, row.ssim_mean,
+        points.push_back({row.spec.name, row.ms_summary.median, fur_region ? row.err.fur_ssim_mean : row.err.ssim_mean,
                           row.spec.group != RowGroup::Sweep && row.spec.group != RowGroup::Saving});
     return points;
+}
+
+Image render_bench_plot(const RenderBenchResult& r, const std::string& title) {
+    PlotDesc pd;
+    pd.title = title + ": on the fur's pixels";
+    pd.y_label = "fur-region SSIM vs reference (mean)";
+    const Image fur = plot_points(render_bench_points(r, true), pd);
+    pd.title = title + ": the whole frame";
+    pd.y_label = "whole-frame SSIM vs reference (mean)";
+    const Image whole = plot_points(render_bench_points(r, false), pd);
+    // Fur region on top: it is the yardstick the presets were chosen by.
+    Image out(fur.width, fur.height + whole.height);
+    std::copy(fur.rgba.begin(), fur.rgba.end(), out.rgba.begin());
+    std::copy(whole.rgba.begin(), whole.rgba.end(), out.rgba.begin() + std::ptrdiff_t(fur.rgba.size()));
+    return out;
 }
 
 } // namespace tribbles

@@ -53,6 +53,9 @@ std::vector<BenchRowSpec> bench_row_specs() {
         {"high, no fur", RowGroup::Saving, Q::High, {{"fur.enabled", 0}}, "bare cores: what the fur costs and gives"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
+    for (int m : {6, 8, 12, 16}) rows.push_back({"X min " + std::to_string(m), RowGroup::Sweep, Q::High, {{"fur.lod_min_shells", m}}, "x"});
+    for (double p : {2.0, 3.0}) rows.push_back({"X ppp " + std::to_string(p), RowGroup::Sweep, Q::High, {{"fur.lod_shells_per_pixel", p}}, "x"});
+    rows.push_back({"X min 8 ppp 2", RowGroup::Sweep, Q::High, {{"fur.lod_min_shells", 8}, {"fur.lod_shells_per_pixel", 2}}, "x"});
     return rows;
 }
 

@@ -1,14 +1,14 @@
 #include "bench/render_bench.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
 #include "app/demo_world.h"
 #include "app/tunables.h"
-#include "core/image_compare.h"
-#include "core/ssim.h"
+#include "bench/perceptual.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
@@ -26,7 +26,19 @@ struct Contestant {
     double draw_calls = 0, shells = 0;
 };
 
-bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, bool overlay,
+// What a renderer is for besides its row: the reference marks the pixels
+// tribbles cover, a second reference draws the shadow term.
+struct Role {
+    bool overlay = false, coverage = false, shadow_term = false;
+};
+
+// Pixels whose shadow term is below this (of 255) are the shadow region:
+// under 0.98, so 8-bit rounding of fur blended over a lit surface stays out.
+constexpr int kShadowTermBelow = 250;
+// The fur region: the pixels a tribble covers, grown by this many pixels.
+constexpr int kFurMaskDilation = 2;
+
+bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, Role role,
                      Contestant* c, std::string* error) {
     if (!row_settings(spec, desc.assignments, &c->settings, error)) return false;
     RendererDesc rd;
@@ -34,8 +46,10 @@ bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, cons
     rd.room = &room;
     rd.settings = &c->settings;
     rd.wait_for_counters = true;
-    rd.overlay = overlay;
-    c->overlay = overlay;
+    rd.overlay = role.overlay;
+    rd.mark_coverage = role.coverage;
+    rd.shadow_term = role.shadow_term;
+    c->overlay = role.overlay;
     if (!c->renderer.init(rd, error)) {
         *error = spec.name + ": " + *error;
         return false;
@@ -79,6 +93,92 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
             median(&PassTimes::overlay_ms)};
 }
 
+std::string frame_png(const RenderBenchDesc& desc, const std::string& row, int frame) {
+    std::string name;
+    for (char ch : row) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    return desc.frames_dir + "/" + name + "_" + std::to_string(frame) + ".png";
+}
+
+int perceptual_step(int frames) { return std::max(1, (frames + kPerceptualFrames - 1) / kPerceptualFrames); }
+
+// The regions drawn over the reference for a reader to check: fur red,
+// shadow blue, both magenta; elsewhere the reference darkened.
+Image region_picture(const Image& reference, const PixelMask& fur, const PixelMask& shadow) {
+    Image out = reference;
+    for (std::size_t i = 0; i < fur.on.size(); ++i) {
+        std::uint8_t* p = &out.rgba[i * 4];
+        for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(p[c] / 3);
+        if (fur.on[i]) p[0] = 255;
+        if (shadow.on[i]) p[2] = 255;
+    }
+    return out;
+}
+
+// Saves the reference's and the perceptual rows' images of frame f, and its regions.
+bool save_perceptual_frames(const RenderBenchDesc& desc, const std::vector<std::unique_ptr<Contestant>>& rows,
+                            const std::vector<BenchRowSpec>& specs, int f, const PixelMask& fur,
+                            const PixelMask& shadow, std::string* error) {
+    if (desc.frames_dir.empty() || f % perceptual_step(desc.frames) != 0) return true;
+    if (!write_png(frame_png(desc, "regions", f), region_picture(rows[0]->image, fur, shadow), error)) return false;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if ((i == 0 || perceptual_row(specs[i])) && !write_png(frame_png(desc, specs[i].name, f), rows[i]->image, error))
+            return false;
+    return true;
+}
+
+// butteraugli on every saved pair of a perceptual row.
+bool score_perceptual(const RenderBenchDesc& desc, std::vector<RowResult>* rows, std::string* error) {
+    if (desc.frames_dir.empty()) return true;
+    for (RowResult& r : *rows) {
+        if (!perceptual_row(r.spec)) continue;
+        double sum = 0;
+        for (int f = 0; f < desc.frames; f += perceptual_step(desc.frames)) {
+            double score = 0;
+            if (!butteraugli_score(frame_png(desc, rows->front().spec.name, f), frame_png(desc, r.spec.name, f),
+                                   &score, error))
+                return false;
+            r.butteraugli_max = std::max(r.butteraugli_max, score);
+            sum += score;
+            ++r.butteraugli_frames;
+        }
+        r.butteraugli_mean = sum / std::max(r.butteraugli_frames, 1);
+    }
+    return true;
+}
+
+bool make_world_settings(const RenderBenchDesc& desc, Settings* s, std::string* error) {
+    register_tunables(*s);
+    for (const std::string& a : desc.assignments)
+        if (!s->set_assignment(a, error)) return false;
+    // Frames are far apart in time: let physics take every step between them.
+    s->override_value("physics.max_steps", 100);
+    return true;
+}
+
+// Renderers that are not rows: `high` timed pass by pass with the overlay
+// shown, `high` with and without the shadow cache on a still frame, and the
+// reference's shadow term (its map and filter; 32 shells are plenty for
+// where the fur's shadow falls, at a quarter of the cost).
+struct Extras {
+    Contestant passes, cache_on, cache_off, shade;
+};
+
+bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& desc, const Room& room, Extras* x,
+                 std::string* error) {
+    const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
+    BenchRowSpec shade_spec = specs[0];
+    shade_spec.set.push_back({"fur.shells", 32});
+    if (!make_contestant(high, desc, room, Role{true, false, false}, &x->passes, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->cache_off, error) ||
+        !make_contestant(shade_spec, desc, room, Role{false, false, true}, &x->shade, error))
+        return false;
+    x->passes.renderer.set_pass_timing(true);
+    x->cache_on.settings.override_value("shadow.cache", 1);
+    x->cache_off.settings.override_value("shadow.cache", 0);
+    return true;
+}
+
 RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
     RowResult r;
     r.spec = spec;
@@ -95,6 +195,8 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
 
 } // namespace
 
+bool perceptual_row(const BenchRowSpec& spec) { return spec.group == RowGroup::Preset || spec.name == "high, no fur"; }
+
 bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error) {
     PlatformDesc pd;
     pd.width = desc.width;
@@ -109,29 +211,19 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
     Settings world_settings;
-    register_tunables(world_settings);
-    for (const std::string& a : desc.assignments)
-        if (!world_settings.set_assignment(a, error)) return false;
-    // Frames are far apart in time: let physics take every step between them.
-    world_settings.override_value("physics.max_steps", 100);
+    if (!make_world_settings(desc, &world_settings, error)) return false;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
     for (const BenchRowSpec& spec : specs) {
         rows.push_back(std::make_unique<Contestant>());
-        if (!make_contestant(spec, desc, world.room(), false, rows.back().get(), error)) return false;
+        if (!make_contestant(spec, desc, world.room(), Role{false, rows.size() == 1, false}, rows.back().get(), error))
+            return false;
     }
-    // Extra renderers that are not rows: `high` timed pass by pass with the
-    // overlay shown, and `high` with and without the shadow cache on a still frame.
-    const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
-    Contestant passes, cache_on, cache_off;
-    if (!make_contestant(high, desc, world.room(), true, &passes, error) ||
-        !make_contestant(high, desc, world.room(), false, &cache_on, error) ||
-        !make_contestant(high, desc, world.room(), false, &cache_off, error))
-        return false;
-    passes.renderer.set_pass_timing(true);
-    cache_on.settings.override_value("shadow.cache", 1);
-    cache_off.settings.override_value("shadow.cache", 0);
+    Extras extras;
+    if (!make_extras(specs, desc, world.room(), &extras, error)) return false;
+    Contestant &passes = extras.passes, &cache_on = extras.cache_on, &cache_off = extras.cache_off,
+               &shade = extras.shade;
     if (!world.init(world_settings, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
@@ -146,7 +238,9 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     order.push_back(&passes);
     order.push_back(&cache_on);
     order.push_back(&cache_off);
-    std::vector<std::vector<double>> psnr(rows.size()), similarity(rows.size());
+    order.push_back(&shade);
+    std::vector<ErrorSeries> errors(rows.size());
+    PixelMask covered{desc.width, desc.height, {}};
     FrameView view, still;
     const InputFrame no_input;
     for (int f = 0; f < desc.frames; ++f) {
@@ -156,26 +250,25 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
             Contestant& c = *order[(k + std::size_t(f)) % order.size()];
             const bool still_frame = &c == &cache_on || &c == &cache_off;
             draw_timed(c, still_frame ? still : view, *platform, !still_frame && &c != &passes);
+            if (&c == rows[0].get()) c.renderer.read_coverage(desc.width, desc.height, &covered.on);
         }
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const double p = compare_images(rows[0]->image, rows[i]->image, 8).psnr_db;
-            psnr[i].push_back(std::isfinite(p) ? std::min(p, kPsnrIdentical) : kPsnrIdentical);
-            similarity[i].push_back(i == 0 ? 1.0 : ssim(rows[0]->image, rows[i]->image));
-        }
+        // Every row against the reference, the reference too (exact: computed, not assumed).
+        const PixelMask fur = dilate(covered, kFurMaskDilation);
+        const PixelMask shadow = shadow_region(shade.image, kShadowTermBelow);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            errors[i].add(frame_error(rows[0]->image, rows[i]->image, fur, shadow));
+        if (!save_perceptual_frames(desc, rows, specs, f, fur, shadow, error)) return false;
         if (desc.progress) desc.progress(f + 1, desc.frames);
     }
 
     out->rows.clear();
     for (std::size_t i = 0; i < rows.size(); ++i) {
         RowResult r = finish_row(specs[i], *rows[i], desc.frames);
-        r.psnr = psnr[i];
-        r.ssim = similarity[i];
-        r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
-        r.psnr_mean = mean_of(r.psnr);
-        r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
-        r.ssim_mean = mean_of(r.ssim);
+        r.error = errors[i];
+        r.err = summarize_errors(errors[i]);
         out->rows.push_back(std::move(r));
     }
+    if (!score_perceptual(desc, &out->rows, error)) return false;
     out->high_passes = median_passes(passes.passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
+#include "bench/region_error.h"
 #include "core/summary_stats.h"
 #include "render/pass_times.h"
 
@@ -28,18 +29,32 @@ struct RenderBenchDesc {
     std::string music_path;                // beat source; empty: silent
     std::vector<std::string> assignments;  // the user's --set, for every row
     std::string shader_dir;
+    // Where the frames of the perceptual rows are saved and scored with
+    // butteraugli (bench/perceptual.h); empty: no perceptual score.
+    std::string frames_dir;
     void (*progress)(int frame, int frames) = nullptr;
 };
 
 struct RowResult {
     BenchRowSpec spec;
-    std::vector<double> ms, gpu_ms, fragments, psnr, ssim; // one per frame
+    std::vector<double> ms, gpu_ms, fragments; // one per frame
     double draw_calls = 0, shells = 0;     // per frame, mean
     Summary ms_summary;
     double gpu_ms_median = -1;             // -1: no usable timer queries
     double fragments_mean = 0;
-    double psnr_min = 0, psnr_mean = 0, ssim_min = 0, ssim_mean = 0;
+    ErrorSeries error;                     // against the reference, per frame
+    ErrorSummary err;                      // ... and over the frames
+    // butteraugli over the saved frames (perceptual rows only); frames 0: not scored.
+    int butteraugli_frames = 0;
+    double butteraugli_max = 0, butteraugli_mean = 0;
 };
+
+// The rows whose frames are saved and scored with butteraugli: the presets,
+// and `high, no fur` (a score that must see the missing fur).
+bool perceptual_row(const BenchRowSpec& spec);
+// butteraugli looks at about this many frames of the run (the tool takes
+// seconds a pair at 640x360).
+constexpr int kPerceptualFrames = 12;
 
 struct ShadowCacheResult {
     double ms_on = 0, ms_off = 0;   // median, the same frame drawn again and again
@@ -57,8 +72,5 @@ struct RenderBenchResult {
 };
 
 bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error);
-
-// PSNR of identical images is infinite; the benchmark reports this instead.
-constexpr double kPsnrIdentical = 99.0;
 
 } // namespace tribbles

@@ -48,9 +48,10 @@ std::vector<double> filter(const std::vector<double>& in, int w, int h, const st
 
 } // namespace
 
-double ssim(const Image& a, const Image& b) {
+SsimMap ssim_map(const Image& a, const Image& b) {
+    SsimMap map;
     const int w = a.width, h = a.height;
-    if (w <= 0 || h <= 0) return 1.0;
+    if (w <= 0 || h <= 0) return map;
     int size = std::min({11, w, h});
     if (size % 2 == 0) --size;
     const std::vector<double> k = gaussian(size, 1.5 * size / 11.0);
@@ -64,12 +65,29 @@ double ssim(const Image& a, const Image& b) {
     const std::vector<double> mx = filter(x, w, h, k), my = filter(y, w, h, k), sxx = filter(xx, w, h, k),
                               syy = filter(yy, w, h, k), sxy = filter(xy, w, h, k);
     const double c1 = (0.01 * 255) * (0.01 * 255), c2 = (0.03 * 255) * (0.03 * 255);
-    double sum = 0;
+    map.width = w - size + 1;
+    map.height = h - size + 1;
+    map.offset = size / 2;
+    map.windows.resize(mx.size());
     for (std::size_t i = 0; i < mx.size(); ++i) {
         const double vx = sxx[i] - mx[i] * mx[i], vy = syy[i] - my[i] * my[i], cxy = sxy[i] - mx[i] * my[i];
-        sum += ((2 * mx[i] * my[i] + c1) * (2 * cxy + c2)) / ((mx[i] * mx[i] + my[i] * my[i] + c1) * (vx + vy + c2));
+        map.windows[i] =
+            ((2 * mx[i] * my[i] + c1) * (2 * cxy + c2)) / ((mx[i] * mx[i] + my[i] * my[i] + c1) * (vx + vy + c2));
     }
-    return sum / double(mx.size());
+    return map;
 }
+
+double SsimMap::at_pixel(int x, int y) const {
+    const int wx = std::clamp(x - offset, 0, width - 1), wy = std::clamp(y - offset, 0, height - 1);
+    return windows[std::size_t(wy) * std::size_t(width) + std::size_t(wx)];
+}
+
+double SsimMap::mean() const {
+    double sum = 0;
+    for (double v : windows) sum += v;
+    return windows.empty() ? 1.0 : sum / double(windows.size());
+}
+
+double ssim(const Image& a, const Image& b) { return ssim_map(a, b).mean(); }
 
 } // namespace tribbles

@@ -2,6 +2,7 @@
 # every piece of GL state it relies on.
 add_library(tribbles_render STATIC
   renderer.cpp
+  coverage_pass.cpp
   frame_uniforms.cpp
   room_pass.cpp
   body_pass.cpp

@@ -29,6 +29,7 @@ FurPassDesc fur_pass_desc_from(const Settings& s, const std::string& shader_dir)
     d.lod.enabled = s.get_bool("fur.lod");
     d.lod.max_shells = s.get_float("fur.shells");
     d.lod.shells_per_pixel = s.get_float("fur.lod_shells_per_pixel");
+    d.lod.min_shells = s.get_float("fur.lod_min_shells");
     d.shadow_shells = s.get_float("fur.shadow_shells");
     d.instanced = s.get_bool("fur.instanced");
     d.cull = s.get_bool("cull.enabled");

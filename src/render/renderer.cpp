@@ -23,7 +23,10 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     settings_ = desc.settings;
     cores_first_ = settings_->get_bool("render.cores_first");
     const ShadowSettings shadow = read_shadow_settings(*settings_);
-    const std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    shadow_term_ = desc.shadow_term;
+    if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
+    coverage_.set_enabled(desc.mark_coverage);
     if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
     FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
     fur.receiver_defines = receiver;
@@ -66,22 +69,32 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     glDisable(GL_SCISSOR_TEST);
     glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glDepthMask(GL_TRUE);
-    glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
+    if (shadow_term_) glClearColor(1, 1, 1, 1);
+    else glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    coverage_.begin();
 
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
+    coverage_.mark(true);
     if (cores_first_) bodies_.draw(view, counters);
+    coverage_.mark(false);
     room_.draw(counters);
+    coverage_.mark(true);
     if (!cores_first_) bodies_.draw(view, counters);
-    sky_.draw(counters); // where nothing opaque was drawn
-    marker_.draw(view, counters);
+    coverage_.mark(false);
+    if (!shadow_term_) {
+        sky_.draw(counters); // where nothing opaque was drawn
+        marker_.draw(view, counters);
+    }
     pass_times_.opaque_ms = clock.lap();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
+    coverage_.mark(true);
     fur_.prepare(view);
     fur_.draw(counters);
+    coverage_.end();
     pass_times_.fur_ms = clock.lap();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
     pass_times_.overlay_ms = clock.lap();

@@ -7,6 +7,7 @@
 
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
+#include "render/coverage_pass.h"
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
 #include "render/pass_times.h"
@@ -27,6 +28,11 @@ struct RendererDesc {
     const Settings* settings = nullptr;
     bool wait_for_counters = false; // headless: read GPU counters every frame
     bool overlay = false;           // build the overlay pass (it may be shown)
+    // Benchmark only: mark the pixels tribbles cover (render/coverage_pass.h);
+    // or draw the shadow term instead of colours (grey: 1 lit, 0 in shadow,
+    // white where no surface takes light from the shadow map).
+    bool mark_coverage = false;
+    bool shadow_term = false;
 };
 
 class Renderer {
@@ -43,6 +49,10 @@ public:
     // Benchmark only: time every pass of the next frames (costs a glFinish each).
     void set_pass_timing(bool on) { time_passes_ = on; }
     const PassTimes& pass_times() const { return pass_times_; } // of the last frame
+    // The coverage marks of the frame just drawn (mark_coverage), top row first.
+    void read_coverage(int width, int height, std::vector<std::uint8_t>* out) const {
+        coverage_.read(width, height, out);
+    }
 
 private:
     FrameUniforms frame_uniforms_;
@@ -60,6 +70,8 @@ private:
     bool wait_for_counters_ = false;
     bool cores_first_ = true; // render.cores_first
     bool time_passes_ = false;
+    bool shadow_term_ = false;
+    CoverageMarks coverage_;
     PassTimes pass_times_;
 };
 
