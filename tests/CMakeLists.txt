@@ -58,6 +58,11 @@ gtest_discover_tests(tribbles_physics_tests PROPERTIES LABELS physics TIMEOUT 30
 
 add_executable(image_tool tools/image_tool.cpp)
 target_link_libraries(image_tool PRIVATE tribbles_core)
+# An image that cannot be read is an error (exit 3) for every check, never
+# an answer: `differ` or `! identical` on a missing file must not pass.
+add_test(NAME tools.image_tool_unreadable COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_tool_unreadable.sh
+  $<TARGET_FILE:image_tool> ${PROJECT_SOURCE_DIR}/tests/golden/fur_rest.png ${CMAKE_CURRENT_BINARY_DIR}/out)
+set_tests_properties(tools.image_tool_unreadable PROPERTIES LABELS unit)
 
 set(TRIBBLES_EXE $<TARGET_FILE:tribbles>)
 set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)

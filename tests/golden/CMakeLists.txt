@@ -120,7 +120,7 @@ add_test(NAME golden.overlay_headless.render COMMAND ${CMAKE_COMMAND} -DTRIBBLES
   "-DARGS=--size;320x180;--frames;30;--set;overlay.headless=1;--screenshot;${GOLDEN_OUT}/overlay_on.png"
   -DOUT=${GOLDEN_OUT}/overlay.json "-DEXPECT=gl_errors=^0$;render.draw_calls>2" -P ${GOLDEN_DIR}/check_stats.cmake)
 add_test(NAME golden.overlay_headless_draws
-  COMMAND sh -c "! '$<TARGET_FILE:image_tool>' identical '${GOLDEN_OUT}/repeat_a.png' '${GOLDEN_OUT}/overlay_on.png'")
+  COMMAND image_tool differ ${GOLDEN_OUT}/repeat_a.png ${GOLDEN_OUT}/overlay_on.png)
 set_tests_properties(golden.overlay_headless.render PROPERTIES FIXTURES_SETUP overlay_frame LABELS golden)
 set_tests_properties(golden.overlay_headless_draws PROPERTIES FIXTURES_REQUIRED "overlay_frame;repeat_frames"
   LABELS golden)

@@ -1,10 +1,14 @@
 // Test helper: compares PNGs for the golden-image tests.
 //   image_tool compare GOLDEN ACTUAL DIFF [MIN_PSNR MAX_FRACTION_OFF THRESHOLD]
 //   image_tool identical A B
-//   image_tool differ A B          (the opposite: some pixel differs)
+//   image_tool differ A B [MIN_FRACTION [THRESHOLD]]
+//        the opposite: some pixel differs (or at least MIN_FRACTION of the
+//        pixels have a channel off by more than THRESHOLD/255, default 8)
 //   image_tool not-blank IMAGE [WIDTHxHEIGHT]
 //   image_tool darker DARK BRIGHT MIN_DIFFERENCE   (mean luminance, 0..1)
-// Exit 0 when the check holds, 1 when it does not, 2 on bad usage.
+// Exit 0 when the check holds, 1 when it does not, 2 on bad usage, 3 when an
+// image cannot be read (missing, corrupt): never an answer either way, so
+// `differ` and a shell's `! identical` cannot pass on a missing file.
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -14,6 +18,8 @@
 using namespace tribbles;
 
 namespace {
+
+constexpr int kHolds = 0, kFails = 1, kUsage = 2, kUnreadable = 3;
 
 bool load(const char* path, Image* img) {
     std::string error;
@@ -28,7 +34,7 @@ int compare(int argc, char** argv) {
     const double max_off = argc > 6 ? std::atof(argv[6]) : 0.001;
     const int threshold = argc > 7 ? std::atoi(argv[7]) : 8;
     Image golden, actual;
-    if (!load(argv[2], &golden) || !load(argv[3], &actual)) return 1;
+    if (!load(argv[2], &golden) || !load(argv[3], &actual)) return kUnreadable;
     if (golden.width != actual.width || golden.height != actual.height) {
         std::fprintf(stderr, "size differs: golden %dx%d, actual %dx%d\n", golden.width, golden.height, actual.width,
                      actual.height);
@@ -48,21 +54,34 @@ int compare(int argc, char** argv) {
 
 int identical(int argc, char** argv) {
     Image a, b;
-    if (argc < 4 || !load(argv[2], &a) || !load(argv[3], &b)) return argc < 4 ? 2 : 1;
+    if (argc < 4) return kUsage;
+    if (!load(argv[2], &a) || !load(argv[3], &b)) return kUnreadable;
     const bool same = a.width == b.width && a.height == b.height && a.rgba == b.rgba;
     if (!same) std::printf("%s and %s differ\n", argv[2], argv[3]);
-    return same ? 0 : 1;
+    return same ? kHolds : kFails;
 }
 
 int differ(int argc, char** argv) {
-    const int r = identical(argc, argv);
-    if (r == 0) std::printf("%s and %s are identical\n", argv[2], argv[3]);
-    return r == 2 ? 2 : 1 - r;
+    Image a, b;
+    if (argc < 4) return kUsage;
+    if (!load(argv[2], &a) || !load(argv[3], &b)) return kUnreadable;
+    if (a.width != b.width || a.height != b.height) return kHolds;
+    if (argc < 5) {
+        if (a.rgba == b.rgba) std::printf("%s and %s are identical\n", argv[2], argv[3]);
+        return a.rgba == b.rgba ? kFails : kHolds;
+    }
+    const double need = std::atof(argv[4]);
+    const int threshold = argc > 5 ? std::atoi(argv[5]) : 8;
+    const ImageDifference d = compare_images(a, b, threshold);
+    std::printf("%.4f%% of pixels off by more than %d/255 (need >= %.4f%%)\n", d.fraction_off * 100, threshold,
+                need * 100);
+    return d.fraction_off >= need ? kHolds : kFails;
 }
 
 int not_blank(int argc, char** argv) {
     Image img;
-    if (argc < 3 || !load(argv[2], &img)) return argc < 3 ? 2 : 1;
+    if (argc < 3) return kUsage;
+    if (!load(argv[2], &img)) return kUnreadable;
     if (argc > 3) {
         int w = 0, h = 0;
         if (std::sscanf(argv[3], "%dx%d", &w, &h) != 2 || w != img.width || h != img.height) {
@@ -89,8 +108,8 @@ double mean_luminance(const Image& img) {
 
 int darker(int argc, char** argv) {
     Image dark, bright;
-    if (argc < 5) return 2;
-    if (!load(argv[2], &dark) || !load(argv[3], &bright)) return 1;
+    if (argc < 5) return kUsage;
+    if (!load(argv[2], &dark) || !load(argv[3], &bright)) return kUnreadable;
     const double a = mean_luminance(dark), b = mean_luminance(bright), need = std::atof(argv[4]);
     std::printf("mean luminance %s %.4f, %s %.4f: darker by %.4f (need >= %.4f)\n", argv[2], a, argv[3], b, b - a,
                 need);
@@ -101,12 +120,12 @@ int darker(int argc, char** argv) {
 
 int main(int argc, char** argv) {
     const std::string cmd = argc > 1 ? argv[1] : "";
-    int r = 2;
+    int r = kUsage;
     if (cmd == "compare") r = compare(argc, argv);
     else if (cmd == "identical") r = identical(argc, argv);
     else if (cmd == "differ") r = differ(argc, argv);
     else if (cmd == "not-blank") r = not_blank(argc, argv);
     else if (cmd == "darker") r = darker(argc, argv);
-    if (r == 2) std::fprintf(stderr, "usage: image_tool compare|identical|differ|not-blank|darker ...\n");
+    if (r == kUsage) std::fprintf(stderr, "usage: image_tool compare|identical|differ|not-blank|darker ...\n");
     return r;
 }
