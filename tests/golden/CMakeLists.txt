@@ -134,20 +134,35 @@ add_test(NAME golden.fur_lod_draws_fewer_shells COMMAND ${CMAKE_COMMAND} -DTRIBB
 set_tests_properties(golden.fur_lod_draws_fewer_shells PROPERTIES LABELS golden)
 
 # Music moves the fur: ten seconds into the default track (virtual clock at
-# 10 fps), a close follow view differs from the same run without music, and
-# two runs with music give identical pixels.
-set(music_args --headless --camera follow --size 256x144 --fps 10 --frames 100)
-add_test(NAME golden.music_fur.render_a COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_a.png)
-add_test(NAME golden.music_fur.render_b COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_b.png)
-add_test(NAME golden.music_fur.render_silent COMMAND ${TRIBBLES_EXE} ${music_args} --no-music
-  --screenshot ${GOLDEN_OUT}/music_silent.png)
+# 10 fps, a beat of 0.2), a close follow view differs from the same run
+# without music, and two runs with music give identical pixels. The music
+# also makes tribbles jump harder, which alone would change the frame, so
+# every run has physics.beat_boost=0, and with the fur off the music changes
+# no pixel at all: what differs is the fur. With it on, at least 1% of the
+# pixels change by more than 2/255 (1.96% measured; 0 without the tremble).
+set(music_args --headless --camera follow --size 256x144 --fps 10 --frames 100 --set physics.beat_boost=0)
+set(music_renders)
+foreach(run a b silent bare bare_silent)
+  set(extra)
+  if(run MATCHES "silent")
+    list(APPEND extra --no-music)
+  endif()
+  if(run MATCHES "bare")
+    list(APPEND extra --set fur.enabled=0)
+  endif()
+  add_test(NAME golden.music_fur.render_${run} COMMAND ${TRIBBLES_EXE} ${music_args} ${extra}
+    --screenshot ${GOLDEN_OUT}/music_${run}.png)
+  list(APPEND music_renders golden.music_fur.render_${run})
+endforeach()
 add_test(NAME golden.music_fur_is_reproducible COMMAND image_tool identical ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_b.png)
-add_test(NAME golden.music_moves_the_fur COMMAND image_tool differ ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_silent.png)
-set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
-  PROPERTIES FIXTURES_SETUP music_frames ENVIRONMENT TRIBBLES_CACHE_DIR=${TEST_OUT}/cache)
-set_tests_properties(golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES FIXTURES_REQUIRED music_frames)
-set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
-  golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES LABELS "golden;music")
+add_test(NAME golden.music_moves_the_fur COMMAND image_tool differ ${GOLDEN_OUT}/music_a.png
+  ${GOLDEN_OUT}/music_silent.png 0.01 2)
+add_test(NAME golden.music_moves_only_the_fur COMMAND image_tool identical ${GOLDEN_OUT}/music_bare.png
+  ${GOLDEN_OUT}/music_bare_silent.png)
+set(music_checks golden.music_fur_is_reproducible golden.music_moves_the_fur golden.music_moves_only_the_fur)
+set_tests_properties(${music_renders} PROPERTIES FIXTURES_SETUP music_frames ENVIRONMENT TRIBBLES_CACHE_DIR=${TEST_OUT}/cache)
+set_tests_properties(${music_checks} PROPERTIES FIXTURES_REQUIRED music_frames)
+set_tests_properties(${music_renders} ${music_checks} PROPERTIES LABELS "golden;music")
 
 # Physics through the demo's command line (issue 3, "What it must show"):
 # 200 tribbles for two simulated minutes and 1000 for ten seconds, headless,
