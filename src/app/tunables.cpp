@@ -20,11 +20,14 @@ void register_tunables(Settings& s) {
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {"fur.lod",          K::Bool, 0,    1,     {1,    1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},
-        {"fur.lod_shells_per_pixel", K::Float, 0.1, 4, {0.5,  0.75, 1,    4},
+        // Presets chosen on the fur-region error (README, Benchmark): the
+        // worst frames are far crowds at the fewest shells, so the floor
+        // matters more than shells per pixel.
+        {"fur.lod_shells_per_pixel", K::Float, 0.1, 4, {0.5,  1,    2,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {"fur.lod_min_shells", K::Int, 1,   128,   {3,    3,    3,    3},
+        {"fur.lod_min_shells", K::Int, 1,   128,   {6,    8,    12,   3},
          "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
-        {"fur.shadow_shells", K::Int, 1,    128,   {1,    2,    3,    128},
+        {"fur.shadow_shells", K::Int, 1,    128,   {2,    2,    3,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
         {"fur.instanced",    K::Bool, 0,    1,     {1,    1,    1,    1},
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},

@@ -44,6 +44,10 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         "high with this PCF filter width"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, {{"fur.lod", 0}}, "every tribble at 32 shells"},
+        {"high, LOD floor 3", RowGroup::Saving, Q::High, {{"fur.lod_min_shells", 3}, {"fur.lod_shells_per_pixel", 1}},
+         "the LOD before the fur-region yardstick: at least 3 shells, 1 per pixel"},
+        {"high, LOD floor 6", RowGroup::Saving, Q::High, {{"fur.lod_min_shells", 6}},
+         "half high's fewest shells for far tribbles"},
         {"high, no culling", RowGroup::Saving, Q::High, {{"cull.enabled", 0}}, "tribbles outside the view drawn too"},
         {"high, 32 shadow shells", RowGroup::Saving, Q::High, {{"fur.shadow_shells", 32}},
          "the shadow pass at the full shell count"},
@@ -53,9 +57,6 @@ std::vector<BenchRowSpec> bench_row_specs() {
         {"high, no fur", RowGroup::Saving, Q::High, {{"fur.enabled", 0}}, "bare cores: what the fur costs and gives"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
-    for (int m : {6, 8, 12, 16}) rows.push_back({"X min " + std::to_string(m), RowGroup::Sweep, Q::High, {{"fur.lod_min_shells", m}}, "x"});
-    for (double p : {2.0, 3.0}) rows.push_back({"X ppp " + std::to_string(p), RowGroup::Sweep, Q::High, {{"fur.lod_shells_per_pixel", p}}, "x"});
-    rows.push_back({"X min 8 ppp 2", RowGroup::Sweep, Q::High, {{"fur.lod_min_shells", 8}, {"fur.lod_shells_per_pixel", 2}}, "x"});
     return rows;
 }
 
