@@ -23,6 +23,8 @@ add_executable(tribbles_unit_tests
   unit/plot_test.cpp
   unit/bench_rows_test.cpp
   unit/beat_analysis_test.cpp
+  unit/beat_score_test.cpp
+  unit/region_error_test.cpp
   unit/ogg_guard_test.cpp
   unit/music_test.cpp
   tools/ogg_craft.cpp
@@ -202,10 +204,26 @@ if(XVFB AND XDOTOOL)
   set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
 endif()
 
-# The physics benchmark runs (a smoke test: its numbers are not asserted) and
-# writes the JSON the bench issue reads.
+# The physics benchmark runs and writes the JSON the bench reads. Asserted
+# are properties of its numbers, not constants it writes: a finer time step
+# rests deeper in nothing (rest penetration falls 60 > 120 > 240 > 1000 Hz)
+# and conserves energy better against the 1000 Hz reference (whose error
+# against itself is exactly 0), and the projection pass keeps penetration
+# below the run without it at the same rate.
+set(PHYSICS_CHECKS
+  "physics.precision=^(float|double)$;physics.time_step.0.nan_count=0;physics.time_step.0.escaped=0"
+  "physics.time_step.1.rest_penetration_mm<physics.time_step.0.rest_penetration_mm"
+  "physics.time_step.2.rest_penetration_mm<physics.time_step.1.rest_penetration_mm"
+  "physics.time_step.4.rest_penetration_mm<physics.time_step.2.rest_penetration_mm"
+  "physics.time_step.1.energy_error<physics.time_step.0.energy_error"
+  "physics.time_step.2.energy_error<physics.time_step.1.energy_error"
+  "physics.time_step.4.hz=physics.reference_hz;physics.time_step.4.energy_error=0"
+  "physics.time_step.1.hz=physics.time_step.3.hz"
+  "physics.time_step.1.max_penetration_mm<physics.time_step.3.max_penetration_mm"
+  "physics.step_cost.1.tribbles>physics.step_cost.0.tribbles")
+string(REPLACE ";" "@" PHYSICS_CHECKS "${PHYSICS_CHECKS}")
 add_test(NAME physics.bench_smoke COMMAND sh -c
-  "'$<TARGET_FILE:tribbles-physics-bench>' --quick --out '${TEST_OUT}' >/dev/null && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/physics_bench.json' '-DEXPECT=physics.precision=^(float|double)$;physics.step_cost.1.tribbles=^64$;physics.step_cost.1.ms_median>0;physics.time_step.1.hz=^120$;physics.time_step.3.projection=^(false|OFF)$;physics.time_step.4.hz=^1000$;physics.time_step.1.nan_count=^0$' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+  "'$<TARGET_FILE:tribbles-physics-bench>' --quick --out '${TEST_OUT}' >/dev/null && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/physics_bench.json' '-DCHECKS=${PHYSICS_CHECKS}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")
 set_tests_properties(physics.bench_smoke PROPERTIES LABELS physics)
 
 # --- fuzzing: a bounded libFuzzer run of every target (skipped without clang)
@@ -228,11 +246,24 @@ target_link_libraries(tribbles_render_tests PRIVATE tribbles_app tribbles_light 
 gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TIMEOUT 60)
 
 # --- tribbles --bench: a tiny run writes bench.json and bench.png ------------
-# Two frames at 64x36, physics and music benchmarks off: the rows, their
-# error against the reference (the reference itself is exact) and the naive
-# row's draw call per shell. Numbers of time are reported, never asserted.
+# Two frames at 96x54, physics and music benchmarks off. Asserted are
+# properties the benchmark cannot write as constants: the reference row is
+# computed against itself and exact, the masks see tribbles and shadow, the
+# fur-region error falls as shells grow, no fur and no shadows score worse
+# than high on their regions (and no fur worse on the fur than on the whole
+# frame), butteraugli sees the missing fur, the naive row draws once per
+# shell. Numbers of time are reported, never asserted.
+set(BENCH_CHECKS
+  "rows.0.name=^reference$;render.frames=^2$;render.width=^96$;rows[high].ms_median>0;rows[high].fragments>0"
+  "rows[reference].ssim_min=1;rows[reference].fur_ssim_min=1;rows[reference].psnr_min=99;rows[reference].fur_psnr_min=99"
+  "rows[reference].fur_pixels>50;rows[reference].shadow_pixels>50"
+  "rows[shells 4].fur_ssim_mean<rows[shells 16].fur_ssim_mean;rows[shells 16].fur_ssim_mean<rows[shells 128].fur_ssim_mean"
+  "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
+  "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
+  "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells")
+string(REPLACE ";" "@" BENCH_CHECKS "${BENCH_CHECKS}")
 add_test(NAME bench.smoke COMMAND sh -c
-  "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 64x36 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png' && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/bench/bench.json' '-DEXPECT=render.frames=^2$;render.width=^64$;rows.0.name=^reference$;rows.0.ssim_min=^1$;rows.0.psnr_min=^99$;rows.3.name=^high$;rows.3.ssim_min>0.5;rows.3.ssim_min<1.0001;rows.3.ms_median>0;rows.3.fragments>0;rows.4.name=^naive$;rows.4.draw_calls>100;rows.3.ssim_frames.1>0.5' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+  "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png' && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/bench/bench.json' '-DCHECKS=${BENCH_CHECKS}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")
 set_tests_properties(bench.smoke PROPERTIES LABELS bench)
 cli_test(bench_out_unwritable 1 "cannot create the --out directory /proc/tribbles" --bench --out /proc/tribbles/bench)
 
