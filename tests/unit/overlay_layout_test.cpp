@@ -74,16 +74,28 @@ TEST(OverlayLayout, HelpAddsAPanelAndTheMeterFollowsTheBeat) {
     o.help = true;
     EXPECT_GT(build_overlay(o, 0.0f, 1280, 720, 8192, &v), status_only + 500);
     o.help = false;
-    // Beat 0 draws no fill; the fill's right edge moves with the beat.
-    auto rightmost = [&](float beat) {
+    // Beat 0 draws no fill; the fill (the meter's orange quad) grows in
+    // proportion to the beat, and beats outside 0..1 are clamped.
+    auto fill_width = [&](float beat) {
         build_overlay(o, beat, 1280, 720, 8192, &v);
-        float x = 0;
-        for (const OverlayVertex& p : v) x = std::max(x, p.x);
-        return x;
+        float x0 = INFINITY, x1 = -INFINITY;
+        for (const OverlayVertex& p : v)
+            if (p.rgba[0] == 255 && p.rgba[1] == 160 && p.rgba[2] == 60) {
+                x0 = std::min(x0, p.x);
+                x1 = std::max(x1, p.x);
+            }
+        return x1 >= x0 ? x1 - x0 : 0.0f;
     };
     EXPECT_EQ(build_overlay(o, 0.0f, 1280, 720, 8192, &v) + 1, build_overlay(o, 0.5f, 1280, 720, 8192, &v));
-    EXPECT_EQ(rightmost(NAN), rightmost(0.0f));
-    EXPECT_EQ(rightmost(7.0f), rightmost(1.0f));
+    EXPECT_EQ(fill_width(0.0f), 0.0f);
+    EXPECT_EQ(fill_width(NAN), 0.0f);
+    const float full = fill_width(1.0f);
+    EXPECT_GT(full, 50.0f); // 80 font pixels at 720p's scale 2
+    EXPECT_LT(fill_width(0.25f), fill_width(0.5f));
+    EXPECT_LT(fill_width(0.5f), full);
+    EXPECT_NEAR(fill_width(0.5f), 0.5f * full, 2.0f);
+    EXPECT_NEAR(fill_width(0.25f), 0.25f * full, 2.0f);
+    EXPECT_EQ(fill_width(7.0f), full);
 }
 
 TEST(OverlayLayout, NoGlyphNeedsMoreThanElevenQuads) {
