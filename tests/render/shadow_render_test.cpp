@@ -10,6 +10,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <memory>
 #include <string>
 #include <vector>
@@ -333,6 +334,9 @@ TEST_F(ShadowRender, FloorUnderATribbleIsDarkerThanBesideIt) {
 }
 
 TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
+    // Fewest unambiguously shadowed pixels of any case (measured: see the
+    // printed counts), so a change that stops testing shadows fails here.
+    constexpr int kMinShadowChecked = 100; // the zenith: 172 to 204
     struct Case {
         float azimuth, elevation;
     };
@@ -355,6 +359,10 @@ TEST_F(ShadowRender, MatchesARayCasterFromZenithToGrazing) {
                              " elevation " + std::to_string(c.elevation) + ", camera at " +
                              std::to_string(cam.eye.x) + "," + std::to_string(cam.eye.y) + ": " + worst);
                 EXPECT_GT(a.lit_checked, 2000);
+                // "No leaks" means something only if shadowed pixels were looked at.
+                std::printf("pcf %d light %g/%g camera %d: %d lit, %d shadowed pixels checked\n", pcf, c.azimuth,
+                            c.elevation, int(&cam - cameras), a.lit_checked, a.shadow_checked);
+                EXPECT_GT(a.shadow_checked, kMinShadowChecked);
                 // Every plainly lit pixel lit, every plainly shadowed pixel dark
                 // (a handful allowed for the sphere's facets against the true sphere).
                 EXPECT_LE(a.lit_wrong, a.lit_checked / 2000 + 2) << a.lit_wrong << " of " << a.lit_checked << " lit pixels show acne";
