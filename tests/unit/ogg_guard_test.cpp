@@ -285,7 +285,7 @@ TEST(VorbisHeaders, RefusesHugeCodebooks) {
 TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
     const OggParts base = split(original());
     Rng rng(2024);
-    int accepted = 0, refused = 0;
+    int accepted = 0, refused = 0, decoded = 0;
     for (int i = 0; i < 150; ++i) {
         OggParts parts = base;
         Bytes* packet = i % 3 == 0 ? &parts.ident : i % 3 == 1 ? &parts.comment : &parts.setup;
@@ -307,9 +307,14 @@ TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
             frames += n;
             ASSERT_LT(frames, 44100 * 60) << "decoding does not end";
         }
+        decoded += frames > 0;
     }
-    std::printf("  mutated headers: %d refused, %d accepted and decoded\n", refused, accepted);
+    std::printf("  mutated headers: %d refused, %d accepted (%d gave samples)\n", refused, accepted, decoded);
+    // Both halves must run: a guard that refused everything would leave the
+    // decoder untested, one that refused nothing would guard nothing.
     EXPECT_GT(refused, 0);
+    EXPECT_GE(accepted, 10);
+    EXPECT_GT(decoded, 0);
 }
 
 TEST(TrackAnalysis, DamagedFilesAreReportedNotAnalysed) {
