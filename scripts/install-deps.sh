@@ -7,7 +7,8 @@ packages=(build-essential cmake pkg-config
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
           libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
 if [ "${1:-}" = "--test" ]; then
-  packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev)
+  packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev
+             butteraugli)  # the benchmark's perceptual score (bench.smoke)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -5,12 +5,11 @@
 #             fuzz and soak
 #   fuzz      a bounded libFuzzer run of every target (60 s each; skipped
 #             without clang)
-#   asan_cli  the demo and its tools built with ASan + UBSan (preset asan,
-#             build-asan/), every bad-input and music test (labels cli, music)
-#             run under it
+#   asan_all  everything built with ASan + UBSan (preset asan, build-asan/)
+#             and the whole suite but fuzz (its own sanitized build) and
+#             soak run under it
 # scripts/test.sh --quick: everyday only.
-# scripts/test.sh --all: also the whole suite under ASan + UBSan (asan_all)
-# and the one-hour soak (soak); over CI's 30 minutes on 2 cores.
+# scripts/test.sh --all: also the one-hour soak (soak).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-ci}
@@ -31,12 +30,8 @@ everyday() {
   ctest --test-dir build --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
 fuzz() { ctest --test-dir build --output-on-failure -L fuzz; }
-asan_cli() {
-  cmake --preset asan >/dev/null
-  cmake --build build-asan -j"$jobs" --target tribbles make_bad_music beat_score wav_level image_tool
-  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L 'cli|music'
-}
 asan_all() {
+  cmake --preset asan >/dev/null
   cmake --build build-asan -j"$jobs"
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
@@ -45,7 +40,6 @@ soak() { ctest --test-dir build --output-on-failure -L soak; }
 part everyday
 [ "$mode" = --quick ] && exit 0
 part fuzz
-part asan_cli
-[ "$mode" = --all ] || exit 0
 part asan_all
+[ "$mode" = --all ] || exit 0
 part soak

@@ -16,7 +16,7 @@ void register_tunables(Settings& s) {
         // name              kind     min   max     low   med   high  ref
         {"fur.enabled",      K::Bool, 0,    1,     {1,    1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
-        {"fur.shells",       K::Int,  1,    128,   {8,    16,   32,   128},
+        {"fur.shells",       K::Int,  1,    128,   {8,    16,   64,   128},
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {"fur.lod",          K::Bool, 0,    1,     {1,    1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},

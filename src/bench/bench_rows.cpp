@@ -28,7 +28,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
         {"naive", RowGroup::Baseline, Q::High,
          {{"fur.instanced", 0}, {"fur.lod", 0}, {"cull.enabled", 0}, {"fur.shadow_shells", 32}, {"shadow.cache", 0},
           {"render.cores_first", 0}},
-         "high's image, one draw per shell, all tribbles, 32 shadow shells, room first"},
+         "high's image, one draw per shell, all tribbles at full shells, 32 shadow shells, room first"},
     };
     for (int shells : {4, 8, 16, 128})
         rows.push_back({"shells " + std::to_string(shells), RowGroup::Sweep, Q::High,
@@ -43,11 +43,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
         rows.push_back({"pcf " + std::to_string(pcf), RowGroup::Sweep, Q::High, {{"shadow.pcf", pcf}},
                         "high with this PCF filter width"});
     const std::vector<BenchRowSpec> savings = {
-        {"high, no LOD", RowGroup::Saving, Q::High, {{"fur.lod", 0}}, "every tribble at 32 shells"},
-        {"high, LOD floor 3", RowGroup::Saving, Q::High, {{"fur.lod_min_shells", 3}, {"fur.lod_shells_per_pixel", 1}},
-         "the LOD before the fur-region yardstick: at least 3 shells, 1 per pixel"},
-        {"high, LOD floor 6", RowGroup::Saving, Q::High, {{"fur.lod_min_shells", 6}},
-         "half high's fewest shells for far tribbles"},
+        {"high, no LOD", RowGroup::Saving, Q::High, {{"fur.lod", 0}}, "every tribble at 64 shells"},
+        {"high, 32 shells", RowGroup::Saving, Q::High, {{"fur.shells", 32}}, "near tribbles at half high's shells"},
+        {"high as before", RowGroup::Saving, Q::High,
+         {{"fur.shells", 32}, {"fur.lod_min_shells", 3}, {"fur.lod_shells_per_pixel", 1}},
+         "high before the fur-region yardstick: 32 shells, LOD 1 per pixel down to 3"},
         {"high, no culling", RowGroup::Saving, Q::High, {{"cull.enabled", 0}}, "tribbles outside the view drawn too"},
         {"high, 32 shadow shells", RowGroup::Saving, Q::High, {{"fur.shadow_shells", 32}},
          "the shadow pass at the full shell count"},

@@ -10,7 +10,13 @@
 
 namespace tribbles::test {
 
-RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments)
+namespace {
+bool g_update_goldens = false;
+} // namespace
+
+void set_update_goldens(bool on) { g_update_goldens = on; }
+
+RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments, bool overlay)
     : width_(width), height_(height) {
     register_tunables(settings_);
     for (const char* a : assignments)
@@ -26,6 +32,8 @@ RenderHarness::RenderHarness(int width, int height, std::initializer_list<const 
     rd.room = &room_;
     rd.settings = &settings_;
     rd.wait_for_counters = true;
+    rd.mark_coverage = true;
+    rd.overlay = overlay;
     ok_ = renderer_.init(rd, &error_);
 }
 
@@ -45,6 +53,7 @@ FrameView RenderHarness::view(glm::vec3 eye, glm::vec3 target, glm::vec3 light_d
 Image RenderHarness::render(const FrameView& view, RenderCounters* counters) {
     RenderCounters local;
     renderer_.draw(view, counters ? counters : &local);
+    renderer_.read_coverage(width_, height_, &coverage_);
     Image image;
     platform_->read_pixels(&image);
     platform_->present();
@@ -55,8 +64,7 @@ Image RenderHarness::render(const FrameView& view, RenderCounters* counters) {
 bool matches_golden(const Image& image, const std::string& name, std::string* message) {
     const std::string golden = std::string(TRIBBLES_SOURCE_DIR) + "/tests/golden/" + name + ".png";
     std::string error;
-    const char* update = std::getenv("TRIBBLES_UPDATE_GOLDENS");
-    if (update && std::string(update) == "1") {
+    if (g_update_goldens) {
         if (!write_png(golden, image, &error)) return *message = error, false;
         return true;
     }

@@ -40,7 +40,10 @@ TEST(BenchRows, NaiveDrawsTheOldWayAtHighsImageSettings) {
     EXPECT_FALSE(naive.get_bool("fur.instanced"));
     EXPECT_FALSE(naive.get_bool("fur.lod"));
     EXPECT_FALSE(naive.get_bool("cull.enabled"));
-    EXPECT_EQ(naive.get_int("fur.shadow_shells"), high.get_int("fur.shells"));
+    // The 2007 shadow pass drew 32 shells (high's main pass now draws up to 64
+    // on near tribbles), against high's 3.
+    EXPECT_EQ(naive.get_int("fur.shadow_shells"), 32);
+    EXPECT_GT(naive.get_int("fur.shadow_shells"), high.get_int("fur.shadow_shells"));
     for (const char* same : {"fur.shells", "shadow.size", "shadow.pcf"})
         EXPECT_EQ(naive.get(same), high.get(same)) << same;
 }
