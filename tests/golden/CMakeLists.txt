@@ -11,9 +11,10 @@ set(GOLDEN_OUT ${TEST_OUT}/golden)
 file(MAKE_DIRECTORY ${GOLDEN_OUT})
 add_custom_target(update-goldens COMMENT "Rewriting tests/golden/*.png")
 add_dependencies(update-goldens tribbles render_tests)
-# The in-process renders (tests/render) rewrite theirs when asked through the environment.
+# The in-process renders (tests/render) rewrite theirs when given
+# --update-goldens, which only this target passes.
 add_custom_command(TARGET update-goldens POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E env TRIBBLES_UPDATE_GOLDENS=1 $<TARGET_FILE:render_tests> VERBATIM)
+  COMMAND $<TARGET_FILE:render_tests> --update-goldens VERBATIM)
 
 function(golden_test name)
   # Arguments travel "|"-joined: a ;-list would be split by add_custom_command.
@@ -34,6 +35,17 @@ endfunction()
 
 golden_test(first_scene --size 320x180 --frames 30 --seed 1)
 golden_test(first_scene_crowd --size 256x144 --frames 90 --seed 7 --tribbles 60)
+# Every preset (first_scene is high), the follow camera and one full-size
+# frame; the reference costs seconds a frame, so it takes 4 frames of 1/4 s.
+golden_test(quality_low --size 320x180 --frames 30 --seed 1 --quality low)
+golden_test(quality_medium --size 320x180 --frames 30 --seed 1 --quality medium)
+golden_test(quality_reference --size 320x180 --frames 4 --fps 4 --seed 1 --quality reference)
+golden_test(camera_follow --size 320x180 --frames 60 --seed 1 --camera follow)
+golden_test(flight_1280x720 --size 1280x720 --frames 8 --fps 2 --seed 2 --camera flight)
+# No two goldens show the same pixels (fur_beat0 once repeated fur_rest).
+add_test(NAME golden.all_distinct COMMAND ${CMAKE_COMMAND} -DIMAGE_TOOL=$<TARGET_FILE:image_tool>
+  -DGOLDEN_DIR=${GOLDEN_DIR} -P ${GOLDEN_DIR}/all_distinct.cmake)
+set_tests_properties(golden.all_distinct PROPERTIES LABELS golden)
 # The room under a pinned light (light.pin: the path is ignored): straight
 # overhead, an evening sun, and grazing at 6 degrees.
 golden_test(light_zenith --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=0 --set light.elevation=90)
