@@ -97,7 +97,9 @@ std::string map_shader_log(const std::string& log, const std::vector<std::string
     return out;
 }
 
-Program build_program(const ProgramDesc& desc, std::string* error) {
+Program build_program(const ProgramDesc& desc, std::string* error) { return build_program(desc, {}, error); }
+
+Program build_program(const ProgramDesc& desc, const std::vector<std::string>& feedback_varyings, std::string* error) {
     struct Stage {
         GLenum type;
         const char* extension;
@@ -118,6 +120,11 @@ Program build_program(const ProgramDesc& desc, std::string* error) {
             return Program();
         }
         glAttachShader(program.get(), shaders[i]);
+    }
+    if (!feedback_varyings.empty()) {
+        std::vector<const char*> names;
+        for (const std::string& v : feedback_varyings) names.push_back(v.c_str());
+        glTransformFeedbackVaryings(program.get(), GLsizei(names.size()), names.data(), GL_INTERLEAVED_ATTRIBS);
     }
     glLinkProgram(program.get());
     for (GLuint s : shaders) glDeleteShader(s); // the program keeps them alive

@@ -19,6 +19,9 @@ struct ProgramDesc {
 // Compiles and links; on failure returns an empty Program and one line (the
 // first error, with file and line) in *error.
 Program build_program(const ProgramDesc& desc, std::string* error);
+// The same, with these vertex outputs captured by transform feedback
+// (interleaved): tests check what a shader computes against its C++ reference.
+Program build_program(const ProgramDesc& desc, const std::vector<std::string>& feedback_varyings, std::string* error);
 
 // Uniform location by name; -1 (ignored by glUniform*) when the linker
 // optimised the uniform away.

@@ -57,23 +57,19 @@ TEST(BeatScore, ToleranceIsAParameter) {
     EXPECT_DOUBLE_EQ(score_beats(shifted(truth, 0.1), truth, 0.09).f, 0.0);
 }
 
-TEST(BeatScore, DoubleTempoHalvesPrecision) {
-    // Every true beat found, and as many false ones between them.
+TEST(BeatScore, DoubleAndHalfTempo) {
+    // Double: every true beat found and as many false ones between them.
+    // Half: every other true beat found, nothing false.
     const std::vector<double> truth = grid(0.5, 0.5, 40);
-    const BeatScore s = score_beats(grid(0.5, 0.25, 80), truth);
-    EXPECT_EQ(s.hits, 40);
-    EXPECT_DOUBLE_EQ(s.precision, 0.5);
-    EXPECT_DOUBLE_EQ(s.recall, 1.0);
-    EXPECT_NEAR(s.f, 2.0 / 3.0, 1e-12);
-}
-
-TEST(BeatScore, HalfTempoHalvesRecall) {
-    const std::vector<double> truth = grid(0.5, 0.5, 40);
-    const BeatScore s = score_beats(grid(0.5, 1.0, 20), truth);
-    EXPECT_EQ(s.hits, 20);
-    EXPECT_DOUBLE_EQ(s.precision, 1.0);
-    EXPECT_DOUBLE_EQ(s.recall, 0.5);
-    EXPECT_NEAR(s.f, 2.0 / 3.0, 1e-12);
+    const struct { double period; int hits; double precision, recall; } cases[] = {{0.25, 40, 0.5, 1.0},
+                                                                                 {1.0, 20, 1.0, 0.5}};
+    for (const auto& c : cases) {
+        const BeatScore s = score_beats(grid(0.5, c.period, int(20 / c.period)), truth);
+        EXPECT_EQ(s.hits, c.hits) << c.period;
+        EXPECT_DOUBLE_EQ(s.precision, c.precision) << c.period;
+        EXPECT_DOUBLE_EQ(s.recall, c.recall) << c.period;
+        EXPECT_NEAR(s.f, 2.0 / 3.0, 1e-12) << c.period;
+    }
 }
 
 TEST(BeatScore, ATrueBeatIsMatchedOnlyOnce) {
