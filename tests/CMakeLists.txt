@@ -104,7 +104,7 @@ add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--hel
   "-DSTDOUT=--headless.*--frames.*--fps.*--size.*--seed.*--tribbles.*--quality.*--set.*--list-settings.*--music.*--no-music.*--camera.*--fullscreen.*--screenshot.*--record.*--stats.*--beats.*--bench"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 add_test(NAME cli.list_settings COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--list-settings" -DEXIT=0
-  "-DSTDOUT=fur.shells = 32.*fur.lod.*shadow.enabled.*shadow.size.*shadow.pcf.*cull.enabled.*physics.hz"
+  "-DSTDOUT=fur.shells = 64.*fur.lod.*shadow.enabled.*shadow.size.*shadow.pcf.*cull.enabled.*physics.hz"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 add_test(NAME cli.version COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--version" -DEXIT=0
   "-DSTDOUT=^tribbles ${PROJECT_VERSION}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
