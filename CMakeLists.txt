@@ -32,12 +32,14 @@ find_package(GLEW REQUIRED)
 find_package(glm REQUIRED)
 find_package(OpenAL REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(EGL REQUIRED IMPORTED_TARGET egl)  # --headless=egl (libegl-dev)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 if(TRIBBLES_DOUBLE_PRECISION)
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet-float64)
 else()
   pkg_check_modules(BULLET REQUIRED IMPORTED_TARGET bullet)
 endif()
+include(cmake/TribblesImgui.cmake) # Dear ImGui: the tweak panel
 
 # Where the running program finds shaders/ and assets/ when it is not installed.
 set(TRIBBLES_SOURCE_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}")

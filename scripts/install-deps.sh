@@ -3,12 +3,19 @@
 # tests use), skipping what is already there. Runs apt-get as root, or
 # through sudo.
 set -euo pipefail
-packages=(build-essential cmake pkg-config
+packages=(build-essential cmake pkg-config libimgui-dev
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
-          libvorbis-dev)  # libvorbisenc: the music generator and benchmark (tools/)
+          libegl-dev libegl-mesa0  # --headless=egl: the EGL loader and Mesa's EGL driver
+          libvorbis-dev   # libvorbisenc: the music generator and benchmark (tools/)
+          libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev)  # --record FILE.mp4
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev
+             ffmpeg  # ffprobe and framemd5: the recording tests read the videos back
              butteraugli)  # the benchmark's perceptual score (bench.smoke)
+  # The real-music beat corpus: libopenmpt renders the tracker modules these
+  # game-data packages ship; aubio is the peer in the music benchmark.
+  packages+=(libopenmpt-dev aubio-tools ironseed-data pekka-kana-2-data gl-117-data freedroid-data biniax2-data
+             bomberclone-data rafkill-data pachi-data madbomber-data circuslinux-data)
 fi
 missing=()
 for p in "${packages[@]}"; do

@@ -5,11 +5,12 @@
 #             fuzz and soak
 #   fuzz      a bounded libFuzzer run of every target (60 s each; skipped
 #             without clang)
-#   asan_all  everything built with ASan + UBSan (preset asan, build-asan/)
-#             and the whole suite but fuzz (its own sanitized build) and
-#             soak run under it
+#   asan_cli  the demo and its tools built with ASan + UBSan (preset asan,
+#             build-asan/), every bad-input and music test (labels cli, music)
+#             run under it
 # scripts/test.sh --quick: everyday only.
-# scripts/test.sh --all: also the one-hour soak (soak).
+# scripts/test.sh --all: also the whole suite under ASan + UBSan (asan_all)
+# and the one-hour soak (soak); over CI's 30 minutes on 2 cores.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 mode=${1:-ci}
@@ -30,8 +31,12 @@ everyday() {
   ctest --test-dir build --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
 fuzz() { ctest --test-dir build --output-on-failure -L fuzz; }
-asan_all() {
+asan_cli() {
   cmake --preset asan >/dev/null
+  cmake --build build-asan -j"$jobs" --target tribbles make_bad_music beat_score wav_level image_tool
+  ctest --test-dir build-asan --output-on-failure -j"$jobs" -L 'cli|music'
+}
+asan_all() {
   cmake --build build-asan -j"$jobs"
   ctest --test-dir build-asan --output-on-failure -j"$jobs" -LE 'fuzz|soak'
 }
@@ -40,6 +45,7 @@ soak() { ctest --test-dir build --output-on-failure -L soak; }
 part everyday
 [ "$mode" = --quick ] && exit 0
 part fuzz
-part asan_all
+part asan_cli
 [ "$mode" = --all ] || exit 0
+part asan_all
 part soak

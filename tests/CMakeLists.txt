@@ -6,6 +6,7 @@ include(GoogleTest)
 
 add_executable(tribbles_unit_tests
   unit/options_test.cpp
+  unit/gpu_timing_test.cpp
   unit/settings_test.cpp
   unit/fixed_step_clock_test.cpp
   unit/image_compare_test.cpp
@@ -25,6 +26,7 @@ add_executable(tribbles_unit_tests
   unit/beat_analysis_test.cpp
   unit/beat_score_test.cpp
   unit/region_error_test.cpp
+  unit/beat_metrics_test.cpp
   unit/ogg_guard_test.cpp
   unit/music_test.cpp
   tools/ogg_craft.cpp
@@ -33,8 +35,10 @@ add_executable(tribbles_unit_tests
   unit/light_path_test.cpp
   unit/light_basis_test.cpp
   unit/shadow_frustum_test.cpp
-  unit/sine_relief_test.cpp)
-target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB)
+  unit/sine_relief_test.cpp
+  unit/tweak_panel_test.cpp)
+target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB
+  tribbles::imgui)
 target_include_directories(tribbles_unit_tests PRIVATE tools)
 target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
   TRIBBLES_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
@@ -104,7 +108,7 @@ add_test(NAME cli.help COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--hel
   "-DSTDOUT=--headless.*--frames.*--fps.*--size.*--seed.*--tribbles.*--quality.*--set.*--list-settings.*--music.*--no-music.*--camera.*--fullscreen.*--screenshot.*--record.*--stats.*--beats.*--bench"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 add_test(NAME cli.list_settings COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--list-settings" -DEXIT=0
-  "-DSTDOUT=fur.shells = 64.*fur.lod.*shadow.enabled.*shadow.size.*shadow.pcf.*cull.enabled.*physics.hz"
+  "-DSTDOUT=fur.shells = 32.*fur.lod.*shadow.enabled.*shadow.size.*shadow.pcf.*cull.enabled.*physics.hz"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
 add_test(NAME cli.version COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${TRIBBLES_EXE};--version" -DEXIT=0
   "-DSTDOUT=^tribbles ${PROJECT_VERSION}" -P ${CMAKE_CURRENT_SOURCE_DIR}/cli/expect.cmake)
@@ -132,6 +136,8 @@ add_test(NAME cli.no_link_time_gl_symbols
 set_tests_properties(cli.no_link_time_gl_symbols PROPERTIES LABELS cli)
 
 add_subdirectory(reliability) # more bad input: outputs, old OpenGL, no audio device
+add_subdirectory(egl)         # --headless=egl: same pixels as OSMesa, failures, the GPU check
+add_subdirectory(record)      # --record FILE.mp4 / .mkv / .webm, read back with ffprobe
 
 # --- music: --beats, bad music files, headless beat on the virtual clock ------
 set(DEFAULT_TRACK ${PROJECT_SOURCE_DIR}/assets/music/tribble_groove.ogg)
@@ -169,6 +175,21 @@ get_property(music_tests DIRECTORY PROPERTY TESTS)
 list(FILTER music_tests INCLUDE REGEX "^music\\.")
 set_tests_properties(${music_tests} PROPERTIES LABELS music)
 
+# The real-music corpus (tests/audio/music_corpus.txt: tracker modules of
+# Debian packages, scripts/install-deps.sh --test) rendered with their true
+# beats, then scored: the floors hold what the tracker reaches (README, Music).
+# Label realmusic, not music: the sanitizer build (label music) does not
+# build the corpus tools, and the analysis code is under it through --beats.
+if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
+  set(REAL_CORPUS ${TEST_OUT}/real_corpus)
+  add_test(NAME realmusic.corpus.setup COMMAND tribbles-music-corpus
+    ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
+  set_tests_properties(realmusic.corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600 LABELS realmusic)
+  add_test(NAME realmusic.corpus_beats COMMAND sh -c
+    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.76;music.corpus.ours.mean_f_allowed>0.84;music.corpus.ours.mean_amlt>0.8;music.corpus.ours.tempo_acc2>0.9' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+  set_tests_properties(realmusic.corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600 LABELS realmusic)
+endif()
+
 # --- headless frames: golden images, determinism, stats ----------------------
 add_subdirectory(golden)
 
@@ -179,6 +200,12 @@ add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp
 target_link_libraries(render_tests PRIVATE tribbles_app GTest::gtest)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
+
+# A missing or broken Dear ImGui stops the configure with a message naming the package.
+add_test(NAME cmake.imgui_package_message
+  COMMAND ${CMAKE_COMMAND} -DSOURCE=${PROJECT_SOURCE_DIR} -DWORK=${TEST_OUT}/imgui_package
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/cmake/imgui_package_test.cmake)
+set_tests_properties(cmake.imgui_package_message PROPERTIES LABELS "cmake;panel" TIMEOUT 120)
 
 # --- the window under Xvfb --------------------------------------------------
 find_program(XVFB Xvfb)
@@ -195,6 +222,10 @@ if(XVFB AND XDOTOOL AND IMPORT)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
             ${TEST_OUT}/window_music)
   set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
+  add_test(NAME window.tweak_panel
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
+  set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()

@@ -12,12 +12,14 @@
 #include <memory>
 
 #include "app/controls.h"
-#include "app/demo_world.h"
+#include "app/panel_host.h"
+#include "demo/demo_world.h"
 #include "app/quit_signal.h"
-#include "app/run_stats.h"
+#include "demo/run_stats.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
 #include "platform/platform.h"
+#include "record/recorder.h"
 #include "render/renderer.h"
 
 namespace tribbles {
@@ -28,12 +30,13 @@ struct App {
         : options(o), settings(s), paths(p), world(demo_world_desc(o, p)) {}
 
     const Options& options;
-    const Settings& settings;
+    Settings settings; // a copy: the tweak panel changes it
     const DataPaths& paths;
 
     std::unique_ptr<Platform> platform;
     DemoWorld world;
     Renderer renderer;
+    PanelHost panel;            // F2; never created headless
     InputFrame input;
     FrameView view;
     RunStats stats;
@@ -47,12 +50,19 @@ struct App {
     bool overlay_allowed = false, overlay_on = true, help_on = false;
     FrameRateMeter frame_rate;
     bool screenshot_requested = false; // F12
+    record::Recorder recorder;          // --record from the first frame, or F9
+    bool recording_from_key = false;    // F9's recording: a failure stops it, not the demo
+    bool press_next_tribble = false;   // the panel's button, as N next frame
 
     bool init(std::string* error);
     void handle_keys();
     void update(double dt);
+    void apply(const PanelWork& work);
+    void rebuild_renderer();
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
+    record::RecordDesc record_desc(const std::string& target) const;
+    void toggle_key_recording();
     bool finish(std::string* error);
 };
 
@@ -61,22 +71,23 @@ bool App::init(std::string* error) {
     desc.width = options.width;
     desc.height = options.height;
     desc.fullscreen = options.fullscreen;
-    desc.debug_context = settings.get_bool("gl.debug");
+    const Tunables& t = settings.values();
+    desc.debug_context = t.gl.debug;
+    desc.headless_api = options.headless_api;
     platform = options.headless ? create_headless_platform(desc, error) : create_window_platform(desc, error);
     if (!platform) return false;
-    if (settings.get_bool("gl.debug")) gl::enable_debug_output();
+    if (t.gl.debug) gl::enable_debug_output();
 
-    RendererDesc rd;
-    rd.shader_dir = paths.shaders();
-    rd.room = &world.room();
-    rd.settings = &settings;
+    RendererDesc rd = renderer_desc(t, paths.shaders(), world.room());
     rd.wait_for_counters = platform->headless();
-    overlay_allowed = settings.get_bool(platform->headless() ? "overlay.headless" : "overlay.enabled");
+    overlay_allowed = platform->headless() ? t.render.overlay_headless : t.render.overlay;
     rd.overlay = overlay_allowed;
     if (!renderer.init(rd, error)) return false;
     // The world (and its music) starts once the renderer is ready: a broken
     // shader fails before any music is analysed or played.
-    if (!world.init(settings, error)) return false;
+    if (!world.init(t, error)) return false;
+
+    if (!platform->headless()) panel.init(platform.get(), &settings);
 
     view.bodies.reserve(std::size_t(world.body_count()));
     view.overlay.help_lines = kKeyHelp;
@@ -88,25 +99,15 @@ bool App::init(std::string* error) {
     info.quality = quality_name(settings.quality());
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
+    info.context = platform->describe();
     info.gpu_time = renderer.has_gpu_time();
+    info.gpu_time_reason = renderer.gpu_time_reason();
     world.add_stats_sections(&info, &view);
-    info.sections.emplace_back("shadow", [this](JsonWriter& j) {
-        const ShadowStats& s = renderer.shadow_stats();
-        const double renders = s.renders ? double(s.renders) : 1.0;
-        j.value("enabled", settings.get_bool("shadow.enabled"))
-            .value("size", settings.get_int("shadow.size"))
-            .value("pcf", settings.get_int("shadow.pcf"))
-            .value("frames", (long long)s.frames)
-            .value("renders", (long long)s.renders)
-            .value("cached", (long long)s.cached)
-            .value("nothing_visible", (long long)s.nothing_visible)
-            .value("casters_drawn", s.casters_drawn / renders)
-            .value("casters_culled", s.casters_culled / renders)
-            .value("texel_mm", s.texel_mm / renders);
-    });
+    info.sections.emplace_back("shadow", [this](JsonWriter& j) { renderer.write_shadow_stats(j); });
+    info.sections.emplace_back("record", [this](JsonWriter& j) { recorder.write_stats(j); });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
-    return true;
+    return options.record_path.empty() || recorder.start(record_desc(options.record_path), last_seconds, error);
 }
 
 // The demo's own keys (the camera rig reads M, N and the movement keys).
@@ -114,16 +115,51 @@ void App::handle_keys() {
     const AppActions a = app_actions_from_input(input);
     if (a.toggle_fullscreen) platform->set_fullscreen(!platform->fullscreen());
     if (a.toggle_mouse) platform->set_mouse_captured(!platform->mouse_captured());
-    if (a.toggle_help) help_on = !help_on;
+    if (a.toggle_panel) panel.toggle();
+    if (a.toggle_help && panel.open()) panel.toggle_keys(); // the panel lists the keys itself
+    else if (a.toggle_help) help_on = !help_on;
     if (a.toggle_overlay) overlay_on = !overlay_on;
     if (a.screenshot) screenshot_requested = true;
+    if (a.toggle_recording) toggle_key_recording();
+}
+
+// What a recording starting now gets: the framebuffer's size, --fps, and
+// the music from the position heard now (the demo clock's start headless).
+record::RecordDesc App::record_desc(const std::string& target) const {
+    record::RecordDesc d;
+    d.target = target;
+    d.target_is_folder = is_directory(target);
+    d.width = platform->width();
+    d.height = platform->height();
+    d.fps = options.fps;
+    if (target == options.record_path) d.total_frames = options.frames;
+    d.real_time = !platform->headless();
+    const audio::Music& music = world.music();
+    if (music.has_track()) d.music = {demo_world_desc(options, paths).music_path, music.track_seconds(),
+                                      settings.values().music.loop};
+    d.silent_reason = options.no_music ? "--no-music" : "no music track could be read";
+    return d;
+}
+
+// F9: a video under a fresh name in the current folder, until F9 again.
+void App::toggle_key_recording() {
+    std::string error;
+    if (recorder.active()) {
+        if (recorder.stop(&error)) std::fprintf(stderr, "tribbles: video saved to %s\n", recorder.path().c_str());
+        else std::fprintf(stderr, "tribbles: %s\n", error.c_str());
+        return;
+    }
+    const std::string path = unused_screenshot_path(".", std::time(nullptr), ".mp4");
+    recording_from_key = recorder.start(record_desc(path), platform->seconds(), &error);
+    if (recording_from_key) std::fprintf(stderr, "tribbles: recording to %s (F9 stops)\n", path.c_str());
+    else std::fprintf(stderr, "tribbles: %s\n", error.c_str());
 }
 
 void App::update(double dt) {
     world.update(dt, input, platform->width(), platform->height(), &view);
 
     OverlayView& o = view.overlay;
-    o.visible = overlay_allowed && overlay_on;
+    o.visible = overlay_allowed && overlay_on && !panel.open(); // the panel shows all it shows
     o.help = help_on;
     o.frame_ms = frame_rate.ms;
     o.fps = frame_rate.fps;
@@ -133,6 +169,34 @@ void App::update(double dt) {
                           ? int(camera.follow().target_id) : -1;
     o.tribbles = int(view.bodies.size());
     o.mouse_captured = platform->headless() || platform->mouse_captured();
+    apply(panel.update(&world, o));
+}
+
+void App::apply(const PanelWork& work) {
+    if (work.rebuild_renderer) rebuild_renderer();
+    if (work.retune_world) world.retune(settings.values());
+    press_next_tribble = work.next_tribble;
+}
+
+// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
+// renderer from the changed settings; the old one goes on if that fails.
+void App::rebuild_renderer() {
+    overlay_allowed = settings.values().render.overlay; // the panel lives only in a window
+    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), world.room());
+    rd.wait_for_counters = platform->headless();
+    rd.overlay = overlay_allowed;
+    const double start = platform->seconds();
+    Renderer fresh;
+    std::string error;
+    if (fresh.init(rd, &error)) {
+        renderer = std::move(fresh);
+        char note[64];
+        std::snprintf(note, sizeof note, "renderer rebuilt in %.0f ms", (platform->seconds() - start) * 1000.0);
+        panel.set_renderer_status(note, false);
+    } else {
+        panel.set_renderer_status("rebuild failed, the old renderer goes on: " + error, true);
+    }
+    gl::drain_errors("renderer rebuild");
 }
 
 // F12: the frame just drawn (with its overlay), under a fresh name in the
@@ -148,26 +212,21 @@ void App::save_key_screenshot() {
 }
 
 bool App::frame_outputs(bool last_frame, std::string* error) {
-    const bool record = !options.record_dir.empty();
+    const bool record = recorder.active();
     // A window's back buffer is gone after present, so a window reads every
     // frame when a screenshot is wanted; OSMesa's buffer stays, read at the end.
     const bool want_screenshot = !options.screenshot.empty() && (last_frame || !platform->headless());
     if (!record && !want_screenshot) return true;
     if (!platform->read_pixels(&pixels)) return true; // minimised: nothing to read
-    if (record) {
-        char name[32];
-        std::snprintf(name, sizeof name, "/frame_%06llu.png", (unsigned long long)frame);
-        if (!write_png(options.record_dir + name, pixels, error)) return false;
-        if (options.frames) std::fprintf(stderr, "\rrecording frame %llu/%llu", (unsigned long long)frame + 1,
-                                         (unsigned long long)*options.frames);
-        else std::fprintf(stderr, "\rrecording frame %llu", (unsigned long long)frame + 1);
-        if (last_frame) std::fputc('\n', stderr);
+    if (record && !recorder.add_frame(pixels, platform->seconds(), error)) {
+        if (!recording_from_key) return false;
+        std::fprintf(stderr, "tribbles: %s; the recording stopped\n", error->c_str());
     }
     return true;
 }
 
 bool App::finish(std::string* error) {
-    if (!options.record_dir.empty() && frame > 0 && !options.frames) std::fputc('\n', stderr);
+    if (!recorder.stop(error)) return false; // the video's trailer: playable after Esc or SIGTERM too
     if (!options.screenshot.empty()) {
         if (platform->headless()) platform->read_pixels(&pixels);
         if (pixels.empty()) {
@@ -204,6 +263,8 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
     while (!options.frames || app.frame < *options.frames) {
         const double frame_start = app.platform->seconds();
         app.platform->poll(&app.input);
+        app.panel.filter_input(&app.input);
+        if (app.press_next_tribble) app.input.pressed.push_back(Key::N);
         if (app_actions_from_input(app.input).quit || quit_signal_received()) break;
         app.handle_keys();
 
@@ -220,7 +281,10 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
             continue;
         }
         RenderCounters counters;
+        app.renderer.set_shadow(settings.values().shadow); // shadow.* may change while running
+        app.renderer.set_pass_timing(app.panel.times_passes());
         app.renderer.draw(app.view, &counters);
+        app.panel.draw(); // after the scene, before outputs: F12 shows it
         gl::drain_errors("frame");
         const bool last = options.frames && app.frame + 1 == *options.frames;
         if (!app.frame_outputs(last, &error)) {
@@ -229,9 +293,11 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         }
         if (app.screenshot_requested) app.save_key_screenshot();
         app.platform->present();
-        app.stats.add_gpu(app.renderer.collect_counters());
-        const double frame_seconds = app.platform->seconds() - frame_start;
+        const gl::GpuFrameResult gpu = app.renderer.collect_counters();
+        app.stats.add_gpu(gpu);
+        const double frame_end = app.platform->seconds(), frame_seconds = frame_end - frame_start;
         app.stats.add_frame(frame_seconds * 1000.0, counters);
+        app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
         ++app.frame;
     }

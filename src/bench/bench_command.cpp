@@ -4,7 +4,7 @@
 
 #include <cstdio>
 
-#include "app/demo_world.h"
+#include "demo/demo_world.h"
 #include "audio/bench/music_bench.h"
 #include "bench/bench_report.h"
 #include "bench/perceptual.h"
@@ -56,6 +56,7 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     rd.music_path = demo_world_desc(options, paths).music_path;
     rd.assignments = options.assignments;
     rd.shader_dir = paths.shaders();
+    rd.headless_api = options.headless_api;
     rd.progress = frame_progress;
     if (butteraugli_available()) {
         rd.frames_dir = dir + "/frames";
@@ -74,14 +75,14 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     JsonWriter j;
     j.begin_object();
     write_render_bench(j, render);
-    if (settings.get_bool("bench.physics")) {
+    if (settings.values().bench.physics) {
         const PhysicsBenchResult physics = run_physics_bench(PhysicsBenchOptions{}, line_progress);
         std::printf("\n%s", format_physics_bench(physics).c_str());
         j.begin_object("physics");
         write_physics_bench(j, physics);
         j.end_object();
     }
-    if (settings.get_bool("bench.music")) {
+    if (settings.values().bench.music) {
         audio::MusicBenchDesc md;
         if (!rd.music_path.empty()) md.ogg_files.push_back(rd.music_path);
         md.work_dir = dir;

@@ -6,8 +6,7 @@
 #include <cmath>
 #include <memory>
 
-#include "app/demo_world.h"
-#include "app/tunables.h"
+#include "demo/demo_world.h"
 #include "bench/perceptual.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
@@ -17,12 +16,12 @@ namespace {
 
 // One renderer drawing the shared frames with its own settings.
 struct Contestant {
-    Settings settings;
+    Tunables tunables, preset;                  // the row's, and its preset's
     Renderer renderer;
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
     std::vector<double> ms, gpu_ms, fragments;
-    std::vector<PassTimes> passes;
+    std::vector<PassTimes> passes, gpu_passes;
     double draw_calls = 0, shells = 0;
 };
 
@@ -40,11 +39,8 @@ constexpr int kFurMaskDilation = 2;
 
 bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, Role role,
                      Contestant* c, std::string* error) {
-    if (!row_settings(spec, desc.assignments, &c->settings, error)) return false;
-    RendererDesc rd;
-    rd.shader_dir = desc.shader_dir;
-    rd.room = &room;
-    rd.settings = &c->settings;
+    if (!row_tunables(spec, desc.assignments, &c->tunables, error, &c->preset)) return false;
+    RendererDesc rd = renderer_desc(c->tunables, desc.shader_dir, room);
     rd.wait_for_counters = true;
     rd.overlay = role.overlay;
     rd.mark_coverage = role.coverage;
@@ -69,7 +65,8 @@ void draw_timed(Contestant& c, FrameView& view, Platform& platform, bool read_ba
     const gl::GpuFrameResult gpu = c.renderer.collect_counters();
     if (gpu.valid) {
         c.fragments.push_back(gpu.fragments);
-        if (c.renderer.has_gpu_time()) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_ms.push_back(gpu.gpu_ms);
+        if (gpu.timed) c.gpu_passes.push_back(gpu_pass_times(gpu));
     }
     c.draw_calls += counters.draw_calls;
     c.shells += counters.shells_drawn;
@@ -146,12 +143,14 @@ bool score_perceptual(const RenderBenchDesc& desc, std::vector<RowResult>* rows,
     return true;
 }
 
-bool make_world_settings(const RenderBenchDesc& desc, Settings* s, std::string* error) {
-    register_tunables(*s);
+// The world's tunables: the user's --set over the defaults.
+bool world_tunables(const RenderBenchDesc& desc, Tunables* out, std::string* error) {
+    Settings s;
     for (const std::string& a : desc.assignments)
-        if (!s->set_assignment(a, error)) return false;
+        if (!s.set_assignment(a, error)) return false;
+    *out = s.values();
     // Frames are far apart in time: let physics take every step between them.
-    s->override_value("physics.max_steps", 100);
+    out->physics.max_steps = 100;
     return true;
 }
 
@@ -167,26 +166,37 @@ bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& 
                  std::string* error) {
     const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
     BenchRowSpec shade_spec = specs[0];
-    shade_spec.set.push_back({"fur.shells", 32});
+    shade_spec.change = [reference = specs[0].change](Tunables& t) {
+        if (reference) reference(t);
+        t.fur.shells = 32;
+    };
     if (!make_contestant(high, desc, room, Role{true, false, false}, &x->passes, error) ||
         !make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
         !make_contestant(high, desc, room, Role{}, &x->cache_off, error) ||
         !make_contestant(shade_spec, desc, room, Role{false, false, true}, &x->shade, error))
         return false;
     x->passes.renderer.set_pass_timing(true);
-    x->cache_on.settings.override_value("shadow.cache", 1);
-    x->cache_off.settings.override_value("shadow.cache", 0);
+    x->cache_on.tunables.shadow.cache = true;
+    x->cache_on.renderer.set_shadow(x->cache_on.tunables.shadow);
+    x->cache_off.tunables.shadow.cache = false;
+    x->cache_off.renderer.set_shadow(x->cache_off.tunables.shadow);
     return true;
 }
 
+// The row's result: its timings and counts (its errors are added by the caller).
 RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
     RowResult r;
     r.spec = spec;
+    r.changed = tunable_differences(c.preset, c.tunables);
     r.ms = c.ms;
     r.gpu_ms = c.gpu_ms;
     r.fragments = c.fragments;
     r.ms_summary = summarize(c.ms);
-    if (!c.gpu_ms.empty()) r.gpu_ms_median = summarize(c.gpu_ms).median;
+    if (!c.gpu_ms.empty()) {
+        const Summary gpu = summarize(c.gpu_ms);
+        r.gpu_ms_median = gpu.median;
+        r.gpu_ms_p95 = gpu.p95;
+    }
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
@@ -201,6 +211,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     PlatformDesc pd;
     pd.width = desc.width;
     pd.height = desc.height;
+    pd.headless_api = desc.headless_api;
     std::unique_ptr<Platform> platform = create_headless_platform(pd, error);
     if (!platform) return false;
 
@@ -210,8 +221,8 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.camera = CameraMode::Flight;
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
-    Settings world_settings;
-    if (!make_world_settings(desc, &world_settings, error)) return false;
+    Tunables world_setup;
+    if (!world_tunables(desc, &world_setup, error)) return false;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
@@ -224,7 +235,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     if (!make_extras(specs, desc, world.room(), &extras, error)) return false;
     Contestant &passes = extras.passes, &cache_on = extras.cache_on, &cache_off = extras.cache_off,
                &shade = extras.shade;
-    if (!world.init(world_settings, error)) return false;
+    if (!world.init(world_setup, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
     out->width = desc.width;
@@ -235,10 +246,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
 
     std::vector<Contestant*> order;
     for (auto& r : rows) order.push_back(r.get());
-    order.push_back(&passes);
-    order.push_back(&cache_on);
-    order.push_back(&cache_off);
-    order.push_back(&shade);
+    order.insert(order.end(), {&passes, &cache_on, &cache_off, &shade});
     std::vector<ErrorSeries> errors(rows.size());
     PixelMask covered{desc.width, desc.height, {}};
     FrameView view, still;
@@ -270,6 +278,13 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     }
     if (!score_perceptual(desc, &out->rows, error)) return false;
     out->high_passes = median_passes(passes.passes);
+    // GPU passes from the high row itself: the pass-timed renderer's
+    // glFinish between passes would leave the GPU idle inside its stamps.
+    std::size_t high_row = 0;
+    while (specs[high_row].name != "high") ++high_row;
+    out->gpu_timed = rows[high_row]->renderer.has_gpu_time();
+    out->gpu_reason = rows[high_row]->renderer.gpu_time_reason();
+    if (!rows[high_row]->gpu_passes.empty()) out->high_passes_gpu = median_passes(rows[high_row]->gpu_passes);
     out->shadow_cache.ms_on = summarize(cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(cache_off.ms).median;
     out->shadow_cache.renders_on = cache_on.renderer.shadow_stats().renders;

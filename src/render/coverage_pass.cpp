@@ -6,23 +6,17 @@
 
 namespace tribbles {
 
-void CoverageMarks::begin() const {
+void CoverageMarks::clear(const gl::PassState& target) const {
     if (!enabled_) return;
-    glStencilMask(0xFF);
+    gl::apply(marking(target, false));
     glClearStencil(0);
     glClear(GL_STENCIL_BUFFER_BIT);
-    glEnable(GL_STENCIL_TEST);
-    // Every fragment that passes the depth test writes the reference value.
-    glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
-    mark(false);
 }
 
-void CoverageMarks::mark(bool tribble) const {
-    if (enabled_) glStencilFunc(GL_ALWAYS, tribble ? 1 : 0, 0xFF);
-}
-
-void CoverageMarks::end() const {
-    if (enabled_) glDisable(GL_STENCIL_TEST);
+gl::PassState CoverageMarks::marking(const gl::PassState& target, bool tribble) const {
+    gl::PassState s = target;
+    if (enabled_) s.stencil_mark = tribble ? 1 : 0;
+    return s;
 }
 
 void CoverageMarks::read(int width, int height, std::vector<std::uint8_t>* out) {

@@ -10,17 +10,19 @@
 #include <cstdint>
 #include <vector>
 
+#include "gfx/pass_state.h"
+
 namespace tribbles {
 
 class CoverageMarks {
 public:
     void set_enabled(bool on) { enabled_ = on; }
     bool enabled() const { return enabled_; }
-    // Around the main pass (the framebuffer bound, its stencil cleared by begin).
-    void begin() const;
-    void end() const;
-    // Before each pass: are its fragments a tribble's?
-    void mark(bool tribble) const;
+    // Clears the marks of `target` (its framebuffer bound) to 0.
+    void clear(const gl::PassState& target) const;
+    // `target` as a pass draws into it whose fragments are (or are not) a
+    // tribble's: with the stencil mark set when marking is on.
+    gl::PassState marking(const gl::PassState& target, bool tribble) const;
     // The marks of the frame just drawn, row 0 at the top: 1 a tribble, 0 not.
     static void read(int width, int height, std::vector<std::uint8_t>* out);
 

@@ -4,7 +4,6 @@
 
 #include <glm/common.hpp>
 
-#include "core/settings.h"
 #include "render/shadow_receiver.h"
 
 namespace tribbles {
@@ -17,31 +16,33 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     renderer_name_ = name ? reinterpret_cast<const char*>(name) : "unknown";
     wait_for_counters_ = desc.wait_for_counters;
     frame_uniforms_.init();
-    const bool software = renderer_name_.find("llvmpipe") != std::string::npos ||
-                          renderer_name_.find("softpipe") != std::string::npos;
-    counters_.init(software);
-    settings_ = desc.settings;
-    cores_first_ = settings_->get_bool("render.cores_first");
-    const ShadowSettings shadow = read_shadow_settings(*settings_);
-    std::vector<std::string> receiver = shadow_receiver_defines(shadow.enabled, shadow.pcf);
+    counters_.init(gl::current_timer_trust());
+    shadow_tunables_ = desc.shadow;
+    cores_first_ = desc.render.cores_first;
+    std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
     shadow_term_ = desc.shadow_term;
     if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
     coverage_.set_enabled(desc.mark_coverage);
-    if (!room_.init(desc.shader_dir, *desc.room, receiver, error)) return false;
-    FurPassDesc fur = fur_pass_desc_from(*desc.settings, desc.shader_dir);
+    if (!room_.init({desc.shader_dir, desc.room, receiver}, error)) return false;
+    FurPassDesc fur;
+    fur.shader_dir = desc.shader_dir;
+    fur.tunables = desc.fur;
+    fur.cull = desc.render.cull;
     fur.receiver_defines = receiver;
     if (!fur_.init(fur, error)) return false;
     // Bodies are the fur's opaque cores.
-    if (!bodies_.init(desc.shader_dir, fur.cull, fur.shape.core_fraction, receiver, error)) return false;
-    Aabb room_bounds{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
+    if (!bodies_.init({desc.shader_dir, desc.render.cull, fur.shape.core_fraction, receiver}, error)) return false;
+    ShadowPassDesc shadow;
+    shadow.room_bounds = Aabb{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
     for (const Box& b : desc.room->boxes()) {
-        room_bounds.min = glm::min(room_bounds.min, b.center - b.half_extents);
-        room_bounds.max = glm::max(room_bounds.max, b.center + b.half_extents);
+        shadow.room_bounds.min = glm::min(shadow.room_bounds.min, b.center - b.half_extents);
+        shadow.room_bounds.max = glm::max(shadow.room_bounds.max, b.center + b.half_extents);
     }
-    if (!shadow_.init(room_bounds, shadow, error)) return false;
-    if (!sky_.init(desc.shader_dir, error)) return false;
-    if (!marker_.init(desc.shader_dir, error)) return false;
-    if (desc.overlay && !overlay_.init(desc.shader_dir, error)) return false;
+    shadow.tunables = desc.shadow;
+    if (!shadow_.init(shadow, error)) return false;
+    if (!sky_.init({desc.shader_dir}, error)) return false;
+    if (!marker_.init({desc.shader_dir}, error)) return false;
+    if (desc.overlay && !overlay_.init({desc.shader_dir}, error)) return false;
     has_overlay_ = desc.overlay;
     return true;
 }
@@ -52,54 +53,68 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     frame_uniforms_.upload(view);
 
     // Shadow map first: every caster draws itself depth-only from the light.
-    if (shadow_.begin(view, read_shadow_settings(*settings_))) {
+    if (shadow_.begin(view, shadow_tunables_)) {
+        const gl::PassState& caster = shadow_.caster_state();
         const glm::mat4& light = shadow_.light_view_projection();
         int culled = 0;
-        const int drawn = bodies_.draw_depth(view, light, counters, &culled);
-        room_.draw_depth(light, counters);
-        fur_.draw_depth(view, light, counters);
+        const int drawn = bodies_.draw_depth(view, caster, light, counters, &culled);
+        room_.draw_depth(caster, light, counters);
+        fur_.draw_depth(view, caster, light, counters);
         shadow_.count_casters(drawn, culled);
         shadow_.end();
     }
     shadow_.bind_for_receivers();
     pass_times_.shadow_ms = clock.lap();
+    counters_.mark(); // GPU timestamps at the same boundaries as the CPU laps
 
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, view.width, view.height);
-    glDisable(GL_SCISSOR_TEST);
-    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
-    glDepthMask(GL_TRUE);
-    if (shadow_term_) glClearColor(1, 1, 1, 1);
+    // The main passes draw into the screen's framebuffer (0, or EGL's FBO); each starts from
+    // this state (depth tested and written, no blending, back faces culled).
+    const gl::PassState target = gl::target_state(gl::screen_framebuffer(), view.width, view.height);
+    gl::apply(target);
+    if (shadow_term_) glClearColor(1, 1, 1, 1); // surfaces no shadow map lights read as lit
     else glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    coverage_.begin();
+    coverage_.clear(target);
+    // With coverage marks on, tribbles' fragments mark 1 and the rest 0.
+    const gl::PassState tribble = coverage_.marking(target, true), other = coverage_.marking(target, false);
 
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
-    coverage_.mark(true);
-    if (cores_first_) bodies_.draw(view, counters);
-    coverage_.mark(false);
-    room_.draw(counters);
-    coverage_.mark(true);
-    if (!cores_first_) bodies_.draw(view, counters);
-    coverage_.mark(false);
+    if (cores_first_) bodies_.draw(view, tribble, counters);
+    room_.draw(other, counters);
+    if (!cores_first_) bodies_.draw(view, tribble, counters);
     if (!shadow_term_) {
-        sky_.draw(counters); // where nothing opaque was drawn
-        marker_.draw(view, counters);
+        sky_.draw(other, counters); // where nothing opaque was drawn
+        marker_.draw(view, other, counters);
     }
     pass_times_.opaque_ms = clock.lap();
+    counters_.mark();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
-    coverage_.mark(true);
-    fur_.prepare(view);
-    fur_.draw(counters);
-    coverage_.end();
+    fur_.draw(view, tribble, counters);
     pass_times_.fur_ms = clock.lap();
-    if (has_overlay_ && view.overlay.visible) overlay_.draw(view, counters);
+    counters_.mark();
+    if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);
     pass_times_.overlay_ms = clock.lap();
+    counters_.mark();
 
     counters_.end_frame();
+}
+
+void Renderer::write_shadow_stats(JsonWriter& j) const {
+    const ShadowStats& s = shadow_.stats();
+    const double renders = s.renders ? double(s.renders) : 1.0;
+    j.value("enabled", shadow_tunables_.enabled)
+        .value("size", shadow_tunables_.size)
+        .value("pcf", shadow_tunables_.pcf)
+        .value("frames", (long long)s.frames)
+        .value("renders", (long long)s.renders)
+        .value("cached", (long long)s.cached)
+        .value("nothing_visible", (long long)s.nothing_visible)
+        .value("casters_drawn", s.casters_drawn / renders)
+        .value("casters_culled", s.casters_culled / renders)
+        .value("texel_mm", s.texel_mm / renders);
 }
 
 gl::GpuFrameResult Renderer::collect_counters() { return counters_.collect(wait_for_counters_); }

@@ -5,7 +5,7 @@
 #include <glm/ext/matrix_clip_space.hpp>
 #include <glm/ext/matrix_transform.hpp>
 
-#include "app/tunables.h"
+#include "demo/demo_world.h"
 #include "core/image_compare.h"
 
 namespace tribbles::test {
@@ -18,7 +18,6 @@ void set_update_goldens(bool on) { g_update_goldens = on; }
 
 RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments, bool overlay)
     : width_(width), height_(height) {
-    register_tunables(settings_);
     for (const char* a : assignments)
         if (!settings_.set_assignment(a, &error_)) return;
     settings_.apply_quality(Quality::High);
@@ -27,10 +26,7 @@ RenderHarness::RenderHarness(int width, int height, std::initializer_list<const 
     desc.height = height;
     platform_ = create_headless_platform(desc, &error_);
     if (!platform_) return;
-    RendererDesc rd;
-    rd.shader_dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
-    rd.room = &room_;
-    rd.settings = &settings_;
+    RendererDesc rd = renderer_desc(settings_.values(), std::string(TRIBBLES_SOURCE_DIR) + "/shaders", room_);
     rd.wait_for_counters = true;
     rd.mark_coverage = true;
     rd.overlay = overlay;

@@ -1,0 +1,93 @@
+# Records a video headless and reads it back with ffprobe / ffmpeg: exactly
+# one video stream of the expected codec, frame count and rate, and (unless
+# AUDIO is empty) one audio stream of the expected codec and length whose
+# level is above silence.
+#   -DCOMMAND=<;-list, tribbles and its args> -DFILE=<the video>
+#   -DVIDEO=h264|vp9 -DFRAMES=<n> -DRATE=<30/1> [-DAUDIO=aac|opus -DSECONDS=<s>]
+find_program(FFPROBE ffprobe REQUIRED)
+find_program(FFMPEG ffmpeg REQUIRED)
+file(REMOVE "${FILE}")
+execute_process(COMMAND ${COMMAND} RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 600)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "tribbles exited ${rc}: ${err}")
+endif()
+execute_process(COMMAND ${FFPROBE} -v error -count_frames -show_streams -of json "${FILE}"
+  RESULT_VARIABLE rc OUTPUT_VARIABLE json ERROR_VARIABLE err)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "ffprobe refuses ${FILE}: ${err}")
+endif()
+string(JSON streams LENGTH "${json}" streams)
+set(expected_streams 1)
+if(AUDIO)
+  set(expected_streams 2)
+endif()
+if(NOT streams EQUAL expected_streams)
+  message(FATAL_ERROR "${FILE} has ${streams} streams, expected ${expected_streams}:\n${json}")
+endif()
+
+# "4.017" (seconds) as whole microseconds, in *out.
+function(to_microseconds text out)
+  if(NOT text MATCHES "^([0-9]+)(\\.([0-9]*))?$")
+    message(FATAL_ERROR "'${text}' is not a length in seconds")
+  endif()
+  string(SUBSTRING "${CMAKE_MATCH_3}000000" 0 6 fraction)
+  math(EXPR us "${CMAKE_MATCH_1} * 1000000 + 1${fraction} - 1000000")
+  set(${out} ${us} PARENT_SCOPE)
+endfunction()
+
+function(expect what actual wanted)
+  if(NOT "${actual}" STREQUAL "${wanted}")
+    message(FATAL_ERROR "${FILE}: ${what} is '${actual}', expected '${wanted}'")
+  endif()
+  message(STATUS "${what}: ${actual}")
+endfunction()
+
+math(EXPR last "${streams} - 1")
+foreach(i RANGE ${last})
+  string(JSON type GET "${json}" streams ${i} codec_type)
+  string(JSON codec GET "${json}" streams ${i} codec_name)
+  if(type STREQUAL "video")
+    expect("video codec" "${codec}" "${VIDEO}")
+    string(JSON frames GET "${json}" streams ${i} nb_read_frames)
+    expect("video frames" "${frames}" "${FRAMES}")
+    string(JSON rate GET "${json}" streams ${i} r_frame_rate)
+    expect("frame rate" "${rate}" "${RATE}")
+  elseif(type STREQUAL "audio")
+    expect("audio codec" "${codec}" "${AUDIO}")
+    # The stream's length where the container says it (MP4, with the
+    # encoder's priming cut by its edit list), else the decoded samples.
+    string(JSON duration ERROR_VARIABLE no_duration GET "${json}" streams ${i} duration)
+    if(no_duration OR NOT duration MATCHES "^[0-9.]+$")
+      string(JSON sample_rate GET "${json}" streams ${i} sample_rate)
+      execute_process(COMMAND ${FFPROBE} -v error -select_streams a -show_entries frame=nb_samples -of csv=p=0
+        "${FILE}" OUTPUT_VARIABLE counts)
+      string(REGEX MATCHALL "[0-9]+" counts "${counts}")
+      set(samples 0)
+      foreach(n IN LISTS counts)
+        math(EXPR samples "${samples} + ${n}")
+      endforeach()
+      math(EXPR duration_us "${samples} * 1000000 / ${sample_rate}")
+    else()
+      to_microseconds("${duration}" duration_us)
+    endif()
+    to_microseconds("${SECONDS}" wanted_us)
+    math(EXPR error_us "${duration_us} - ${wanted_us}")
+    message(STATUS "audio length: ${duration_us} us (${SECONDS} s wanted)")
+    if(error_us GREATER 50000 OR error_us LESS -50000)
+      message(FATAL_ERROR "${FILE}: the audio lasts ${duration_us} us, expected ${SECONDS} s +- 0.05 s")
+    endif()
+  endif()
+endforeach()
+
+if(AUDIO) # silence decodes to -91 dB; the default track averages about -27 dB
+  execute_process(COMMAND ${FFMPEG} -nostats -i "${FILE}" -map 0:a -af volumedetect -f null -
+    ERROR_VARIABLE level)
+  if(NOT level MATCHES "mean_volume: (-?[0-9.]+) dB")
+    message(FATAL_ERROR "no level measured for ${FILE}:\n${level}")
+  endif()
+  set(mean_db ${CMAKE_MATCH_1})
+  message(STATUS "audio mean level: ${mean_db} dB")
+  if(mean_db LESS -50)
+    message(FATAL_ERROR "${FILE}: the audio is silent (mean ${mean_db} dB)")
+  endif()
+endif()
