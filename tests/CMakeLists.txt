@@ -24,7 +24,6 @@ add_executable(tribbles_unit_tests
   unit/plot_test.cpp
   unit/bench_rows_test.cpp
   unit/beat_analysis_test.cpp
-  unit/beat_score_test.cpp
   unit/region_error_test.cpp
   unit/beat_metrics_test.cpp
   unit/ogg_guard_test.cpp

@@ -136,6 +136,8 @@ TEST(FurShells, BeatMakesTheTipsTremble) {
 TEST(FurLod, FollowsProjectedSize) {
     FurLodParams p;
     p.max_shells = 32;
+    p.min_shells = 3; // a low floor and 1 shell per pixel, so the far count is the curve's
+    p.shells_per_pixel = 1;
     const float depth = 0.12f, focal = 600;
     const float near = fur_shell_count(depth, 1.0f, focal, p), far = fur_shell_count(depth, 20.0f, focal, p);
     EXPECT_EQ(near, 32.0f);
