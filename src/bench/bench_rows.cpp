@@ -33,7 +33,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
              t.shadow.cache = false;
              t.render.cores_first = false;
          },
-         "high's image, one draw per shell, all tribbles, 32 shadow shells, room first"},
+         "high's image, one draw per shell, all tribbles at full shells, 32 shadow shells, room first"},
     };
     for (int shells : {4, 8, 16, 128})
         rows.push_back({"shells " + std::to_string(shells), RowGroup::Sweep, Q::High,
@@ -54,6 +54,12 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         "high with this PCF filter width"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
+        {"high as before", RowGroup::Saving, Q::High,
+         [](T& t) {
+             t.fur.lod_min_shells = 3;
+             t.fur.lod_shells_per_pixel = 1;
+         },
+         "high before the fur-region yardstick: LOD 1 shell per pixel down to 3"},
         {"high, no culling", RowGroup::Saving, Q::High, [](T& t) { t.render.cull = false; },
          "tribbles outside the view drawn too"},
         {"high, 32 shadow shells", RowGroup::Saving, Q::High, [](T& t) { t.fur.shadow_shells = 32; },

@@ -1,13 +1,13 @@
 #include "bench/render_bench.h"
 
 #include <algorithm>
+#include <cctype>
 #include <chrono>
 #include <cmath>
 #include <memory>
 
 #include "demo/demo_world.h"
-#include "core/image_compare.h"
-#include "core/ssim.h"
+#include "bench/perceptual.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
 
@@ -25,13 +25,27 @@ struct Contestant {
     double draw_calls = 0, shells = 0;
 };
 
-bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, bool overlay,
+// What a renderer is for besides its row: the reference marks the pixels
+// tribbles cover, a second reference draws the shadow term.
+struct Role {
+    bool overlay = false, coverage = false, shadow_term = false;
+};
+
+// Pixels whose shadow term is below this (of 255) are the shadow region:
+// under 0.98, so 8-bit rounding of fur blended over a lit surface stays out.
+constexpr int kShadowTermBelow = 250;
+// The fur region: the pixels a tribble covers, grown by this many pixels.
+constexpr int kFurMaskDilation = 2;
+
+bool make_contestant(const BenchRowSpec& spec, const RenderBenchDesc& desc, const Room& room, Role role,
                      Contestant* c, std::string* error) {
     if (!row_tunables(spec, desc.assignments, &c->tunables, error, &c->preset)) return false;
     RendererDesc rd = renderer_desc(c->tunables, desc.shader_dir, room);
     rd.wait_for_counters = true;
-    rd.overlay = overlay;
-    c->overlay = overlay;
+    rd.overlay = role.overlay;
+    rd.mark_coverage = role.coverage;
+    rd.shadow_term = role.shadow_term;
+    c->overlay = role.overlay;
     if (!c->renderer.init(rd, error)) {
         *error = spec.name + ": " + *error;
         return false;
@@ -76,10 +90,101 @@ PassTimes median_passes(const std::vector<PassTimes>& p) {
             median(&PassTimes::overlay_ms)};
 }
 
-// The row's result: its timings and counts, and its errors against the
-// reference frame by frame.
-RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, const std::vector<double>& psnr,
-                     const std::vector<double>& ssim, int frames) {
+std::string frame_png(const RenderBenchDesc& desc, const std::string& row, int frame) {
+    std::string name;
+    for (char ch : row) name += std::isalnum(static_cast<unsigned char>(ch)) ? ch : '_';
+    return desc.frames_dir + "/" + name + "_" + std::to_string(frame) + ".png";
+}
+
+int perceptual_step(int frames) { return std::max(1, (frames + kPerceptualFrames - 1) / kPerceptualFrames); }
+
+// The regions drawn over the reference for a reader to check: fur red,
+// shadow blue, both magenta; elsewhere the reference darkened.
+Image region_picture(const Image& reference, const PixelMask& fur, const PixelMask& shadow) {
+    Image out = reference;
+    for (std::size_t i = 0; i < fur.on.size(); ++i) {
+        std::uint8_t* p = &out.rgba[i * 4];
+        for (int c = 0; c < 3; ++c) p[c] = std::uint8_t(p[c] / 3);
+        if (fur.on[i]) p[0] = 255;
+        if (shadow.on[i]) p[2] = 255;
+    }
+    return out;
+}
+
+// Saves the reference's and the perceptual rows' images of frame f, and its regions.
+bool save_perceptual_frames(const RenderBenchDesc& desc, const std::vector<std::unique_ptr<Contestant>>& rows,
+                            const std::vector<BenchRowSpec>& specs, int f, const PixelMask& fur,
+                            const PixelMask& shadow, std::string* error) {
+    if (desc.frames_dir.empty() || f % perceptual_step(desc.frames) != 0) return true;
+    if (!write_png(frame_png(desc, "regions", f), region_picture(rows[0]->image, fur, shadow), error)) return false;
+    for (std::size_t i = 0; i < rows.size(); ++i)
+        if ((i == 0 || perceptual_row(specs[i])) && !write_png(frame_png(desc, specs[i].name, f), rows[i]->image, error))
+            return false;
+    return true;
+}
+
+// butteraugli on every saved pair of a perceptual row.
+bool score_perceptual(const RenderBenchDesc& desc, std::vector<RowResult>* rows, std::string* error) {
+    if (desc.frames_dir.empty()) return true;
+    for (RowResult& r : *rows) {
+        if (!perceptual_row(r.spec)) continue;
+        double sum = 0;
+        for (int f = 0; f < desc.frames; f += perceptual_step(desc.frames)) {
+            double score = 0;
+            if (!butteraugli_score(frame_png(desc, rows->front().spec.name, f), frame_png(desc, r.spec.name, f),
+                                   &score, error))
+                return false;
+            r.butteraugli_max = std::max(r.butteraugli_max, score);
+            sum += score;
+            ++r.butteraugli_frames;
+        }
+        r.butteraugli_mean = sum / std::max(r.butteraugli_frames, 1);
+    }
+    return true;
+}
+
+// The world's tunables: the user's --set over the defaults.
+bool world_tunables(const RenderBenchDesc& desc, Tunables* out, std::string* error) {
+    Settings s;
+    for (const std::string& a : desc.assignments)
+        if (!s.set_assignment(a, error)) return false;
+    *out = s.values();
+    // Frames are far apart in time: let physics take every step between them.
+    out->physics.max_steps = 100;
+    return true;
+}
+
+// Renderers that are not rows: `high` timed pass by pass with the overlay
+// shown, `high` with and without the shadow cache on a still frame, and the
+// reference's shadow term (its map and filter; 32 shells are plenty for
+// where the fur's shadow falls, at a quarter of the cost).
+struct Extras {
+    Contestant passes, cache_on, cache_off, shade;
+};
+
+bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& desc, const Room& room, Extras* x,
+                 std::string* error) {
+    const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
+    BenchRowSpec shade_spec = specs[0];
+    shade_spec.change = [reference = specs[0].change](Tunables& t) {
+        if (reference) reference(t);
+        t.fur.shells = 32;
+    };
+    if (!make_contestant(high, desc, room, Role{true, false, false}, &x->passes, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->cache_off, error) ||
+        !make_contestant(shade_spec, desc, room, Role{false, false, true}, &x->shade, error))
+        return false;
+    x->passes.renderer.set_pass_timing(true);
+    x->cache_on.tunables.shadow.cache = true;
+    x->cache_on.renderer.set_shadow(x->cache_on.tunables.shadow);
+    x->cache_off.tunables.shadow.cache = false;
+    x->cache_off.renderer.set_shadow(x->cache_off.tunables.shadow);
+    return true;
+}
+
+// The row's result: its timings and counts (its errors are added by the caller).
+RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
     RowResult r;
     r.spec = spec;
     r.changed = tunable_differences(c.preset, c.tunables);
@@ -95,16 +200,12 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, const std::v
     r.fragments_mean = mean_of(c.fragments);
     r.draw_calls = c.draw_calls / frames;
     r.shells = c.shells / frames;
-    r.psnr = psnr;
-    r.ssim = ssim;
-    r.psnr_min = *std::min_element(r.psnr.begin(), r.psnr.end());
-    r.psnr_mean = mean_of(r.psnr);
-    r.ssim_min = *std::min_element(r.ssim.begin(), r.ssim.end());
-    r.ssim_mean = mean_of(r.ssim);
     return r;
 }
 
 } // namespace
+
+bool perceptual_row(const BenchRowSpec& spec) { return spec.group == RowGroup::Preset || spec.name == "high, no fur"; }
 
 bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error) {
     PlatformDesc pd;
@@ -120,33 +221,21 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     wd.camera = CameraMode::Flight;
     wd.music_path = desc.music_path;
     DemoWorld world(wd);
-    Settings world_settings;
-    for (const std::string& a : desc.assignments)
-        if (!world_settings.set_assignment(a, error)) return false;
-    Tunables world_tunables = world_settings.values();
-    // Frames are far apart in time: let physics take every step between them.
-    world_tunables.physics.max_steps = 100;
+    Tunables world_setup;
+    if (!world_tunables(desc, &world_setup, error)) return false;
 
     const std::vector<BenchRowSpec> specs = bench_row_specs();
     std::vector<std::unique_ptr<Contestant>> rows;
     for (const BenchRowSpec& spec : specs) {
         rows.push_back(std::make_unique<Contestant>());
-        if (!make_contestant(spec, desc, world.room(), false, rows.back().get(), error)) return false;
+        if (!make_contestant(spec, desc, world.room(), Role{false, rows.size() == 1, false}, rows.back().get(), error))
+            return false;
     }
-    // Extra renderers that are not rows: `high` timed pass by pass with the
-    // overlay shown, and `high` with and without the shadow cache on a still frame.
-    const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
-    Contestant passes, cache_on, cache_off;
-    if (!make_contestant(high, desc, world.room(), true, &passes, error) ||
-        !make_contestant(high, desc, world.room(), false, &cache_on, error) ||
-        !make_contestant(high, desc, world.room(), false, &cache_off, error))
-        return false;
-    passes.renderer.set_pass_timing(true);
-    cache_on.tunables.shadow.cache = true;
-    cache_on.renderer.set_shadow(cache_on.tunables.shadow);
-    cache_off.tunables.shadow.cache = false;
-    cache_off.renderer.set_shadow(cache_off.tunables.shadow);
-    if (!world.init(world_tunables, error)) return false;
+    Extras extras;
+    if (!make_extras(specs, desc, world.room(), &extras, error)) return false;
+    Contestant &passes = extras.passes, &cache_on = extras.cache_on, &cache_off = extras.cache_off,
+               &shade = extras.shade;
+    if (!world.init(world_setup, error)) return false;
 
     out->renderer = rows[0]->renderer.gl_renderer();
     out->width = desc.width;
@@ -157,8 +246,9 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
 
     std::vector<Contestant*> order;
     for (auto& r : rows) order.push_back(r.get());
-    order.insert(order.end(), {&passes, &cache_on, &cache_off});
-    std::vector<std::vector<double>> psnr(rows.size()), similarity(rows.size());
+    order.insert(order.end(), {&passes, &cache_on, &cache_off, &shade});
+    std::vector<ErrorSeries> errors(rows.size());
+    PixelMask covered{desc.width, desc.height, {}};
     FrameView view, still;
     const InputFrame no_input;
     for (int f = 0; f < desc.frames; ++f) {
@@ -168,23 +258,30 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
             Contestant& c = *order[(k + std::size_t(f)) % order.size()];
             const bool still_frame = &c == &cache_on || &c == &cache_off;
             draw_timed(c, still_frame ? still : view, *platform, !still_frame && &c != &passes);
+            if (&c == rows[0].get()) c.renderer.read_coverage(desc.width, desc.height, &covered.on);
         }
-        for (std::size_t i = 0; i < rows.size(); ++i) {
-            const double p = compare_images(rows[0]->image, rows[i]->image, 8).psnr_db;
-            psnr[i].push_back(std::isfinite(p) ? std::min(p, kPsnrIdentical) : kPsnrIdentical);
-            similarity[i].push_back(i == 0 ? 1.0 : ssim(rows[0]->image, rows[i]->image));
-        }
+        // Every row against the reference, the reference too (exact: computed, not assumed).
+        const PixelMask fur = dilate(covered, kFurMaskDilation);
+        const PixelMask shadow = shadow_region(shade.image, kShadowTermBelow);
+        for (std::size_t i = 0; i < rows.size(); ++i)
+            errors[i].add(frame_error(rows[0]->image, rows[i]->image, fur, shadow));
+        if (!save_perceptual_frames(desc, rows, specs, f, fur, shadow, error)) return false;
         if (desc.progress) desc.progress(f + 1, desc.frames);
     }
 
     out->rows.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i)
-        out->rows.push_back(finish_row(specs[i], *rows[i], psnr[i], similarity[i], desc.frames));
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        RowResult r = finish_row(specs[i], *rows[i], desc.frames);
+        r.error = errors[i];
+        r.err = summarize_errors(errors[i]);
+        out->rows.push_back(std::move(r));
+    }
+    if (!score_perceptual(desc, &out->rows, error)) return false;
     out->high_passes = median_passes(passes.passes);
     // GPU passes from the high row itself: the pass-timed renderer's
     // glFinish between passes would leave the GPU idle inside its stamps.
     std::size_t high_row = 0;
-    while (specs[high_row].name != high.name) ++high_row;
+    while (specs[high_row].name != "high") ++high_row;
     out->gpu_timed = rows[high_row]->renderer.has_gpu_time();
     out->gpu_reason = rows[high_row]->renderer.gpu_time_reason();
     if (!rows[high_row]->gpu_passes.empty()) out->high_passes_gpu = median_passes(rows[high_row]->gpu_passes);

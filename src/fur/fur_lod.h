@@ -12,7 +12,7 @@ namespace tribbles {
 struct FurLodParams {
     bool enabled = FurTunables{}.lod;                        // fur.lod
     float max_shells = float(FurTunables{}.shells);          // fur.shells
-    float min_shells = 3;                                    // even a speck keeps some depth
+    float min_shells = float(FurTunables{}.lod_min_shells);  // fur.lod_min_shells: even a speck keeps some depth
     float shells_per_pixel = FurTunables{}.lod_shells_per_pixel; // fur.lod_shells_per_pixel: per pixel of projected fur depth
 };
 

@@ -12,9 +12,14 @@ const TunableTable<FurTunables>& fur_tunable_table() {
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {&T::lod,                  "fur.lod",                0,   1,   {1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},
-        {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  0.75, 4},
+        // Presets chosen on the fur-region error (docs/bench.md): the worst
+        // frames are far crowds at the fewest shells, so the floor matters
+        // more than shells per pixel.
+        {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {1,    2,    128},
+        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {6,    8,    3},
+         "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
+        {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
         {&T::instanced,            "fur.instanced",          0,   1,   {1,    1,    1},
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},

@@ -10,7 +10,8 @@ struct FurTunables {
     bool enabled = true;              // fur.enabled: draw shells at all
     int shells = 32;                  // fur.shells: shells per tribble at full detail
     bool lod = true;                  // fur.lod: fewer shells for smaller tribbles
-    float lod_shells_per_pixel = 1;   // fur.lod_shells_per_pixel
+    float lod_shells_per_pixel = 2;   // fur.lod_shells_per_pixel
+    int lod_min_shells = 12;          // fur.lod_min_shells: the fewest shells LOD gives a tribble
     int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths

@@ -1,6 +1,7 @@
 // The GL state a pass draws with, as a value: which framebuffer and viewport,
 // how depth is tested and written, how colour blends, which faces are culled,
-// whether colour is written and whether depth is offset. Every pass applies
+// whether colour is written, whether depth is offset and whether fragments
+// mark the stencil. Every pass applies
 // its own at the start, so none depends on what the one before it left.
 #pragma once
 #include "gfx/gl.h"
@@ -26,6 +27,10 @@ struct PassState {
     bool color_write = true;
     bool depth_offset = false;         // glPolygonOffset(offset_factor, offset_units) on filled faces
     float offset_factor = 0, offset_units = 0;
+    // >= 0: every fragment that passes the depth test writes this value into
+    // the stencil (the benchmark's coverage marks, render/coverage_pass.h);
+    // -1: the stencil test is off.
+    int stencil_mark = -1;
 };
 
 // The state to draw into framebuffer `fbo` of width x height with: depth

@@ -25,6 +25,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     lod_.enabled = desc.tunables.lod;
     lod_.max_shells = float(desc.tunables.shells);
     lod_.shells_per_pixel = desc.tunables.lod_shells_per_pixel;
+    lod_.min_shells = float(desc.tunables.lod_min_shells);
     bend_.tremble = desc.tunables.tremble;
     program_ = gl::build_program({desc.shader_dir, "fur", desc.receiver_defines}, error);
     if (!program_) return false;

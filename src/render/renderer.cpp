@@ -19,7 +19,10 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     counters_.init(gl::current_timer_trust());
     shadow_tunables_ = desc.shadow;
     cores_first_ = desc.render.cores_first;
-    const std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
+    std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
+    shadow_term_ = desc.shadow_term;
+    if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
+    coverage_.set_enabled(desc.mark_coverage);
     if (!room_.init({desc.shader_dir, desc.room, receiver}, error)) return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;
@@ -68,22 +71,28 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // this state (depth tested and written, no blending, back faces culled).
     const gl::PassState target = gl::target_state(gl::screen_framebuffer(), view.width, view.height);
     gl::apply(target);
-    glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
+    if (shadow_term_) glClearColor(1, 1, 1, 1); // surfaces no shadow map lights read as lit
+    else glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    coverage_.clear(target);
+    // With coverage marks on, tribbles' fragments mark 1 and the rest 0.
+    const gl::PassState tribble = coverage_.marking(target, true), other = coverage_.marking(target, false);
 
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
-    if (cores_first_) bodies_.draw(view, target, counters);
-    room_.draw(target, counters);
-    if (!cores_first_) bodies_.draw(view, target, counters);
-    sky_.draw(target, counters); // where nothing opaque was drawn
-    marker_.draw(view, target, counters);
+    if (cores_first_) bodies_.draw(view, tribble, counters);
+    room_.draw(other, counters);
+    if (!cores_first_) bodies_.draw(view, tribble, counters);
+    if (!shadow_term_) {
+        sky_.draw(other, counters); // where nothing opaque was drawn
+        marker_.draw(view, other, counters);
+    }
     pass_times_.opaque_ms = clock.lap();
     counters_.mark();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
-    fur_.draw(view, target, counters);
+    fur_.draw(view, tribble, counters);
     pass_times_.fur_ms = clock.lap();
     counters_.mark();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);

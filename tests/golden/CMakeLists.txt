@@ -11,9 +11,10 @@ set(GOLDEN_OUT ${TEST_OUT}/golden)
 file(MAKE_DIRECTORY ${GOLDEN_OUT})
 add_custom_target(update-goldens COMMENT "Rewriting tests/golden/*.png")
 add_dependencies(update-goldens tribbles render_tests)
-# The in-process renders (tests/render) rewrite theirs when asked through the environment.
+# The in-process renders (tests/render) rewrite theirs when given
+# --update-goldens, which only this target passes.
 add_custom_command(TARGET update-goldens POST_BUILD
-  COMMAND ${CMAKE_COMMAND} -E env TRIBBLES_UPDATE_GOLDENS=1 $<TARGET_FILE:render_tests> VERBATIM)
+  COMMAND $<TARGET_FILE:render_tests> --update-goldens VERBATIM)
 
 function(golden_test name)
   # Arguments travel "|"-joined: a ;-list would be split by add_custom_command.
@@ -34,6 +35,17 @@ endfunction()
 
 golden_test(first_scene --size 320x180 --frames 30 --seed 1)
 golden_test(first_scene_crowd --size 256x144 --frames 90 --seed 7 --tribbles 60)
+# Every preset (first_scene is high), the follow camera and one full-size
+# frame; the reference costs seconds a frame, so it takes 4 frames of 1/4 s.
+golden_test(quality_low --size 320x180 --frames 30 --seed 1 --quality low)
+golden_test(quality_medium --size 320x180 --frames 30 --seed 1 --quality medium)
+golden_test(quality_reference --size 320x180 --frames 4 --fps 4 --seed 1 --quality reference)
+golden_test(camera_follow --size 320x180 --frames 60 --seed 1 --camera follow)
+golden_test(flight_1280x720 --size 1280x720 --frames 8 --fps 2 --seed 2 --camera flight)
+# No two goldens show the same pixels (fur_beat0 once repeated fur_rest).
+add_test(NAME golden.all_distinct COMMAND ${CMAKE_COMMAND} -DIMAGE_TOOL=$<TARGET_FILE:image_tool>
+  -DGOLDEN_DIR=${GOLDEN_DIR} -P ${GOLDEN_DIR}/all_distinct.cmake)
+set_tests_properties(golden.all_distinct PROPERTIES LABELS golden)
 # The room under a pinned light (light.pin: the path is ignored): straight
 # overhead, an evening sun, and grazing at 6 degrees.
 golden_test(light_zenith --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=0 --set light.elevation=90)
@@ -120,7 +132,7 @@ add_test(NAME golden.overlay_headless.render COMMAND ${CMAKE_COMMAND} -DTRIBBLES
   "-DARGS=--size;320x180;--frames;30;--set;overlay.headless=1;--screenshot;${GOLDEN_OUT}/overlay_on.png"
   -DOUT=${GOLDEN_OUT}/overlay.json "-DEXPECT=gl_errors=^0$;render.draw_calls>2" -P ${GOLDEN_DIR}/check_stats.cmake)
 add_test(NAME golden.overlay_headless_draws
-  COMMAND sh -c "! '$<TARGET_FILE:image_tool>' identical '${GOLDEN_OUT}/repeat_a.png' '${GOLDEN_OUT}/overlay_on.png'")
+  COMMAND image_tool differ ${GOLDEN_OUT}/repeat_a.png ${GOLDEN_OUT}/overlay_on.png)
 set_tests_properties(golden.overlay_headless.render PROPERTIES FIXTURES_SETUP overlay_frame LABELS golden)
 set_tests_properties(golden.overlay_headless_draws PROPERTIES FIXTURES_REQUIRED "overlay_frame;repeat_frames"
   LABELS golden)
@@ -134,20 +146,35 @@ add_test(NAME golden.fur_lod_draws_fewer_shells COMMAND ${CMAKE_COMMAND} -DTRIBB
 set_tests_properties(golden.fur_lod_draws_fewer_shells PROPERTIES LABELS golden)
 
 # Music moves the fur: ten seconds into the default track (virtual clock at
-# 10 fps), a close follow view differs from the same run without music, and
-# two runs with music give identical pixels.
-set(music_args --headless --camera follow --size 256x144 --fps 10 --frames 100)
-add_test(NAME golden.music_fur.render_a COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_a.png)
-add_test(NAME golden.music_fur.render_b COMMAND ${TRIBBLES_EXE} ${music_args} --screenshot ${GOLDEN_OUT}/music_b.png)
-add_test(NAME golden.music_fur.render_silent COMMAND ${TRIBBLES_EXE} ${music_args} --no-music
-  --screenshot ${GOLDEN_OUT}/music_silent.png)
+# 10 fps, a beat of 0.2), a close follow view differs from the same run
+# without music, and two runs with music give identical pixels. The music
+# also makes tribbles jump harder, which alone would change the frame, so
+# every run has physics.beat_boost=0, and with the fur off the music changes
+# no pixel at all: what differs is the fur. With it on, at least 1% of the
+# pixels change by more than 2/255 (1.96% measured; 0 without the tremble).
+set(music_args --headless --camera follow --size 256x144 --fps 10 --frames 100 --set physics.beat_boost=0)
+set(music_renders)
+foreach(run a b silent bare bare_silent)
+  set(extra)
+  if(run MATCHES "silent")
+    list(APPEND extra --no-music)
+  endif()
+  if(run MATCHES "bare")
+    list(APPEND extra --set fur.enabled=0)
+  endif()
+  add_test(NAME golden.music_fur.render_${run} COMMAND ${TRIBBLES_EXE} ${music_args} ${extra}
+    --screenshot ${GOLDEN_OUT}/music_${run}.png)
+  list(APPEND music_renders golden.music_fur.render_${run})
+endforeach()
 add_test(NAME golden.music_fur_is_reproducible COMMAND image_tool identical ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_b.png)
-add_test(NAME golden.music_moves_the_fur COMMAND image_tool differ ${GOLDEN_OUT}/music_a.png ${GOLDEN_OUT}/music_silent.png)
-set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
-  PROPERTIES FIXTURES_SETUP music_frames ENVIRONMENT TRIBBLES_CACHE_DIR=${TEST_OUT}/cache)
-set_tests_properties(golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES FIXTURES_REQUIRED music_frames)
-set_tests_properties(golden.music_fur.render_a golden.music_fur.render_b golden.music_fur.render_silent
-  golden.music_fur_is_reproducible golden.music_moves_the_fur PROPERTIES LABELS "golden;music")
+add_test(NAME golden.music_moves_the_fur COMMAND image_tool differ ${GOLDEN_OUT}/music_a.png
+  ${GOLDEN_OUT}/music_silent.png 0.01 2)
+add_test(NAME golden.music_moves_only_the_fur COMMAND image_tool identical ${GOLDEN_OUT}/music_bare.png
+  ${GOLDEN_OUT}/music_bare_silent.png)
+set(music_checks golden.music_fur_is_reproducible golden.music_moves_the_fur golden.music_moves_only_the_fur)
+set_tests_properties(${music_renders} PROPERTIES FIXTURES_SETUP music_frames ENVIRONMENT TRIBBLES_CACHE_DIR=${TEST_OUT}/cache)
+set_tests_properties(${music_checks} PROPERTIES FIXTURES_REQUIRED music_frames)
+set_tests_properties(${music_renders} ${music_checks} PROPERTIES LABELS "golden;music")
 
 # Physics through the demo's command line (issue 3, "What it must show"):
 # 200 tribbles for two simulated minutes and 1000 for ten seconds, headless,
