@@ -4,5 +4,6 @@ add_library(tribbles_app STATIC
   quit_signal.cpp
   controls.cpp
   panel_host.cpp
+  auto_host.cpp
   app.cpp)
 target_link_libraries(tribbles_app PUBLIC tribbles_demo tribbles_platform tribbles_record tribbles_ui)

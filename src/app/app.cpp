@@ -11,6 +11,7 @@
 #include <ctime>
 #include <memory>
 
+#include "app/auto_host.h"
 #include "app/controls.h"
 #include "app/panel_host.h"
 #include "demo/demo_world.h"
@@ -37,6 +38,7 @@ struct App {
     DemoWorld world;
     Renderer renderer;
     PanelHost panel;            // F2; never created headless
+    AutoHost auto_quality;      // --quality auto and the render scale
     InputFrame input;
     FrameView view;
     RunStats stats;
@@ -58,6 +60,7 @@ struct App {
     void handle_keys();
     void update(double dt);
     void apply(const PanelWork& work);
+    RendererDesc renderer_desc_now();
     void rebuild_renderer();
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
@@ -78,11 +81,8 @@ bool App::init(std::string* error) {
     if (!platform) return false;
     if (t.gl.debug) gl::enable_debug_output();
 
-    RendererDesc rd = renderer_desc(t, paths.shaders(), world.room());
-    rd.wait_for_counters = platform->headless();
-    overlay_allowed = platform->headless() ? t.render.overlay_headless : t.render.overlay;
-    rd.overlay = overlay_allowed;
-    if (!renderer.init(rd, error)) return false;
+    auto_quality.init(auto_quality_on(options), platform->headless(), &settings);
+    if (!renderer.init(renderer_desc_now(), error)) return false;
     // The world (and its music) starts once the renderer is ready: a broken
     // shader fails before any music is analysed or played.
     if (!world.init(t, error)) return false;
@@ -96,7 +96,7 @@ bool App::init(std::string* error) {
     info.width = options.width;
     info.height = options.height;
     info.seed = options.seed;
-    info.quality = quality_name(settings.quality());
+    info.quality = auto_quality.on() ? "auto" : quality_name(settings.quality());
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
     info.context = platform->describe();
@@ -104,6 +104,7 @@ bool App::init(std::string* error) {
     info.gpu_time_reason = renderer.gpu_time_reason();
     world.add_stats_sections(&info, &view);
     info.sections.emplace_back("shadow", [this](JsonWriter& j) { renderer.write_shadow_stats(j); });
+    info.sections.emplace_back("auto", [this](JsonWriter& j) { auto_quality.write_stats(j); });
     info.sections.emplace_back("record", [this](JsonWriter& j) { recorder.write_stats(j); });
     last_seconds = platform->seconds();
     gl::drain_errors("initialisation");
@@ -169,22 +170,32 @@ void App::update(double dt) {
                           ? int(camera.follow().target_id) : -1;
     o.tribbles = int(view.bodies.size());
     o.mouse_captured = platform->headless() || platform->mouse_captured();
+    auto_quality.fill_overlay(&o);
     apply(panel.update(&world, o));
 }
 
 void App::apply(const PanelWork& work) {
-    if (work.rebuild_renderer) rebuild_renderer();
+    const bool auto_moved = work.auto_quality >= 0 && auto_quality.set_on(work.auto_quality == 1);
+    if (work.rebuild_renderer || auto_moved) rebuild_renderer();
     if (work.retune_world) world.retune(settings.values());
     press_next_tribble = work.next_tribble;
 }
 
-// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
-// renderer from the changed settings; the old one goes on if that fails.
-void App::rebuild_renderer() {
-    overlay_allowed = settings.values().render.overlay; // the panel lives only in a window
-    RendererDesc rd = renderer_desc(settings.values(), paths.shaders(), world.room());
+// The renderer the settings ask for now (sets overlay_allowed).
+RendererDesc App::renderer_desc_now() {
+    const Tunables& t = settings.values();
+    RendererDesc rd = renderer_desc(t, paths.shaders(), world.room());
     rd.wait_for_counters = platform->headless();
+    overlay_allowed = platform->headless() ? t.render.overlay_headless : t.render.overlay;
     rd.overlay = overlay_allowed;
+    return rd;
+}
+
+// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
+// renderer from the changed settings (the panel, or auto's preset); the old
+// one goes on if that fails.
+void App::rebuild_renderer() {
+    const RendererDesc rd = renderer_desc_now();
     const double start = platform->seconds();
     Renderer fresh;
     std::string error;
@@ -283,7 +294,7 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         RenderCounters counters;
         app.renderer.set_shadow(settings.values().shadow); // shadow.* may change while running
         app.renderer.set_pass_timing(app.panel.times_passes());
-        app.renderer.draw(app.view, &counters);
+        app.auto_quality.draw(app.renderer, app.view, &counters);
         app.panel.draw(); // after the scene, before outputs: F12 shows it
         gl::drain_errors("frame");
         const bool last = options.frames && app.frame + 1 == *options.frames;
@@ -299,6 +310,7 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
         app.stats.add_frame(frame_seconds * 1000.0, counters);
         app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
+        if (app.auto_quality.add_frame(frame_seconds * 1000.0, dt, gpu)) app.rebuild_renderer(); // auto moved the preset
         ++app.frame;
     }
     if (!failed && !app.finish(&error)) failed = true;

@@ -55,11 +55,13 @@ PanelWork PanelHost::update(DemoWorld* world, const OverlayView& overlay) {
     f.renderer_status = renderer_status_;
     f.renderer_failed = renderer_failed_;
 
+    tunables_->refresh(); // auto may have moved the preset and render.scale
     layer_.begin_frame();
     const PanelRequests asked = build_tweak_panel(f, tunables_.get(), &state_);
     layer_.end_frame();
     if (asked.switch_camera) world->request_camera_mode(asked.camera);
     work.next_tribble = asked.next_tribble;
+    work.auto_quality = asked.auto_quality;
     // A slider being dragged changes the value every frame: rebuild once it is let go.
     if (!ImguiLayer::any_item_active()) {
         const TunableView::Pending p = tunables_->take_pending();

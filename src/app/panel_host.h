@@ -25,6 +25,7 @@ struct PanelWork {
     bool rebuild_renderer = false; // a tunable the renderer reads at init changed
     bool retune_world = false;     // a light or camera tunable changed
     bool next_tribble = false;     // as if N were pressed next frame
+    int auto_quality = -1;         // the quality combo: 1 auto on, 0 auto off, -1 unchanged
 };
 
 class PanelHost {

@@ -5,6 +5,8 @@ add_library(tribbles_demo STATIC
   options.cpp
   tunables.cpp
   run_stats.cpp
+  auto_tunables.cpp
+  auto_quality.cpp
   demo_world.cpp)
 target_include_directories(tribbles_demo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_demo PUBLIC

@@ -69,7 +69,12 @@ bool parse_options(int argc, const char* const* argv, Options* o, std::string* e
                     "a whole number from 0 to 18446744073709551615"}},
         {"--tribbles", {[&](const std::string& v) { return parse_unsigned(v, kMaxTribbles, &u) && (o->tribbles = int(u), true); },
                         "a count from 0 to 5000"}},
-        {"--quality", {[&](const std::string& v) { return parse_quality(v, &o->quality); }, "low, medium, high or reference"}},
+        {"--quality", {[&](const std::string& v) {
+                           o->quality_given = true;
+                           o->quality_auto = v == "auto";
+                           return o->quality_auto || parse_quality(v, &o->quality);
+                       },
+                       "auto, low, medium, high or reference"}},
         {"--set", {[&](const std::string& v) { return !v.empty() && (o->assignments.push_back(v), true); }, "NAME=VALUE"}},
         {"--music", {[&](const std::string& v) { return !v.empty() && (o->music = v, true); }, "a path to an OGG file"}},
         {"--camera", {[&](const std::string& v) {
@@ -157,7 +162,9 @@ Furry balls bouncing to music: shell fur, shadow maps, normal maps, Bullet.
   --size WxH             framebuffer size, each side 1..8192 (default 1280x720)
   --seed N               scene seed, 0..2^64-1 (default 1)
   --tribbles N           number of tribbles, 0..5000 (default 24)
-  --quality Q            low | medium | high | reference (default high)
+  --quality Q            auto | low | medium | high | reference (default: auto in a
+                         window, high headless; auto holds auto.fps by moving the
+                         render scale and the preset)
   --set NAME=VALUE       set one tunable (repeatable; wins over --quality)
   --list-settings        list every tunable with its default, range and presets
   --music PATH           play this OGG Vorbis file
@@ -178,5 +185,7 @@ F9 start / stop recording a video (H or F1: every key).
 Exit status: 0 success, 1 runtime failure, 2 bad command line.
 )";
 }
+
+bool auto_quality_on(const Options& o) { return o.quality_auto || (!o.quality_given && !o.headless && !o.bench); }
 
 } // namespace tribbles

@@ -22,7 +22,9 @@ struct Options {
     bool size_given = false;
     std::uint64_t seed = 1;
     int tribbles = 24;
-    Quality quality = Quality::High;
+    Quality quality = Quality::High;  // the preset (with auto: the one it starts from)
+    bool quality_given = false;       // --quality on the command line
+    bool quality_auto = false;        // --quality auto
     std::vector<std::string> assignments; // --set NAME=VALUE, in order
     std::string music;                    // empty: the default track
     bool no_music = false;
@@ -43,5 +45,9 @@ constexpr std::uint64_t kMaxFrames = 1000000000ull;
 bool parse_options(int argc, const char* const* argv, Options* out, std::string* error);
 
 std::string usage_text();
+
+// --quality auto is on: asked for, or a window without an explicit --quality
+// (headless runs and the benchmark stay on their fixed preset).
+bool auto_quality_on(const Options& o);
 
 } // namespace tribbles

@@ -38,6 +38,7 @@ Settings::Settings() {
     add_table("music", &Tunables::music, audio::music_tunable_table());
     add_table("gl", &Tunables::gl, gl_tunable_table());
     add_table("bench", &Tunables::bench, bench_tunable_table());
+    add_table("auto", &Tunables::auto_quality, auto_tunable_table());
 }
 
 void Settings::apply_quality(Quality q) {

@@ -16,6 +16,7 @@
 #include "audio/music.h"
 #include "camera/camera_rig.h"
 #include "core/tunable.h"
+#include "demo/auto_tunables.h"
 #include "fur/fur_tunables.h"
 #include "gfx/gl_debug.h"
 #include "light/light_path.h"
@@ -42,6 +43,7 @@ struct Tunables {
     audio::MusicTunables music;
     GlTunables gl;
     BenchTunables bench;
+    AutoTunables auto_quality; // auto.*, render.scale
 };
 
 class Settings {

@@ -10,6 +10,7 @@ add_library(tribbles_render STATIC
   fur_pass.cpp
   overlay_layout.cpp
   overlay_pass.cpp
+  scaled_target.cpp
   shadow_pass.cpp
   light_marker_pass.cpp
   sky_pass.cpp)

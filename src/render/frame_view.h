@@ -26,6 +26,9 @@ struct OverlayView {
     int follow_target = -1;        // id of the followed tribble; -1: none
     int tribbles = 0;
     bool mouse_captured = true;
+    bool auto_quality = false;     // --quality auto is on: the status shows its preset and scale
+    const char* preset = "";       // the preset drawn now
+    float render_scale = 1;        // the scene's size as a fraction of the window's
     const HelpLine* help_lines = nullptr;
     int help_count = 0;
 };

@@ -103,8 +103,14 @@ void format_status(const OverlayView& o, char* buf, int size) {
     char target[32] = "";
     if (o.follow_target >= 0) std::snprintf(target, sizeof target, " (tribble %d)", o.follow_target);
     const float ms = std::isfinite(o.frame_ms) ? o.frame_ms : 0.0f, fps = std::isfinite(o.fps) ? o.fps : 0.0f;
-    std::snprintf(buf, std::size_t(size), "%.1f ms  %.0f fps\ncamera: %s%s\ntribbles: %d\n%s\n", double(ms),
-                  double(fps), o.camera_mode ? o.camera_mode : "", target, o.tribbles,
+    // With --quality auto (or a render scale), what it draws now: "auto: medium at 70%".
+    char quality[64] = "";
+    const float scale = std::isfinite(o.render_scale) ? o.render_scale : 1.0f;
+    if (o.auto_quality || scale < 1.0f)
+        std::snprintf(quality, sizeof quality, "%s%s at %.0f%%\n", o.auto_quality ? "auto: " : "quality: ",
+                      o.preset ? o.preset : "", double(scale) * 100.0);
+    std::snprintf(buf, std::size_t(size), "%.1f ms  %.0f fps\ncamera: %s%s\ntribbles: %d\n%s%s\n", double(ms),
+                  double(fps), o.camera_mode ? o.camera_mode : "", target, o.tribbles, quality,
                   o.mouse_captured ? "H: help  F2: panel  M: camera" : "mouse free: Tab or click to capture");
 }
 

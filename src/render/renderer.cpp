@@ -102,6 +102,11 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     counters_.end_frame();
 }
 
+void Renderer::draw_overlay(const FrameView& view, RenderCounters* counters) {
+    if (has_overlay_ && view.overlay.visible)
+        overlay_.draw(view, gl::target_state(gl::screen_framebuffer(), view.width, view.height), counters);
+}
+
 void Renderer::write_shadow_stats(JsonWriter& j) const {
     const ShadowStats& s = shadow_.stats();
     const double renders = s.renders ? double(s.renders) : 1.0;

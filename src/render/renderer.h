@@ -44,6 +44,9 @@ public:
     // The shadow knobs from the next frame on (benchmark rows, a tweak panel).
     void set_shadow(const ShadowTunables& shadow) { shadow_tunables_ = shadow; }
     void draw(const FrameView& view, RenderCounters* counters);
+    // The overlay alone, over what the screen's framebuffer holds: after a
+    // scene drawn at a render scale (overlay hidden) was upsampled to it.
+    void draw_overlay(const FrameView& view, RenderCounters* counters);
     // GPU counters of a finished frame (possibly a few frames old).
     gl::GpuFrameResult collect_counters();
     const char* gl_renderer() const { return renderer_name_.c_str(); }

@@ -23,6 +23,8 @@ constexpr EffectRule kEffectRules[] = {
     {"shadow.constant_bias", TunableEffect::Live},
     {"shadow.normal_bias", TunableEffect::Live},
     {"shadow.cache", TunableEffect::Live},
+    {"render.scale", TunableEffect::Live}, // the app reads it every frame (so does auto)
+    {"auto.fps", TunableEffect::Live},
     {"shadow.", TunableEffect::Renderer},
     {"fur.", TunableEffect::Renderer},
     {"cull.", TunableEffect::Renderer},
@@ -30,7 +32,7 @@ constexpr EffectRule kEffectRules[] = {
     {"overlay.enabled", TunableEffect::Renderer}, // the app re-reads it with the renderer
     {"light.", TunableEffect::World},
     {"camera.", TunableEffect::World},
-    {"", TunableEffect::Restart}, // physics world, music, gl.debug, overlay.headless, bench
+    {"", TunableEffect::Restart}, // physics world, music, gl.debug, overlay.headless, bench, auto's ladder
 };
 
 } // namespace

@@ -50,9 +50,9 @@ public:
         bool renderer = false, world = false;
     };
     Pending take_pending();
+    void refresh(); // rows_ from the registry (after a change made elsewhere: --quality auto)
 
 private:
-    void refresh(); // rows_ from the registry
     Settings* settings_;
     std::vector<TunableRow> rows_;
     Pending pending_;

@@ -57,12 +57,22 @@ void tunable_widget(TunableView* view, int i) {
     ImGui::PopID();
 }
 
-void quality_row(TunableView* view) {
-    int q = int(view->quality());
-    const char* names[kQualityCount];
+// The presets and, last, auto (which then moves the preset itself).
+void quality_row(const OverlayView* overlay, TunableView* view, PanelRequests* out) {
+    const bool auto_on = overlay && overlay->auto_quality;
+    int q = auto_on ? kQualityCount : int(view->quality());
+    const char* names[kQualityCount + 1];
     for (int i = 0; i < kQualityCount; ++i) names[i] = quality_name(Quality(i));
+    names[kQualityCount] = "auto";
     ImGui::SetNextItemWidth(140);
-    if (ImGui::Combo("quality", &q, names, kQualityCount)) view->set_quality(Quality(q));
+    if (ImGui::Combo("quality", &q, names, kQualityCount + 1)) {
+        if (q == kQualityCount) {
+            out->auto_quality = 1;
+        } else {
+            view->set_quality(Quality(q));
+            if (auto_on) out->auto_quality = 0;
+        }
+    }
     ImGui::SameLine();
     if (ImGui::Button("reset to preset")) view->reset_to_preset();
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("every tunable back to the %s preset (--set ones too)",
@@ -134,7 +144,9 @@ PanelRequests build_tweak_panel(const PanelFigures& f, TunableView* tunables, Pa
     ImGui::PushItemWidth(kPanelWidth * 0.5f);
     if (f.overlay) ImGui::Text("%.1f ms  %.0f fps   %s camera", double(f.overlay->frame_ms), double(f.overlay->fps),
                                f.overlay->camera_mode);
-    quality_row(tunables);
+    quality_row(f.overlay, tunables, &out);
+    if (f.overlay && f.overlay->auto_quality)
+        ImGui::Text("auto: %s at %.0f%% of the window", f.overlay->preset, double(f.overlay->render_scale) * 100.0);
     if (f.renderer_failed) ImGui::TextColored(ImVec4(1, 0.45f, 0.4f, 1), "%s", f.renderer_status.c_str());
     else ImGui::TextDisabled("%s", f.renderer_status.empty() ? "renderer as started" : f.renderer_status.c_str());
     if (f.history) {

@@ -36,6 +36,7 @@ struct PanelRequests {
     bool switch_camera = false;
     CameraMode camera = CameraMode::Free;
     bool next_tribble = false;
+    int auto_quality = -1; // the quality combo: 1 turned auto on, 0 off, -1 unchanged
 };
 
 // The panel's own state between frames.

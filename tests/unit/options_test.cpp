@@ -155,3 +155,24 @@ TEST(Options, MessagesStayOnOneLineWhateverTheInput) {
     expect_rejected({"--camera\n"}, "unknown option '--camera\\x0a'");
     expect_rejected({"--size", "3\n2"}, "'3\\x0a2'");
 }
+
+TEST(Options, QualityAutoIsTheWindowsDefaultAndAnyExplicitPresetPinsIt) {
+    struct Case {
+        std::initializer_list<const char*> args;
+        bool auto_on;
+    };
+    for (const Case& c : {Case{{}, true}, Case{{"--headless"}, false}, Case{{"--headless", "--quality", "auto"}, true},
+                          Case{{"--quality", "high"}, false}, Case{{"--quality", "low"}, false},
+                          Case{{"--quality", "auto", "--quality", "medium"}, false}, Case{{"--quality=auto"}, true},
+                          Case{{"--bench"}, false}}) {
+        Options o;
+        std::string error;
+        ASSERT_TRUE(parse(c.args, &o, &error)) << error;
+        EXPECT_EQ(auto_quality_on(o), c.auto_on) << (c.args.size() ? *c.args.begin() : "(none)") << " " << c.args.size();
+    }
+    Options o;
+    std::string error;
+    ASSERT_TRUE(parse({"--quality", "auto"}, &o, &error));
+    EXPECT_EQ(o.quality, Quality::High); // where auto starts
+    expect_rejected({"--quality", "Auto"}, "auto, low, medium, high or reference");
+}

@@ -137,6 +137,22 @@ TEST(OverlayLayout, StatusNamesTimeModeTargetCountAndMouse) {
     EXPECT_EQ(std::string(buf).find("nan"), std::string::npos);
 }
 
+TEST(OverlayLayout, StatusShowsAutosPresetAndScaleOnlyWhenAutoIsOn) {
+    char buf[256];
+    OverlayView o = shown();
+    o.preset = "medium";
+    o.render_scale = 1.0f;
+    format_status(o, buf, sizeof buf);
+    EXPECT_EQ(std::string(buf).find("medium"), std::string::npos) << buf; // the headless overlay is unchanged
+    o.auto_quality = true;
+    o.render_scale = 0.7f;
+    format_status(o, buf, sizeof buf);
+    EXPECT_NE(std::string(buf).find("auto: medium at 70%"), std::string::npos) << buf;
+    o.auto_quality = false; // a pinned render scale below 1 is said too
+    format_status(o, buf, sizeof buf);
+    EXPECT_NE(std::string(buf).find("quality: medium at 70%"), std::string::npos) << buf;
+}
+
 TEST(OverlayLayout, ScaleFollowsTheScreenHeight) {
     EXPECT_EQ(overlay_scale(180), 1);
     EXPECT_EQ(overlay_scale(360), 1);

@@ -1,0 +1,94 @@
+#include "app/auto_host.h"
+
+namespace tribbles {
+
+void AutoHost::init(bool on, bool headless, Settings* settings) {
+    settings_ = settings;
+    headless_ = headless;
+    const Settings::Entry* scale = settings->find("render.scale");
+    scale_pinned_ = scale && scale->explicitly_set;
+    set_on(on);
+}
+
+bool AutoHost::set_on(bool on) {
+    if (!on) {
+        controller_.reset();
+        return false;
+    }
+    const AutoTunables& t = settings_->values().auto_quality;
+    controller_.emplace(auto_ladder(t.min_scale, scale_pinned_ ? std::optional<float>(t.scale) : std::nullopt), t.fps);
+    start_ = controller_->current();
+    return apply_level();
+}
+
+float AutoHost::scale() const { return settings_->values().auto_quality.scale; }
+
+bool AutoHost::apply_level() {
+    const AutoLevel& l = controller_->current();
+    const bool preset_changed = l.preset != settings_->quality();
+    // apply_quality keeps what --set pinned and puts every other knob at the
+    // preset, render.scale included: the level's scale goes in after it.
+    if (preset_changed) settings_->apply_quality(l.preset);
+    if (!scale_pinned_) settings_->override_value("render.scale", l.scale);
+    return preset_changed;
+}
+
+void AutoHost::draw(Renderer& renderer, FrameView& view, RenderCounters* counters) {
+    const int width = view.width, height = view.height;
+    int w = width, h = height;
+    scaled_size(width, height, scale(), &w, &h);
+    if (w == width && h == height) {
+        renderer.draw(view, counters);
+        return;
+    }
+    const bool overlay = view.overlay.visible;
+    target_.begin(w, h);
+    view.width = w;
+    view.height = h;
+    view.overlay.visible = false;
+    renderer.draw(view, counters);
+    view.width = width;
+    view.height = height;
+    view.overlay.visible = overlay;
+    target_.resolve(width, height);
+    renderer.draw_overlay(view, counters);
+}
+
+bool AutoHost::add_frame(double frame_ms, double dt_s, const gl::GpuFrameResult& gpu) {
+    if (!controller_) return false;
+    controller_->set_target_fps(settings_->values().auto_quality.fps);
+    if (headless_) { // the model: fragments at auto.headless_fill million per second
+        if (!gpu.valid) return false;
+        frame_ms = gpu.fragments / (double(settings_->values().auto_quality.headless_fill) * 1000.0);
+    }
+    return controller_->add_frame(frame_ms, dt_s) && apply_level();
+}
+
+void AutoHost::fill_overlay(OverlayView* o) const {
+    o->auto_quality = on();
+    o->preset = quality_name(settings_->quality());
+    o->render_scale = scale();
+}
+
+void AutoHost::write_stats(JsonWriter& j) const {
+    j.value("enabled", on()).value("scale", double(scale())).value("preset", quality_name(settings_->quality()));
+    if (!controller_) return;
+    const AutoQuality::Report& r = controller_->report();
+    j.value("cost", headless_ ? "fragments" : "wall_clock")
+        .value("target_fps", controller_->target_fps())
+        .value("levels", controller_->level_count())
+        .value("level", controller_->level())
+        .value("start_preset", quality_name(start_.preset))
+        .value("start_scale", double(start_.scale))
+        .value("min_scale", double(r.min_scale_used))
+        .value("changes", r.changes)
+        .value("downs", r.downs)
+        .value("ups", r.ups)
+        .value("start_ms", r.start_ms)
+        .value("final_ms", r.final_ms);
+    j.begin_object("seconds_at");
+    for (int q = 0; q < kQualityCount; ++q) j.value(quality_name(Quality(q)), r.seconds_at[std::size_t(q)]);
+    j.end_object();
+}
+
+} // namespace tribbles

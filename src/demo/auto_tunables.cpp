@@ -1,0 +1,23 @@
+#include "demo/auto_tunables.h"
+
+namespace tribbles {
+
+const TunableTable<AutoTunables>& auto_tunable_table() {
+    using T = AutoTunables;
+    static const TunableTable<T> table = {
+        // member         name                  min    max    low   med   ref
+        {&T::fps,         "auto.fps",           5,     240,   {30,  30,   30},
+         "--quality auto: the frame rate it holds by moving the render scale and the preset"},
+        {&T::min_scale,   "auto.min_scale",     0.25,  1,     {0.5, 0.5,  0.5},
+         "--quality auto: the smallest render scale it goes to (1: it only moves the preset)"},
+        {&T::headless_fill, "auto.headless_fill", 1,   100000, {50, 50,   50},
+         "--headless --quality auto: a frame is taken to cost its fragments at this many million per second "
+         "(a model, so the run stays deterministic)"},
+        {&T::scale,       "render.scale",       0.25,  1,     {1,   1,    1},
+         "the scene's resolution as a fraction of the window's, upsampled with a linear filter (the overlay "
+         "stays sharp); --quality auto moves it unless it is --set"},
+    };
+    return table;
+}
+
+} // namespace tribbles
