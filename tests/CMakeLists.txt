@@ -228,6 +228,10 @@ if(XVFB AND XDOTOOL AND IMPORT)
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
   set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
     SKIP_RETURN_CODE 77)
+  add_test(NAME window.auto_quality
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/auto_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_auto)
+  set_tests_properties(window.auto_quality PROPERTIES LABELS "window;auto" TIMEOUT 300 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")
 endif()
