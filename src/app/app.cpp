@@ -96,7 +96,6 @@ bool App::init(std::string* error) {
     info.width = options.width;
     info.height = options.height;
     info.seed = options.seed;
-    info.quality = auto_quality.on() ? "auto" : quality_name(settings.quality());
     info.renderer = renderer.gl_renderer();
     info.platform = platform->name();
     info.context = platform->describe();
@@ -247,6 +246,7 @@ bool App::finish(std::string* error) {
         if (!write_png(options.screenshot, pixels, error)) return false;
     }
     if (!options.stats_path.empty()) {
+        info.quality = auto_quality.on() ? "auto" : quality_name(settings.quality()); // the panel may change it
         info.gl_errors = gl::error_count();
         const CameraRig& camera = world.camera();
         const CameraPose pose = camera.pose();

@@ -37,7 +37,8 @@ void ScaledTarget::resolve(int screen_width, int screen_height) {
     gl::set_screen_framebuffer(screen_);
     glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, screen_);
-    glDisable(GL_SCISSOR_TEST);
+    glDisable(GL_SCISSOR_TEST); // a blit obeys both
+    glColorMask(GL_TRUE, GL_TRUE, GL_TRUE, GL_TRUE);
     glBlitFramebuffer(0, 0, width_, height_, 0, 0, screen_width, screen_height, GL_COLOR_BUFFER_BIT, GL_LINEAR);
     glBindFramebuffer(GL_FRAMEBUFFER, screen_);
     screen_ = kNone;
