@@ -39,7 +39,7 @@ wait_drawn() {
 panel_block="20 40 360 520" scene_block="440 40 340 520"
 
 # --- session 1: open, look, close -----------------------------------------
-start_demo panel --tribbles 0 --set physics.scripted=0 --set light.pin=1
+start_demo panel --quality high --tribbles 0 --set physics.scripted=0 --set light.pin=1
 wait_drawn
 import -window root "$out/closed.png"
 xdotool key F2; sleep 1.5
@@ -66,7 +66,7 @@ cmake -DOUT="$out/panel.json" "-DEXPECT=platform=^window$;camera.yaw>0.3;camera.
 first_grab() {
   convert "$1" -crop 400x600+0+0 +repage txt:- | awk -F'[,:]' '/#3D85E0/{print $1, $2; exit}'
 }
-start_demo slider --set fur.lod=0 --set shadow.enabled=0 --tribbles 12
+start_demo slider --quality high --set fur.lod=0 --set shadow.enabled=0 --tribbles 12
 wait_drawn
 xdotool key F2
 grab_in() { # screenshot name: waits (up to 30 s) for a frame with a slider grab, sets grab_x, grab_y

@@ -23,7 +23,9 @@ trap 'kill $xvfb_pid 2>/dev/null || true' EXIT
 export DISPLAY=:$display
 
 printf '[general]\ndrivers=wave\n[wave]\nfile=%s\n' "$out/music.wav" > "$out/wave.conf"
-ALSOFT_CONF="$out/wave.conf" "$tribbles" --size 320x180 --frames 300 --set music.buffer_ms=250 --stats "$out/music.json" 2> "$out/music.err"
+# --quality high: auto's preset changes rebuild the renderer, a stall the
+# 250 ms buffer would not cover on a loaded machine.
+ALSOFT_CONF="$out/wave.conf" "$tribbles" --size 320x180 --frames 300 --quality high --set music.buffer_ms=250 --stats "$out/music.json" 2> "$out/music.err"
 [ ! -s "$out/music.err" ] || { echo "stderr not empty:"; cat "$out/music.err"; exit 1; }
 "$wav_level" "$out/music.wav" 0.02
 cmake -DOUT="$out/music.json" \

@@ -24,12 +24,12 @@ export DISPLAY=:$display
 
 fail() { echo "FAIL: $*"; exit 1; }
 
-# The demo runs at a fixed preset (--quality high) so what a test compares
-# does not move under it; a test of auto passes --quality auto (the later wins).
+# The demo runs as a user starts it (--quality auto, the window's default);
+# a test that compares pixels or shell counts across frames pins a preset.
 start_demo() { # name, extra args... (window size: $demo_size, default 640x360)
   local name=$1; shift
   rm -f "$out/$name.json"
-  (cd "$out" && exec "$tribbles" --no-music --size "${demo_size:-640x360}" --quality high --stats "$out/$name.json" "$@" 2>"$out/$name.err") &
+  (cd "$out" && exec "$tribbles" --no-music --size "${demo_size:-640x360}" --stats "$out/$name.json" "$@" 2>"$out/$name.err") &
   demo=$!
   window=$(timeout 30 xdotool search --sync --name '^Tribbles$' | head -1)
   [ -n "$window" ] || fail "no Tribbles window appeared"
