@@ -35,7 +35,8 @@ add_executable(tribbles_unit_tests
   unit/light_basis_test.cpp
   unit/shadow_frustum_test.cpp
   unit/sine_relief_test.cpp
-  unit/tweak_panel_test.cpp)
+  unit/tweak_panel_test.cpp
+  unit/auto_quality_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB
   tribbles::imgui)
 target_include_directories(tribbles_unit_tests PRIVATE tools)
@@ -226,6 +227,10 @@ if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.tweak_panel
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
   set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
+  add_test(NAME window.auto_quality
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/auto_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_auto)
+  set_tests_properties(window.auto_quality PROPERTIES LABELS "window;auto" TIMEOUT 300 RUN_SERIAL ON
     SKIP_RETURN_CODE 77)
 else()
   message(STATUS "Xvfb, xdotool or ImageMagick missing: the window tests are skipped")

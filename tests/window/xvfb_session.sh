@@ -24,6 +24,8 @@ export DISPLAY=:$display
 
 fail() { echo "FAIL: $*"; exit 1; }
 
+# The demo runs as a user starts it (--quality auto, the window's default);
+# a test that compares pixels or shell counts across frames pins a preset.
 start_demo() { # name, extra args... (window size: $demo_size, default 640x360)
   local name=$1; shift
   rm -f "$out/$name.json"
