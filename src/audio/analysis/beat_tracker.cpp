@@ -30,12 +30,28 @@ constexpr double kBackbeatLowBias = 0.25;
 constexpr float kQuietBarDb = 12;
 // Period candidates: this many autocorrelation peaks, each with its octaves.
 constexpr int kPeakCandidates = 4;
+// A period whose third repeats more than its half groups a faster pulse in
+// threes: it loses this much of its score per unit of the excess (against
+// unit-RMS onsets, where a clear beat's autocorrelation is 0.5-0.9).
+constexpr double kTernaryPenalty = 0.5;
+// The backbeat chooses among the levels the periodicity supports: those
+// whose tempo score is at least this share of the best peak's.
+constexpr double kLevelScoreShare = 0.75;
 
 // Listeners tap most readily near 120 BPM (Moelants 2002): a log-normal
 // weight, one octave wide, that ranks tempo octaves when nothing else does.
 double tempo_prior(double period, double frame_rate) {
     const double octaves = std::log2(period / (frame_rate * 0.5));
     return std::exp(-0.5 * octaves * octaves);
+}
+
+// How well `period` explains the onsets' periodicity as a beat a listener
+// taps: the comb over its multiples under the tempo prior, less a penalty
+// where it is three beats of a faster pulse rather than two (tempo_path.h's
+// ternary_excess): the 3:2 relative of the beat (125 BPM over an eighth-note
+// pulse at 375) otherwise wins on the prior alone.
+double tempo_score(const std::vector<double>& r, double period, double frame_rate) {
+    return comb_score(r, period) * tempo_prior(period, frame_rate) - kTernaryPenalty * ternary_excess(r, period);
 }
 
 // The vertex of the parabola through (-1, a), (0, b), (1, c), in -0.5..0.5
@@ -217,7 +233,7 @@ std::vector<std::pair<double, double>> tempo_peaks(const std::vector<double>& r,
     std::vector<std::pair<double, double>> peaks;
     for (int c = std::max(2, int(std::ceil(lo))); c <= int(hi); ++c)
         if (r[std::size_t(c)] >= r[std::size_t(c - 1)] && r[std::size_t(c)] > r[std::size_t(c + 1)])
-            peaks.push_back({comb_score(r, c) * tempo_prior(c, rate), double(c)});
+            peaks.push_back({tempo_score(r, c, rate), double(c)});
     if (peaks.empty()) peaks.push_back({0.0, rate * 0.5});
     std::sort(peaks.begin(), peaks.end(), [](auto& a, auto& b) { return a.first > b.first; });
     peaks.resize(std::min<std::size_t>(peaks.size(), kPeakCandidates));
@@ -245,7 +261,7 @@ struct Level {
 //    Without one, the prior's choice stands. These are every level that shows
 //    a backbeat.
 std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::pair<double, double>>& peaks,
-                                   double lo, double hi) {
+                                   double lo, double hi, const std::vector<double>& r) {
     const std::vector<float>& o = *env.all;
     std::vector<Level> levels;
     const double first = peaks.front().second;
@@ -263,6 +279,7 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
         for (double t : tried) seen |= std::fabs(t / period - 1) < 0.03;
         if (seen) continue;
         tried.push_back(period);
+        if (tempo_score(r, period, env.frame_rate) < kLevelScoreShare * peaks.front().first) continue;
         const std::vector<double> path = dp_path(o, period);
         // The path may sit on the off-beat when off-beat parts outweigh the
         // beats: try both. (Quarter-beat shifts found "backbeats" in real
@@ -306,7 +323,7 @@ Meter estimate_meter(const OnsetSet& env) {
     }
     const std::vector<std::pair<double, double>> peaks = tempo_peaks(r, lo, hi, rate);
     m.period = peaks.front().second;
-    const std::vector<Level> levels = backbeat_levels(env, peaks, lo, hi);
+    const std::vector<Level> levels = backbeat_levels(env, peaks, lo, hi, r);
     if (const Level* best = pick_level(levels)) {
         m.period = best->period;
         m.phase = best->phase;

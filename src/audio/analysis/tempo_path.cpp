@@ -50,6 +50,10 @@ double comb_score(const std::vector<double>& r, double period) {
     return s;
 }
 
+double ternary_excess(const std::vector<double>& r, double period) {
+    return std::max(0.0, peak_near(r, period / 3, 1) - peak_near(r, period / 2, 1));
+}
+
 std::vector<float> local_periods(const std::vector<float>& o, double period, double rate) {
     const int n = int(o.size());
     const int window = int(kWindowSeconds * rate), hop = std::max(1, int(kHopSeconds * rate));

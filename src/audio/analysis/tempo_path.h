@@ -23,6 +23,12 @@ std::vector<double> autocorrelation(const float* o, int count, int max_lag);
 // ("Context-dependent beat tracking of musical audio", IEEE TASLP 2007).
 double comb_score(const std::vector<double>& r, double period);
 
+// How much more r repeats at a third of `period` than at its half (0 where
+// not): a period that groups a faster pulse in threes, not twos. Klapuri et
+// al. (2006) weigh the tactus against its tatum in the same spirit: most
+// music divides the beat in two.
+double ternary_excess(const std::vector<double>& r, double period);
+
 // The beat period (envelope frames) at every envelope frame, near `period`.
 std::vector<float> local_periods(const std::vector<float>& onsets, double period, double frame_rate);
 
