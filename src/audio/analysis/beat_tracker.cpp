@@ -35,23 +35,37 @@ constexpr int kPeakCandidates = 4;
 // unit-RMS onsets, where a clear beat's autocorrelation is 0.5-0.9).
 constexpr double kTernaryPenalty = 0.5;
 // The backbeat chooses among the levels the periodicity supports: those
-// whose tempo score is at least this share of the best peak's.
+// whose periodicity_score is at least this share of the best peak's (a
+// 3:2 level of a swung beat shows a "backbeat" but half the periodicity).
 constexpr double kLevelScoreShare = 0.75;
 
-// Listeners tap most readily near 120 BPM (Moelants 2002): a log-normal
-// weight, one octave wide, that ranks tempo octaves when nothing else does.
+// The centre of the tempo prior. Listeners tap most readily near 120 BPM
+// (Moelants 2002); measured on the real-music corpus, a prior centred higher
+// picks the annotated octave of fast game music (four rows a beat: often
+// 150-190 BPM) more often: mean F 0.812 at 120, 0.847 at 140, 0.854 at
+// 145-150, 0.848 at 160 (where 100 BPM tracks go double). With the ternary
+// penalty, the higher prior no longer turns 125 BPM tracks into 3:2 errors.
+constexpr double kPreferredBpm = 145;
+
+// A log-normal weight around kPreferredBpm, one octave wide, that ranks
+// tempo octaves when nothing else does.
 double tempo_prior(double period, double frame_rate) {
-    const double octaves = std::log2(period / (frame_rate * 0.5));
+    const double octaves = std::log2(period * kPreferredBpm / (60.0 * frame_rate));
     return std::exp(-0.5 * octaves * octaves);
 }
 
-// How well `period` explains the onsets' periodicity as a beat a listener
-// taps: the comb over its multiples under the tempo prior, less a penalty
-// where it is three beats of a faster pulse rather than two (tempo_path.h's
-// ternary_excess): the 3:2 relative of the beat (125 BPM over an eighth-note
-// pulse at 375) otherwise wins on the prior alone.
+// How well `period` explains the onsets' periodicity as a beat: the comb
+// over its multiples, less a penalty where it is three beats of a faster
+// pulse rather than two (tempo_path.h's ternary_excess): the 3:2 relative of
+// the beat (125 BPM over an eighth-note pulse at 375) otherwise wins on the
+// tempo prior alone.
+double periodicity_score(const std::vector<double>& r, double period) {
+    return comb_score(r, period) - kTernaryPenalty * ternary_excess(r, period);
+}
+
+// ... and weighted by the tempo prior: how a listener would rank it.
 double tempo_score(const std::vector<double>& r, double period, double frame_rate) {
-    return comb_score(r, period) * tempo_prior(period, frame_rate) - kTernaryPenalty * ternary_excess(r, period);
+    return periodicity_score(r, period) * tempo_prior(period, frame_rate);
 }
 
 // The vertex of the parabola through (-1, a), (0, b), (1, c), in -0.5..0.5
@@ -272,6 +286,7 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
     for (double f : {1.0, 0.5, 2.0, 1.5, 2.0 / 3.0, 0.75, 4.0 / 3.0, 3.0, 1.0 / 3.0}) candidates.push_back(first * f);
     for (std::size_t i = 1; i < peaks.size(); ++i)
         for (double f : {1.0, 0.5, 2.0}) candidates.push_back(peaks[i].second * f);
+    const double best_periodicity = periodicity_score(r, first);
     std::vector<double> tried;
     for (double period : candidates) {
         if (period < lo * 0.97 || period > hi * 1.03) continue;
@@ -279,7 +294,7 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
         for (double t : tried) seen |= std::fabs(t / period - 1) < 0.03;
         if (seen) continue;
         tried.push_back(period);
-        if (tempo_score(r, period, env.frame_rate) < kLevelScoreShare * peaks.front().first) continue;
+        if (periodicity_score(r, period) < kLevelScoreShare * best_periodicity) continue;
         const std::vector<double> path = dp_path(o, period);
         // The path may sit on the off-beat when off-beat parts outweigh the
         // beats: try both. (Quarter-beat shifts found "backbeats" in real
