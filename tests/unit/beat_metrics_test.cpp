@@ -106,6 +106,22 @@ TEST(TempoPath, FollowsATempoChange) {
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
+TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
+    // Equal clicks at 375 BPM for a minute: two of them (187.5) or four
+    // (93.75) make a beat; three (125, nearest the tempo prior) do not.
+    const double rate = 86.13;
+    std::vector<float> onsets(std::size_t(61 * rate), 0.0f), quiet(onsets.size(), 0.0f), level(onsets.size(), -20.0f);
+    for (double t : grid(0.3, 60.0 / 375, 370)) onsets[std::size_t(std::lround(t * rate))] = 4.0f;
+    const Meter m = estimate_meter(OnsetSet{&onsets, &quiet, &quiet, &level, rate});
+    const bool binary = std::fabs(m.bpm / 187.5 - 1) < 0.03 || std::fabs(m.bpm / 93.75 - 1) < 0.03;
+    EXPECT_TRUE(binary) << m.bpm << " BPM";
+    // The measure behind it: three clicks repeat at a third, not at a half.
+    const std::vector<double> r = autocorrelation(onsets.data(), int(onsets.size()), 200);
+    const double pulse = 60.0 / 375 * rate;
+    EXPECT_GT(ternary_excess(r, 3 * pulse), 0.5 * r[0]);
+    EXPECT_EQ(ternary_excess(r, 2 * pulse), 0.0);
+}
+
 // score_beats, the F-measure every beat figure of the project rests on, on
 // hand-made cases whose answers are known: exact, shifted inside and outside
 // the 70 ms tolerance, double and half tempo, a true beat matched only once,
