@@ -36,7 +36,7 @@ constexpr int kPeakCandidates = 4;
 constexpr double kTernaryPenalty = 0.5;
 // The backbeat chooses among the levels the periodicity supports: those
 // whose periodicity_score is at least this share of the best peak's (a
-// 3:2 level of a swung beat shows a "backbeat" but half the periodicity).
+// 3:2 level of a swung beat showed a "backbeat" with 2/3 of the periodicity).
 constexpr double kLevelScoreShare = 0.75;
 
 // The centre of the tempo prior. Listeners tap most readily near 120 BPM
