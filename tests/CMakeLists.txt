@@ -20,6 +20,7 @@ add_executable(tribbles_unit_tests
   unit/camera_rig_test.cpp
   unit/overlay_layout_test.cpp
   unit/fur_test.cpp
+  unit/shell_mesh_lod_test.cpp
   unit/ssim_test.cpp
   unit/plot_test.cpp
   unit/bench_rows_test.cpp
@@ -196,9 +197,9 @@ add_subdirectory(golden)
 
 # In-process renders of hand-made frames (close-ups, pinned light), compared
 # with goldens in tests/golden/ like the CLI ones.
-add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp render/fur_shader_test.cpp
+add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp render/fur_shader_test.cpp render/fur_mesh_lod_test.cpp
   render/render_tests_main.cpp)
-target_link_libraries(render_tests PRIVATE tribbles_app GTest::gtest)
+target_link_libraries(render_tests PRIVATE tribbles_app tribbles_bench GTest::gtest)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
 

@@ -33,3 +33,9 @@ if(VORBISENC_FOUND)
 else()
   message(STATUS "libvorbisenc (libvorbis-dev) not found: tribbles-music-gen and tribbles-music-bench are not built")
 endif()
+
+# A quick A/B of render settings pass by pass (tools/render_probe/main.cpp):
+# a tuning aid, not the benchmark of record.
+add_executable(tribbles-render-probe render_probe/main.cpp)
+target_link_libraries(tribbles-render-probe PRIVATE tribbles_app tribbles_bench)
+target_compile_definitions(tribbles-render-probe PRIVATE TRIBBLES_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")

@@ -13,6 +13,23 @@ const char* row_group_name(RowGroup g) {
     return "?";
 }
 
+namespace {
+
+// The opaque and fur passes' savings on a software rasterizer (issue 15,
+// the "frame" block): each switched off at `high`, and its knob swept.
+void append_frame_cost_rows(std::vector<BenchRowSpec>* rows) {
+    using T = Tunables;
+    rows->push_back({"high, finest shell mesh", RowGroup::Saving, Quality::High,
+                     [](T& t) { t.fur.mesh_error_px = 0; },
+                     "every shell at the near tessellation, however small the tribble"});
+    for (float px : {1.0f, 2.0f, 4.0f})
+        rows->push_back({"shell mesh " + std::to_string(px).substr(0, 3) + " px", RowGroup::Sweep, Quality::High,
+                         [px](T& t) { t.fur.mesh_error_px = px; },
+                         "high with this shell silhouette error (fur.mesh_error_px)"});
+}
+
+} // namespace
+
 std::vector<BenchRowSpec> bench_row_specs() {
     using Q = Quality;
     using T = Tunables;
@@ -72,6 +89,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "bare cores: what the fur costs and gives"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
+    append_frame_cost_rows(&rows);
     return rows;
 }
 

@@ -25,6 +25,10 @@ const TunableTable<FurTunables>& fur_tunable_table() {
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
          "how far hair tips tremble on a full beat, in fur depths"},
+        // Chosen on the fur-region error against the finest meshes at
+        // 640x360 (docs/bench.md): 0.5 px costs 0.001 of SSIM, 2 px 0.02.
+        {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {2,    1,    0},
+         "far tribbles get coarser shell meshes while the silhouette stays within this many pixels (0: finest always)"},
     };
     return table;
 }

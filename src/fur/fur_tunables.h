@@ -15,6 +15,7 @@ struct FurTunables {
     int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
+    float mesh_error_px = 0.5f;       // fur.mesh_error_px: shell silhouette error allowed (fur/shell_mesh_lod.h)
 };
 
 const TunableTable<FurTunables>& fur_tunable_table();

@@ -7,15 +7,16 @@
 
 #include "core/frustum.h"
 #include "fur/hair_layout.h"
+#include "fur/shell_mesh_lod.h"
 #include "render/frame_uniforms.h"
 
 namespace tribbles {
 namespace {
 
-// Quads per cube edge of a shell: fur's fuzzy silhouette hides facets, and
-// every shell vertex is shaded once per shell, so shells are coarser than the
-// core (16). 10 gives 726 vertices a shell.
-constexpr int kShellSubdivisions = 10;
+// Quads per cube edge of a near shell: fur's fuzzy silhouette hides facets,
+// and every shell vertex is shaded once per shell, so shells are coarser than
+// the core (16); kShellMeshLevels[0] = 10 gives 726 vertices a shell. Far
+// tribbles get coarser ones (fur/shell_mesh_lod.h).
 constexpr GLuint kHairUnit = 0;
 
 } // namespace
@@ -32,12 +33,15 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
     if (!depth_program_) return false;
 
-    const MeshData sphere = make_cube_sphere(kShellSubdivisions);
-    face_vertices_ = int(sphere.vertices.size() / 6);
-    shell_ = gl::upload_mesh(sphere, "fur shell");
-    glBindVertexArray(shell_.vao.get());
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
-    gl::enable_instance_attributes(instance_layout::kFurLayout);
+    for (int level = 0; level < kShellMeshLevelCount; ++level) {
+        const MeshData sphere = make_cube_sphere(kShellMeshLevels[level]);
+        shells_[level].face_vertices = int(sphere.vertices.size() / 6);
+        shells_[level].mesh = gl::upload_mesh(sphere, "fur shell");
+        glBindVertexArray(shells_[level].mesh.vao.get());
+        glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
+        gl::enable_instance_attributes(instance_layout::kFurLayout);
+    }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 
@@ -58,21 +62,26 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_hair"), kHairUnit);
-        glUniform1i(gl::uniform(*p, "u_face_vertices"), face_vertices_);
         glUniform1f(gl::uniform(*p, "u_core"), desc.shape.core_fraction);
         glUniform1f(gl::uniform(*p, "u_depth"), desc.shape.depth_fraction);
         glUniform1f(gl::uniform(*p, "u_max_bend"), bend_.max_bend);
         glUniform1f(gl::uniform(*p, "u_tremble"), bend_.tremble);
         glUniform1f(gl::uniform(*p, "u_max_inward"), kMaxInwardBend);
     }
+    face_vertices_uniform_[0] = gl::uniform(program_, "u_face_vertices");
+    face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     glUseProgram(0);
     return true;
 }
 
-void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out) {
+void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out) {
     const bool shadow = light_vp != nullptr;
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
     const float focal = view.projection[1][1] * 0.5f * float(view.height);
+    // Shadow texels per metre of the light's orthographic projection.
+    const float texels_per_metre =
+        shadow ? 0.5f * float(shadow_width) * glm::length(glm::vec3((*light_vp)[0][0], (*light_vp)[1][0], (*light_vp)[2][0]))
+               : 0.0f;
     // Bound of a furry tribble: core + fur + the longest bend.
     const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + bend_.max_bend);
     const glm::vec3 forward(-view.view[0][2], -view.view[1][2], -view.view[2][2]);
@@ -90,18 +99,24 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
         const float distance = std::max(glm::distance(b.position, view.eye) - b.radius * bound, 1e-3f);
         float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, lod_);
         if (shadow) shells = std::min(shells, float(desc_.tunables.shadow_shells));
-        visible_.push_back({depth, i, shells});
+        const float radius_px = b.radius * bound * (shadow ? texels_per_metre : focal / distance);
+        visible_.push_back({depth, i, shells, shell_mesh_level(radius_px, desc_.tunables.mesh_error_px)});
     }
     // Back to front, so nearer fur blends over farther fur.
     std::sort(visible_.begin(), visible_.end(), [](const Visible& a, const Visible& b) { return a.depth > b.depth; });
 
     out->data.clear();
     out->count = 0;
+    if (out->runs.capacity() < visible_.size()) out->runs.reserve(visible_.size());
+    out->runs.clear();
     for (const Visible& v : visible_) {
         const BodyInstance& b = view.bodies[std::size_t(v.body)];
         const glm::vec3 bend = fur_bend(view.gravity, b.velocity_mean, b.orientation, bend_);
         const float exponent = desc_.reference_shells / v.shells;
         const int n = shell_instances(v.shells);
+        // Consecutive tribbles of one tessellation are one draw.
+        if (out->runs.empty() || out->runs.back().level != v.level) out->runs.push_back({v.level, out->count, 0});
+        out->runs.back().count += n;
         const glm::quat& q = b.orientation;
         for (int s = 0; s < n; ++s) // inner to outer
             out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w),
@@ -113,24 +128,30 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
 
 void FurPass::draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters) {
     glUseProgram(program.get());
+    const GLint face_vertices = face_vertices_uniform_[&program == &program_ ? 0 : 1];
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(list.data.size() * sizeof(FurInstanceRecord)), list.data.data(),
                  GL_STREAM_DRAW);
-    glBindVertexArray(shell_.vao.get());
-    if (desc_.tunables.instanced) {
-        glDrawElementsInstanced(GL_TRIANGLES, shell_.index_count, GL_UNSIGNED_INT, nullptr, list.count);
-        counters->draw_calls += 1;
-    } else {
-        // The 2007 way: one draw call per shell (re-pointing the instance
-        // attributes at each shell's record).
-        for (int i = 0; i < list.count; ++i) {
-            gl::point_instance_attributes(instance_layout::kFurLayout, std::size_t(i));
-            glDrawElementsInstanced(GL_TRIANGLES, shell_.index_count, GL_UNSIGNED_INT, nullptr, 1);
+    for (const Run& run : list.runs) {
+        const ShellMesh& shell = shells_[run.level];
+        glBindVertexArray(shell.mesh.vao.get());
+        glUniform1i(face_vertices, shell.face_vertices);
+        if (desc_.tunables.instanced) {
+            // No base instance in GL 3.3: the attributes start at the run's first record.
+            gl::point_instance_attributes(instance_layout::kFurLayout, std::size_t(run.first));
+            glDrawElementsInstanced(GL_TRIANGLES, shell.mesh.index_count, GL_UNSIGNED_INT, nullptr, run.count);
+            counters->draw_calls += 1;
+        } else {
+            // The 2007 way: one draw call per shell (re-pointing the instance
+            // attributes at each shell's record).
+            for (int i = run.first; i < run.first + run.count; ++i) {
+                gl::point_instance_attributes(instance_layout::kFurLayout, std::size_t(i));
+                glDrawElementsInstanced(GL_TRIANGLES, shell.mesh.index_count, GL_UNSIGNED_INT, nullptr, 1);
+            }
+            counters->draw_calls += run.count;
         }
-        gl::point_instance_attributes(instance_layout::kFurLayout, 0);
-        counters->draw_calls += list.count;
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
@@ -138,7 +159,7 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
 
 void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
     main_.count = 0;
-    if (desc_.tunables.enabled) fill_instances(view, nullptr, &main_);
+    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, &main_);
     counters->shells_drawn += main_.count;
     if (main_.count == 0) return;
     gl::PassState s = target;
@@ -154,7 +175,7 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.tunables.enabled) return;
-    fill_instances(view, &light_view_projection, &shadow_);
+    fill_instances(view, &light_view_projection, target.viewport[2], &shadow_);
     if (shadow_.count > 0) {
         // Back faces culled (the caster state): only the side facing the
         // light; the far side of a closed shell lies in the core's own

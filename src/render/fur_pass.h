@@ -12,6 +12,7 @@
 #include "fur/fur_bend.h"
 #include "fur/fur_lod.h"
 #include "fur/fur_tunables.h"
+#include "fur/shell_mesh_lod.h"
 #include "gfx/gpu_mesh.h"
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
@@ -53,24 +54,35 @@ private:
         float depth;     // view-space distance, for back-to-front order
         int body;        // index into FrameView::bodies
         float shells;    // real-valued shell count
+        int level;       // shell tessellation, index into kShellMeshLevels
+    };
+    // Consecutive records (tribbles in draw order) of one tessellation.
+    struct Run {
+        int level, first, count;
+    };
+    struct ShellMesh {
+        gl::GpuMesh mesh;
+        int face_vertices = 0;
     };
     // Instance records of one pass, reused frame to frame.
     struct InstanceList {
         std::vector<FurInstanceRecord> data;
+        std::vector<Run> runs;
         int count = 0;
     };
-    // shadow: cull against the light's frustum (light_vp) and cap the shell count.
-    void fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out);
+    // shadow: cull against the light's frustum (light_vp, a map `shadow_width`
+    // texels wide) and cap the shell count.
+    void fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
 
     FurPassDesc desc_;
     FurLodParams lod_;   // from desc_.tunables
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
-    gl::GpuMesh shell_;
+    ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
-    int face_vertices_ = 0;
+    GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;
 };

@@ -4,6 +4,8 @@
 // CPU wall time; where timer queries are trusted (gfx/timer_trust.h) the
 // same passes also come as GPU time from timestamps (gpu_pass_times).
 #pragma once
+#include <time.h>
+
 #include <chrono>
 
 #include "gfx/gl.h"
@@ -30,27 +32,41 @@ inline PassTimes gpu_pass_times(const gl::GpuFrameResult& r) {
     return t;
 }
 
+// CPU time of the calling thread: with LP_NUM_THREADS=0 llvmpipe rasterises
+// on it, so this is the pass's own cost whatever else loads the machine.
+inline double thread_cpu_ms() {
+    timespec t;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
+}
+
 class PassClock {
 public:
     explicit PassClock(bool on) : on_(on) {
         if (on_) {
             glFinish();
             last_ = std::chrono::steady_clock::now();
+            last_cpu_ = thread_cpu_ms();
         }
     }
     // Milliseconds since the last lap, once the GL has finished; 0 when off.
-    double lap() {
+    // `cpu`, when given, gets this thread's CPU time over the same lap.
+    double lap(double* cpu = nullptr) {
         if (!on_) return 0;
         glFinish();
         const auto now = std::chrono::steady_clock::now();
         const double ms = std::chrono::duration<double, std::milli>(now - last_).count();
+        const double cpu_now = thread_cpu_ms();
+        if (cpu) *cpu = cpu_now - last_cpu_;
         last_ = now;
+        last_cpu_ = cpu_now;
         return ms;
     }
 
 private:
     bool on_;
     std::chrono::steady_clock::time_point last_;
+    double last_cpu_ = 0;
 };
 
 } // namespace tribbles

@@ -64,7 +64,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
         shadow_.end();
     }
     shadow_.bind_for_receivers();
-    pass_times_.shadow_ms = clock.lap();
+    pass_times_.shadow_ms = clock.lap(&pass_cpu_times_.shadow_ms);
     counters_.mark(); // GPU timestamps at the same boundaries as the CPU laps
 
     // The main passes draw into the screen's framebuffer (0, or EGL's FBO); each starts from
@@ -88,15 +88,15 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
         sky_.draw(other, counters); // where nothing opaque was drawn
         marker_.draw(view, other, counters);
     }
-    pass_times_.opaque_ms = clock.lap();
+    pass_times_.opaque_ms = clock.lap(&pass_cpu_times_.opaque_ms);
     counters_.mark();
     // Fur last: it blends over everything opaque, and the depth test against
     // cores and room has already removed what they hide.
     fur_.draw(view, tribble, counters);
-    pass_times_.fur_ms = clock.lap();
+    pass_times_.fur_ms = clock.lap(&pass_cpu_times_.fur_ms);
     counters_.mark();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);
-    pass_times_.overlay_ms = clock.lap();
+    pass_times_.overlay_ms = clock.lap(&pass_cpu_times_.overlay_ms);
     counters_.mark();
 
     counters_.end_frame();

@@ -56,6 +56,7 @@ public:
     // Benchmark only: time every pass of the next frames (costs a glFinish each).
     void set_pass_timing(bool on) { time_passes_ = on; }
     const PassTimes& pass_times() const { return pass_times_; } // of the last frame
+    const PassTimes& pass_cpu_times() const { return pass_cpu_times_; } // the same, this thread's CPU time
     // The coverage marks of the frame just drawn (mark_coverage), top row first.
     void read_coverage(int width, int height, std::vector<std::uint8_t>* out) const {
         coverage_.read(width, height, out);
@@ -79,7 +80,7 @@ private:
     bool time_passes_ = false;
     bool shadow_term_ = false;
     CoverageMarks coverage_;
-    PassTimes pass_times_;
+    PassTimes pass_times_, pass_cpu_times_;
 };
 
 } // namespace tribbles

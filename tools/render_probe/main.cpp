@@ -1,0 +1,121 @@
+// A quick A/B look at render cost for whoever tunes the renderer: several
+// settings (each "--row 'NAME=V NAME=V'" on top of --quality) draw the same
+// flight frames in turn, each pass timed (glFinish between passes), plus the
+// whole frame's CPU time on this thread, pass by pass (run with LP_NUM_THREADS=0 so
+// llvmpipe rasterises here: immune to other processes' load), fragments,
+// and each row's PSNR against the first row. Not a benchmark of record:
+// tribbles --bench is (docs/bench.md).
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <memory>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "bench/region_error.h"
+#include "core/image_compare.h"
+#include "core/tunable.h"
+#include "core/summary_stats.h"
+#include "demo/demo_world.h"
+#include "demo/tunables.h"
+#include "platform/platform.h"
+#include "render/renderer.h"
+
+using namespace tribbles;
+
+namespace {
+
+struct Row {
+    std::string sets;
+    Renderer renderer;
+    Image image;
+    std::vector<double> cpu, shadow, opaque, fur, fragments, psnr, fur_ssim;
+};
+
+} // namespace
+
+int main(int argc, char** argv) {
+    int width = 640, height = 360, frames = 6;
+    std::string quality = "high", shaders = TRIBBLES_SHADER_DIR;
+    std::vector<std::string> rows_sets;
+    for (int i = 1; i + 1 < argc; i += 2) {
+        const std::string a = argv[i], v = argv[i + 1];
+        if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
+        else if (a == "--frames") frames = std::atoi(v.c_str());
+        else if (a == "--quality") quality = v;
+        else if (a == "--row") rows_sets.push_back(v);
+    }
+    if (rows_sets.empty()) rows_sets.push_back("");
+    std::string error;
+    PlatformDesc pd;
+    pd.width = width;
+    pd.height = height;
+    std::unique_ptr<Platform> platform = create_headless_platform(pd, &error);
+    if (!platform) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+    DemoWorldDesc wd;
+    wd.camera = CameraMode::Flight;
+    DemoWorld world(wd);
+    std::vector<std::unique_ptr<Row>> rows;
+    for (const std::string& sets : rows_sets) {
+        Settings s;
+        Quality q;
+        if (!parse_quality(quality, &q)) return std::fprintf(stderr, "bad quality\n"), 2;
+        s.apply_quality(q);
+        std::istringstream in(sets);
+        std::string dir = shaders; // "shaders=DIR" in a row: that row's shader folder (an edited copy)
+        for (std::string a; in >> a;)
+            if (a.rfind("shaders=", 0) == 0) dir = a.substr(8);
+            else if (!s.set_assignment(a, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 2;
+        rows.push_back(std::make_unique<Row>());
+        rows.back()->sets = sets;
+        RendererDesc rd = renderer_desc(s.values(), dir, world.room());
+        rd.wait_for_counters = true;
+        rd.mark_coverage = rows.size() == 1; // the first row marks the fur region
+        if (!rows.back()->renderer.init(rd, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+        rows.back()->renderer.set_pass_timing(true);
+    }
+    Tunables setup = Settings().values();
+    setup.physics.max_steps = 100;
+    if (!world.init(setup, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
+    const double dt = 36.0 / frames;
+    PixelMask covered{width, height, {}};
+    FrameView view;
+    const InputFrame no_input;
+    for (int f = 0; f < frames; ++f) {
+        world.update(f == 0 ? 0.0 : dt, no_input, width, height, &view);
+        for (std::size_t k = 0; k < rows.size(); ++k) {
+            Row& r = *rows[(k + std::size_t(f)) % rows.size()];
+            RenderCounters counters;
+            const double t0 = thread_cpu_ms();
+            r.renderer.draw(view, &counters);
+            glFinish();
+            r.cpu.push_back(thread_cpu_ms() - t0);
+            const PassTimes p = r.renderer.pass_cpu_times();
+            r.shadow.push_back(p.shadow_ms);
+            r.opaque.push_back(p.opaque_ms);
+            r.fur.push_back(p.fur_ms);
+            const gl::GpuFrameResult g = r.renderer.collect_counters();
+            if (g.valid) r.fragments.push_back(g.fragments);
+            platform->read_pixels(&r.image);
+            if (&r == rows[0].get()) r.renderer.read_coverage(width, height, &covered.on);
+        }
+        const PixelMask fur = dilate(covered, 2), none{width, height, std::vector<std::uint8_t>(covered.on.size(), 0)};
+        for (auto& r : rows) {
+            const FrameError e = frame_error(rows[0]->image, r->image, fur, none);
+            r->psnr.push_back(e.psnr);
+            if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
+        }
+    }
+    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min", "fur_ssim_min/mean");
+    for (auto& r : rows) {
+        double frag = 0, pmin = 1e9, fmin = 1, fmean = 0;
+        for (double x : r->fur_ssim) fmin = std::min(fmin, x), fmean += x / r->fur_ssim.size();
+        for (double x : r->fragments) frag += x / r->fragments.size();
+        for (double x : r->psnr) pmin = std::min(pmin, x);
+        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
+                    summarize(r->cpu).median, summarize(r->shadow).median, summarize(r->opaque).median,
+                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean);
+    }
+    return 0;
+}
