@@ -84,6 +84,13 @@ int main(int argc, char** argv) {
     const InputFrame no_input;
     for (int f = 0; f < frames; ++f) {
         world.update(f == 0 ? 0.0 : dt, no_input, width, height, &view);
+        if (f == 0) // untimed: llvmpipe compiles shader variants at their first draw
+            for (auto& r : rows) {
+                RenderCounters counters;
+                r->renderer.draw(view, &counters);
+                glFinish();
+                r->renderer.collect_counters();
+            }
         for (std::size_t k = 0; k < rows.size(); ++k) {
             Row& r = *rows[(k + std::size_t(f)) % rows.size()];
             RenderCounters counters;
