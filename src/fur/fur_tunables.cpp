@@ -26,8 +26,9 @@ const TunableTable<FurTunables>& fur_tunable_table() {
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
          "how far hair tips tremble on a full beat, in fur depths"},
         // Chosen on the fur-region error against the finest meshes at
-        // 640x360 (docs/bench.md): 0.5 px costs 0.001 of SSIM, 2 px 0.02.
-        {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {2,    1,    0},
+        // 640x360 (docs/fur.md): at high 0.5 px costs 0.001 of SSIM, 1 px
+        // 0.007, 2 px 0.02; low and medium have the least margin to spare.
+        {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {1,    0.75, 0},
          "far tribbles get coarser shell meshes while the silhouette stays within this many pixels (0: finest always)"},
     };
     return table;

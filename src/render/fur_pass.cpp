@@ -107,7 +107,7 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
 
     out->data.clear();
     out->count = 0;
-    if (out->runs.capacity() < visible_.size()) out->runs.reserve(visible_.size());
+    if (out->runs.capacity() < view.bodies.size()) out->runs.reserve(view.bodies.size()); // at most one a tribble
     out->runs.clear();
     for (const Visible& v : visible_) {
         const BodyInstance& b = view.bodies[std::size_t(v.body)];
