@@ -82,9 +82,9 @@ MusicDesc music_desc_from(const MusicTunables& t, const std::string& path, bool 
     return d;
 }
 
-const TunableTable<MusicTunables>& music_tunable_table() {
+TunableTable<MusicTunables> music_tunable_table() {
     using T = MusicTunables;
-    static const TunableTable<T> table = {
+    return {
         {&T::loop,      "music.loop",      0,  1,   {1,  1,  1},
          "loop the track (0: the demo ends when the track does)"},
         {&T::buffers,   "music.buffers",   2,  16,  {4,  4,  4},
@@ -94,7 +94,6 @@ const TunableTable<MusicTunables>& music_tunable_table() {
         {&T::cache,     "music.cache",     0,  1,   {1,  1,  1},
          "keep each track's beat analysis on disk and reuse it (0: analyse every start)"},
     };
-    return table;
 }
 
 } // namespace tribbles::audio

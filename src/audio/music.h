@@ -40,7 +40,7 @@ struct MusicDesc {
     MusicPlayerDesc player;
 };
 MusicDesc music_desc_from(const MusicTunables& tunables, const std::string& path, bool open_device);
-const TunableTable<MusicTunables>& music_tunable_table();
+TunableTable<MusicTunables> music_tunable_table();
 
 class Music {
 public:

@@ -103,12 +103,11 @@ void CameraRig::update(const InputFrame& input, const CameraWorld& world, double
 }
 
 
-const TunableTable<CameraTunables>& camera_tunable_table() {
-    static const TunableTable<CameraTunables> table = {
+TunableTable<CameraTunables> camera_tunable_table() {
+    return {
         {&CameraTunables::blend_seconds, "camera.blend_seconds", 0, 5, {1.2, 1.2, 1.2},
          "shortest crossover of a camera mode switch, seconds (long ways take longer; 0: a cut)"},
     };
-    return table;
 }
 
 } // namespace tribbles

@@ -28,7 +28,7 @@ struct CameraWorld {
 struct CameraTunables {
     float blend_seconds = 1.2f; // the shortest crossover of a mode switch, seconds
 };
-const TunableTable<CameraTunables>& camera_tunable_table();
+TunableTable<CameraTunables> camera_tunable_table();
 
 class CameraRig {
 public:

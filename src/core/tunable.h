@@ -76,6 +76,9 @@ struct TunableField {
 #pragma GCC diagnostic pop
 #endif
 
+// A subsystem's table: a function `TunableTable<X> x_tunable_table()` that
+// returns its rows by value. The registry copies each row once when it is
+// built, so no table keeps a copy of its own.
 template <class T>
 using TunableTable = std::vector<TunableField<T>>;
 

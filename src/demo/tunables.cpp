@@ -8,15 +8,14 @@
 
 namespace tribbles {
 
-const TunableTable<BenchTunables>& bench_tunable_table() {
+TunableTable<BenchTunables> bench_tunable_table() {
     using T = BenchTunables;
-    static const TunableTable<T> table = {
+    return {
         {&T::physics, "bench.physics", 0, 1, {1, 1, 1},
          "--bench also runs the physics benchmark (step cost, time-step error): about a minute"},
         {&T::music,   "bench.music",   0, 1, {1, 1, 1},
          "--bench also runs the music benchmark (beat accuracy, analysis time): about a minute"},
     };
-    return table;
 }
 
 template <class G>

@@ -29,7 +29,7 @@ struct BenchTunables {
     bool physics = true; // bench.physics: the physics benchmark, about a minute
     bool music = true;   // bench.music: the music benchmark, about a minute
 };
-const TunableTable<BenchTunables>& bench_tunable_table();
+TunableTable<BenchTunables> bench_tunable_table();
 
 // Every knob, grouped by the subsystem that owns it.
 struct Tunables {

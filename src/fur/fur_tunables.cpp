@@ -2,9 +2,9 @@
 
 namespace tribbles {
 
-const TunableTable<FurTunables>& fur_tunable_table() {
+TunableTable<FurTunables> fur_tunable_table() {
     using T = FurTunables;
-    static const TunableTable<T> table = {
+    return {
         // member                  name                      min  max   low   med   ref
         {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
@@ -26,7 +26,6 @@ const TunableTable<FurTunables>& fur_tunable_table() {
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
          "how far hair tips tremble on a full beat, in fur depths"},
     };
-    return table;
 }
 
 } // namespace tribbles

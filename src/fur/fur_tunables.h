@@ -17,6 +17,6 @@ struct FurTunables {
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
 };
 
-const TunableTable<FurTunables>& fur_tunable_table();
+TunableTable<FurTunables> fur_tunable_table();
 
 } // namespace tribbles

@@ -41,12 +41,11 @@ std::uint64_t error_count() { return g_errors; }
 
 namespace tribbles {
 
-const TunableTable<GlTunables>& gl_tunable_table() {
+TunableTable<GlTunables> gl_tunable_table() {
     constexpr double d = kDebugBuild;
-    static const TunableTable<GlTunables> table = {
+    return {
         {&GlTunables::debug, "gl.debug", 0, 1, {d, d, d}, "log OpenGL errors and warnings through KHR_debug as they happen"},
     };
-    return table;
 }
 
 } // namespace tribbles

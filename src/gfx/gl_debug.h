@@ -18,7 +18,7 @@ inline constexpr bool kDebugBuild = true;
 struct GlTunables {
     bool debug = kDebugBuild;
 };
-const TunableTable<GlTunables>& gl_tunable_table();
+TunableTable<GlTunables> gl_tunable_table();
 
 } // namespace tribbles
 

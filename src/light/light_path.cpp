@@ -90,9 +90,9 @@ LightSample LightPath::from_angles(float azimuth_deg, float elevation_deg) {
     return s;
 }
 
-const TunableTable<LightPathDesc>& light_tunable_table() {
+TunableTable<LightPathDesc> light_tunable_table() {
     using T = LightPathDesc;
-    static const TunableTable<T> table = {
+    return {
         // member                  name               min max  low  med  ref
         {&T::loops_per_minute,     "light.speed",     0,  60,  {1,  1,  1},
          "loops per minute of the travelling light along its path (0 holds it at the start)"},
@@ -103,7 +103,6 @@ const TunableTable<LightPathDesc>& light_tunable_table() {
         {&T::pinned_elevation_deg, "light.elevation", 1,  90,  {45, 45, 45},
          "pinned light's height above the horizon in degrees: 90 is straight overhead"},
     };
-    return table;
 }
 
 } // namespace tribbles

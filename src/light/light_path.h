@@ -31,7 +31,7 @@ struct LightPathDesc {
     float pinned_elevation_deg = 45; // light.elevation
 };
 
-const TunableTable<LightPathDesc>& light_tunable_table();
+TunableTable<LightPathDesc> light_tunable_table();
 
 class LightPath {
 public:

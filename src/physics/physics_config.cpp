@@ -36,9 +36,9 @@ KeepClear camera_keep_clear(const glm::vec3& eye, const glm::vec3& forward) {
 }
 
 
-const TunableTable<PhysicsTunables>& physics_tunable_table() {
+TunableTable<PhysicsTunables> physics_tunable_table() {
     using T = PhysicsTunables;
-    static const TunableTable<T> table = {
+    return {
         // member        name                  min max   low  med  ref
         {&T::hz,         "physics.hz",         30, 1000, {120, 120, 120},
          "physics steps per simulated second: smaller steps, less penetration, more CPU"},
@@ -57,7 +57,6 @@ const TunableTable<PhysicsTunables>& physics_tunable_table() {
         {&T::scripted,   "physics.scripted",   0,  1,    {1,   1,   1},
          "the special tribble: a kinematic ball rolling along a closed B-spline through the crowd"},
     };
-    return table;
 }
 
 } // namespace tribbles

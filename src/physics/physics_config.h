@@ -25,7 +25,7 @@ struct PhysicsTunables {
     float beat_boost = 0.6f;   // physics.beat_boost
     bool scripted = true;      // physics.scripted: the special tribble
 };
-const TunableTable<PhysicsTunables>& physics_tunable_table();
+TunableTable<PhysicsTunables> physics_tunable_table();
 
 // Bouncy but not rubber: they hop two or three times after a landing, then
 // roll to a stop within about a second. Bullet multiplies the restitutions
