@@ -17,6 +17,7 @@
 
 #include "gfx/gl_handles.h"
 #include "platform/headless_platform.h"
+#include "platform/make_platform.h"
 
 namespace tribbles {
 namespace {
@@ -254,9 +255,7 @@ private:
 } // namespace
 
 std::unique_ptr<Platform> create_egl_platform(const PlatformDesc& desc, std::string* error) {
-    auto platform = std::make_unique<EglPlatform>();
-    if (!platform->init(desc, error)) return nullptr;
-    return platform;
+    return make_platform<EglPlatform>(desc, error);
 }
 
 } // namespace tribbles

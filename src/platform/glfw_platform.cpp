@@ -13,6 +13,7 @@
 #include <cstdio>
 
 #include "gfx/gl.h"
+#include "platform/make_platform.h"
 #include "platform/platform.h"
 
 namespace tribbles {
@@ -271,9 +272,7 @@ private:
 } // namespace
 
 std::unique_ptr<Platform> create_window_platform(const PlatformDesc& desc, std::string* error) {
-    auto platform = std::make_unique<GlfwPlatform>();
-    if (!platform->init(desc, error)) return nullptr;
-    return platform;
+    return make_platform<GlfwPlatform>(desc, error);
 }
 
 } // namespace tribbles

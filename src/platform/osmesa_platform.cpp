@@ -16,6 +16,7 @@
 #include <cstring>
 
 #include "platform/headless_platform.h"
+#include "platform/make_platform.h"
 
 namespace tribbles {
 namespace {
@@ -104,9 +105,7 @@ private:
 } // namespace
 
 std::unique_ptr<Platform> create_osmesa_platform(const PlatformDesc& desc, std::string* error) {
-    auto platform = std::make_unique<OsMesaPlatform>();
-    if (!platform->init(desc, error)) return nullptr;
-    return platform;
+    return make_platform<OsMesaPlatform>(desc, error);
 }
 
 } // namespace tribbles
