@@ -3,12 +3,9 @@
 #   -DOUT=<json path>
 #   -DEXPECT=<;-list of "key.path=regex", "key.path<number" or "key.path>number">
 #   (array elements by index: camera.position.2)
+include("${CMAKE_CURRENT_LIST_DIR}/run_tribbles.cmake")
 if(DEFINED TRIBBLES)
-  execute_process(COMMAND "${TRIBBLES}" --headless --no-music ${ARGS} --stats "${OUT}"
-    RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 1500)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "tribbles failed (${rc}): ${err}")
-  endif()
+  run_tribbles_headless(1500 ${ARGS} --stats "${OUT}")
 endif()
 file(READ "${OUT}" json)
 foreach(expectation IN LISTS EXPECT)

@@ -2,16 +2,13 @@
 # is below the same key of the second.
 #   -DTRIBBLES=<exe> -DFIRST=<|-separated args> -DSECOND=<|-separated args>
 #   -DKEY=<dotted key> -DOUT=<folder>
+include("${CMAKE_CURRENT_LIST_DIR}/run_tribbles.cmake")
 string(REPLACE "|" ";" FIRST "${FIRST}")
 string(REPLACE "|" ";" SECOND "${SECOND}")
 string(REPLACE "." ";" keys "${KEY}")
 file(MAKE_DIRECTORY "${OUT}")
 foreach(run FIRST SECOND)
-  execute_process(COMMAND "${TRIBBLES}" --headless --no-music ${${run}} --stats "${OUT}/${run}.json"
-    RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 600)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "tribbles failed (${rc}): ${err}")
-  endif()
+  run_tribbles_headless(600 ${${run}} --stats "${OUT}/${run}.json")
   file(READ "${OUT}/${run}.json" json)
   string(JSON value_${run} GET "${json}" ${keys})
 endforeach()

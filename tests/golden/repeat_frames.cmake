@@ -2,15 +2,12 @@
 # has the same pixels as the same frame of the other, and the view moved
 # (the first and last frames differ), so "identical" is not a still image.
 #   -DTRIBBLES=<exe> -DIMAGE_TOOL=<exe> -DARGS=<|-separated arguments> -DOUT_DIR=<dir>
+include("${CMAKE_CURRENT_LIST_DIR}/run_tribbles.cmake")
 string(REPLACE "|" ";" ARGS "${ARGS}")
 file(REMOVE_RECURSE "${OUT_DIR}")
 foreach(run a b)
   file(MAKE_DIRECTORY "${OUT_DIR}/${run}")
-  execute_process(COMMAND "${TRIBBLES}" --headless --no-music ${ARGS} --record "${OUT_DIR}/${run}"
-    RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 600)
-  if(NOT rc EQUAL 0)
-    message(FATAL_ERROR "tribbles failed (${rc}): ${err}")
-  endif()
+  run_tribbles_headless(600 ${ARGS} --record "${OUT_DIR}/${run}")
 endforeach()
 file(GLOB frames RELATIVE "${OUT_DIR}/a" "${OUT_DIR}/a/*.png")
 list(LENGTH frames count)

@@ -2,17 +2,14 @@
 # committed PNG (or, with -DUPDATE=ON, replaces that PNG).
 #   -DTRIBBLES=<exe> -DIMAGE_TOOL=<exe> -DNAME=<case> -DARGS=<|-separated arguments>
 #   -DGOLDEN_DIR=<dir> -DOUT_DIR=<dir> [-DUPDATE=ON]
+include("${CMAKE_CURRENT_LIST_DIR}/run_tribbles.cmake")
 string(REPLACE "|" ";" ARGS "${ARGS}")
 file(MAKE_DIRECTORY "${OUT_DIR}")
 set(actual "${OUT_DIR}/${NAME}.png")
 if(UPDATE)
   set(actual "${GOLDEN_DIR}/${NAME}.png")
 endif()
-execute_process(COMMAND "${TRIBBLES}" --headless --no-music ${ARGS} --screenshot "${actual}"
-  RESULT_VARIABLE rc ERROR_VARIABLE err TIMEOUT 600)
-if(NOT rc EQUAL 0)
-  message(FATAL_ERROR "tribbles failed (${rc}): ${err}")
-endif()
+run_tribbles_headless(600 ${ARGS} --screenshot "${actual}")
 if(UPDATE)
   message(STATUS "wrote ${actual}")
   return()
