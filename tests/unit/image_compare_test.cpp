@@ -3,19 +3,12 @@
 #include <cmath>
 
 #include "core/image_compare.h"
+#include "test_images.h"
 
 using namespace tribbles;
 
-namespace {
-Image filled(int w, int h, std::uint8_t v) {
-    Image img(w, h);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i % 4 == 3) ? 255 : v;
-    return img;
-}
-} // namespace
-
 TEST(ImageCompare, IdenticalImagesHaveInfinitePsnr) {
-    const Image a = filled(8, 8, 100);
+    const Image a = test::flat_image(8, 8, 100);
     const ImageDifference d = compare_images(a, a, 8);
     EXPECT_TRUE(std::isinf(d.psnr_db));
     EXPECT_EQ(d.fraction_off, 0.0);
@@ -24,14 +17,14 @@ TEST(ImageCompare, IdenticalImagesHaveInfinitePsnr) {
 
 TEST(ImageCompare, UniformOffsetGivesKnownPsnr) {
     // Every channel off by 10: MSE = 100, PSNR = 10 log10(255^2 / 100) = 28.13 dB.
-    const ImageDifference d = compare_images(filled(8, 8, 100), filled(8, 8, 110), 8);
+    const ImageDifference d = compare_images(test::flat_image(8, 8, 100), test::flat_image(8, 8, 110), 8);
     EXPECT_NEAR(d.psnr_db, 28.1308, 1e-3);
     EXPECT_EQ(d.fraction_off, 1.0);
     EXPECT_EQ(d.max_channel_error, 10.0);
 }
 
 TEST(ImageCompare, CountsPixelsBeyondThreshold) {
-    Image a = filled(10, 10, 50), b = a;
+    Image a = test::flat_image(10, 10, 50), b = a;
     b.pixel(3, 4)[1] = 200;  // one pixel far off
     b.pixel(5, 5)[0] = 55;   // one pixel within threshold
     const ImageDifference d = compare_images(a, b, 8);
@@ -50,7 +43,7 @@ TEST(Image, FlipRowsSwapsTopAndBottom) {
 }
 
 TEST(Image, UniformDetectsBlankFrames) {
-    Image img = filled(4, 4, 7);
+    Image img = test::flat_image(4, 4, 7);
     EXPECT_TRUE(is_uniform(img));
     img.pixel(2, 2)[2] = 8;
     EXPECT_FALSE(is_uniform(img));

@@ -7,18 +7,11 @@
 #include <cmath>
 
 #include "bench/region_error.h"
-#include "core/rng.h"
+#include "test_images.h"
 
 using namespace tribbles;
 
 namespace {
-
-Image noise(int w, int h, std::uint64_t seed) {
-    Image img(w, h);
-    Rng rng(seed);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i % 4 == 3) ? 255 : std::uint8_t(rng.below(256));
-    return img;
-}
 
 PixelMask empty_mask(int w, int h) { return {w, h, std::vector<std::uint8_t>(std::size_t(w) * h, 0)}; }
 
@@ -66,7 +59,7 @@ TEST(RegionError, ShadowRegionIsWhereTheTermIsBelowTheThreshold) {
 }
 
 TEST(RegionError, IdenticalImagesAreExact) {
-    const Image a = noise(64, 48, 3);
+    const Image a = test::noise_image(64, 48, 3);
     const PixelMask region = box(64, 48, 10, 10, 30, 30);
     const FrameError e = frame_error(a, a, region, empty_mask(64, 48));
     EXPECT_EQ(e.ssim, 1.0);
@@ -78,7 +71,7 @@ TEST(RegionError, IdenticalImagesAreExact) {
 }
 
 TEST(RegionError, AChangeOutsideTheRegionLeavesItsPsnrAlone) {
-    const Image a = noise(96, 64, 5);
+    const Image a = test::noise_image(96, 64, 5);
     Image b = a;
     paint(b, 70, 40, 90, 60, 0); // far from the region (more than a window away)
     const PixelMask region = box(96, 64, 5, 5, 30, 30);
@@ -93,7 +86,7 @@ TEST(RegionError, AChangeOutsideTheRegionLeavesItsPsnrAlone) {
 }
 
 TEST(RegionError, RegionSsimIsTheMapAveragedOverItsPixels) {
-    const Image a = noise(40, 30, 7), b = noise(40, 30, 8);
+    const Image a = test::noise_image(40, 30, 7), b = test::noise_image(40, 30, 8);
     const SsimMap map = ssim_map(a, b);
     EXPECT_DOUBLE_EQ(map.mean(), ssim(a, b));
     PixelMask all = empty_mask(40, 30);

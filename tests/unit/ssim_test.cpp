@@ -7,23 +7,11 @@
 
 #include "core/rng.h"
 #include "core/ssim.h"
+#include "test_images.h"
 
 using namespace tribbles;
 
 namespace {
-
-Image gray(int w, int h, std::uint8_t v) {
-    Image img(w, h);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i % 4 == 3) ? 255 : v;
-    return img;
-}
-
-Image noise(int w, int h, std::uint64_t seed) {
-    Image img(w, h);
-    Rng rng(seed);
-    for (std::size_t i = 0; i < img.rgba.size(); ++i) img.rgba[i] = (i % 4 == 3) ? 255 : std::uint8_t(rng.below(256));
-    return img;
-}
 
 // Wang et al.'s formula evaluated window by window, straight from the definition.
 double reference_ssim(const Image& a, const Image& b) {
@@ -64,7 +52,7 @@ double reference_ssim(const Image& a, const Image& b) {
 } // namespace
 
 TEST(Ssim, IdenticalImagesScoreOne) {
-    const Image a = noise(40, 30, 1);
+    const Image a = test::noise_image(40, 30, 1);
     EXPECT_DOUBLE_EQ(ssim(a, a), 1.0);
 }
 
@@ -73,12 +61,14 @@ TEST(Ssim, FlatImagesMatchTheClosedForm) {
     const double c1 = 6.5025;
     for (auto [p, q] : {std::pair{100, 100}, std::pair{100, 110}, std::pair{0, 255}, std::pair{30, 200}}) {
         const double expected = (2.0 * p * q + c1) / (double(p) * p + double(q) * q + c1);
-        EXPECT_NEAR(ssim(gray(32, 24, std::uint8_t(p)), gray(32, 24, std::uint8_t(q))), expected, 1e-9) << p << " " << q;
+        EXPECT_NEAR(ssim(test::flat_image(32, 24, std::uint8_t(p)), test::flat_image(32, 24, std::uint8_t(q))), expected,
+                    1e-9)
+            << p << " " << q;
     }
 }
 
 TEST(Ssim, MatchesTheDefinitionOnNoise) {
-    const Image a = noise(37, 29, 2), b = noise(37, 29, 3);
+    const Image a = test::noise_image(37, 29, 2), b = test::noise_image(37, 29, 3);
     Image c = a; // a, slightly perturbed
     Rng rng(4);
     for (std::size_t i = 0; i < c.rgba.size(); i += 4) c.rgba[i] = std::uint8_t(std::min(255u, c.rgba[i] + rng.below(30)));
@@ -89,14 +79,14 @@ TEST(Ssim, MatchesTheDefinitionOnNoise) {
 }
 
 TEST(Ssim, IsSymmetricAndBounded) {
-    const Image a = noise(24, 24, 5), b = noise(24, 24, 6);
+    const Image a = test::noise_image(24, 24, 5), b = test::noise_image(24, 24, 6);
     EXPECT_NEAR(ssim(a, b), ssim(b, a), 1e-12);
     EXPECT_LE(ssim(a, b), 1.0);
     EXPECT_GE(ssim(a, b), -1.0);
 }
 
 TEST(Ssim, SmallImagesUseAWindowThatFits) {
-    const Image a = noise(5, 7, 7);
+    const Image a = test::noise_image(5, 7, 7);
     EXPECT_DOUBLE_EQ(ssim(a, a), 1.0);
-    EXPECT_LT(ssim(a, noise(5, 7, 8)), 0.5);
+    EXPECT_LT(ssim(a, test::noise_image(5, 7, 8)), 0.5);
 }
