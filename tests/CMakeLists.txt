@@ -73,6 +73,16 @@ set(TRIBBLES_EXE $<TARGET_FILE:tribbles>)
 set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)
 file(MAKE_DIRECTORY ${TEST_OUT})
 
+# A benchmark smoke test: `sh -c RUN` writes the JSON at OUT_JSON, which must
+# then pass every check in the list CHECKS (bench/json_checks.cmake says what
+# a check is). LABEL is the test's ctest label.
+function(bench_json_test name label checks out_json run)
+  string(REPLACE ";" "@" checks "${checks}")
+  add_test(NAME ${name} COMMAND sh -c
+    "${run} && '${CMAKE_COMMAND}' -DOUT='${out_json}' '-DCHECKS=${checks}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")
+  set_tests_properties(${name} PROPERTIES LABELS ${label})
+endfunction()
+
 # --- command line: exit status 2 and one clear line for every bad value ------
 function(cli_test name exit_code stderr_regex)
   add_test(NAME cli.${name}
@@ -254,10 +264,8 @@ set(PHYSICS_CHECKS
   "physics.time_step.1.hz=physics.time_step.3.hz"
   "physics.time_step.1.max_penetration_mm<physics.time_step.3.max_penetration_mm"
   "physics.step_cost.1.tribbles>physics.step_cost.0.tribbles")
-string(REPLACE ";" "@" PHYSICS_CHECKS "${PHYSICS_CHECKS}")
-add_test(NAME physics.bench_smoke COMMAND sh -c
-  "'$<TARGET_FILE:tribbles-physics-bench>' --quick --out '${TEST_OUT}' >/dev/null && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/physics_bench.json' '-DCHECKS=${PHYSICS_CHECKS}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")
-set_tests_properties(physics.bench_smoke PROPERTIES LABELS physics)
+bench_json_test(physics.bench_smoke physics "${PHYSICS_CHECKS}" "${TEST_OUT}/physics_bench.json"
+  "'$<TARGET_FILE:tribbles-physics-bench>' --quick --out '${TEST_OUT}' >/dev/null")
 
 # --- fuzzing: a bounded libFuzzer run of every target (skipped without clang)
 set(TRIBBLES_FUZZ_SECONDS 60 CACHE STRING "Seconds each fuzz target runs in the test suite")
@@ -294,10 +302,8 @@ set(BENCH_CHECKS
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
   "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells")
-string(REPLACE ";" "@" BENCH_CHECKS "${BENCH_CHECKS}")
-add_test(NAME bench.smoke COMMAND sh -c
-  "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png' && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/bench/bench.json' '-DCHECKS=${BENCH_CHECKS}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")
-set_tests_properties(bench.smoke PROPERTIES LABELS bench)
+bench_json_test(bench.smoke bench "${BENCH_CHECKS}" "${TEST_OUT}/bench/bench.json"
+  "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png'")
 cli_test(bench_out_unwritable 1 "cannot create the --out directory /proc/tribbles" --bench --out /proc/tribbles/bench)
 
 # --- the shadow sweep for the benchmark (a program that reports; not a test) --
