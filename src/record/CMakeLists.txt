@@ -19,6 +19,7 @@ if(TRIBBLES_VIDEO)
   target_sources(tribbles_record PRIVATE
     av_error.cpp
     media_file.cpp
+    encoder_stream.cpp
     video_stream_encoder.cpp
     audio_stream_encoder.cpp
     video_recorder.cpp)

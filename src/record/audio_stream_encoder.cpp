@@ -9,7 +9,6 @@ extern "C" {
 }
 
 #include "record/av_error.h"
-#include "record/media_file.h"
 
 namespace tribbles::record {
 namespace {
@@ -38,44 +37,26 @@ AVSampleFormat pick_sample_format(const AVCodec* codec) {
 AudioStreamEncoder::~AudioStreamEncoder() {
     if (converted_) av_freep(&converted_[0]);
     av_freep(&converted_);
-    av_packet_free(&packet_);
     av_frame_free(&frame_);
     if (fifo_) av_audio_fifo_free(fifo_);
     swr_free(&swr_);
-    avcodec_free_context(&codec_);
 }
 
 bool AudioStreamEncoder::open(const AudioStreamDesc& d, MediaFile* file, std::string* error) {
     file_ = file;
-    const AVCodec* codec = avcodec_find_encoder_by_name(d.codec);
-    if (!codec) {
-        *error = std::string("this FFmpeg has no ") + d.codec + " encoder";
-        return false;
-    }
-    codec_ = avcodec_alloc_context3(codec);
-    frame_ = av_frame_alloc();
-    packet_ = av_packet_alloc();
-    if (!codec_ || !frame_ || !packet_) {
-        *error = "out of memory for the audio encoder";
-        return false;
-    }
+    const AVCodec* codec = find_encoder(d.codec, error);
+    if (!codec || !allocate(codec, &frame_, error)) return false;
     codec_->sample_fmt = pick_sample_format(codec);
     codec_->sample_rate = pick_sample_rate(codec, d.sample_rate);
     av_channel_layout_default(&codec_->ch_layout, d.channels);
     codec_->bit_rate = d.bit_rate;
     codec_->time_base = AVRational{1, codec_->sample_rate};
     codec_->thread_count = 1;
-    codec_->flags |= AV_CODEC_FLAG_BITEXACT;
-    if (file->wants_global_header()) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
-    int code = avcodec_open2(codec_, codec, nullptr);
-    if (code < 0) {
-        *error = std::string("cannot open the ") + d.codec + " encoder: " + av_error_text(code);
-        return false;
-    }
+    if (!open_codec(codec, error)) return false;
     AVChannelLayout in_layout;
     av_channel_layout_default(&in_layout, d.channels);
-    code = swr_alloc_set_opts2(&swr_, &codec_->ch_layout, codec_->sample_fmt, codec_->sample_rate, &in_layout,
-                               AV_SAMPLE_FMT_FLTP, d.sample_rate, 0, nullptr);
+    int code = swr_alloc_set_opts2(&swr_, &codec_->ch_layout, codec_->sample_fmt, codec_->sample_rate, &in_layout,
+                                   AV_SAMPLE_FMT_FLTP, d.sample_rate, 0, nullptr);
     if (code >= 0) code = swr_init(swr_);
     if (code < 0) {
         *error = "cannot set up the audio resampler: " + av_error_text(code);
@@ -91,8 +72,7 @@ bool AudioStreamEncoder::open(const AudioStreamDesc& d, MediaFile* file, std::st
         *error = "out of memory for the audio encoder";
         return false;
     }
-    stream_ = file->add_stream(codec_, error);
-    return stream_ != nullptr;
+    return add_stream(error);
 }
 
 bool AudioStreamEncoder::encode(const float* const* planes, int frames, std::string* error) {
@@ -144,10 +124,6 @@ bool AudioStreamEncoder::flush(std::string* error) {
     }
     if (!encode_fifo(true, error)) return false;
     return send(nullptr, error);
-}
-
-bool AudioStreamEncoder::send(AVFrame* frame, std::string* error) {
-    return file_->encode(codec_, frame, stream_, packet_, "audio", error);
 }
 
 } // namespace tribbles::record

@@ -7,12 +7,10 @@
 #include <cstdint>
 #include <string>
 
+#include "record/encoder_stream.h"
+
 extern "C" {
 struct AVAudioFifo;
-struct AVCodecContext;
-struct AVFrame;
-struct AVPacket;
-struct AVStream;
 struct SwrContext;
 }
 
@@ -27,12 +25,10 @@ struct AudioStreamDesc {
     int bit_rate = 160000;   // bits per second
 };
 
-class AudioStreamEncoder {
+class AudioStreamEncoder : private EncoderStream {
 public:
-    AudioStreamEncoder() = default;
+    AudioStreamEncoder() : EncoderStream("audio") {}
     ~AudioStreamEncoder();
-    AudioStreamEncoder(const AudioStreamEncoder&) = delete;
-    AudioStreamEncoder& operator=(const AudioStreamEncoder&) = delete;
 
     bool open(const AudioStreamDesc& desc, MediaFile* file, std::string* error);
     // `frames` samples per channel, planar (planes[channel][i]).
@@ -42,15 +38,10 @@ public:
 
 private:
     bool encode_fifo(bool final, std::string* error);
-    bool send(AVFrame* frame, std::string* error); // nullptr: drain
 
-    MediaFile* file_ = nullptr;
-    AVStream* stream_ = nullptr;
-    AVCodecContext* codec_ = nullptr;
     SwrContext* swr_ = nullptr;
     AVAudioFifo* fifo_ = nullptr;
     AVFrame* frame_ = nullptr;
-    AVPacket* packet_ = nullptr;
     std::int64_t next_pts_ = 0; // in samples at the encoder's rate
     std::uint8_t** converted_ = nullptr; // swr output scratch
     int converted_capacity_ = 0;

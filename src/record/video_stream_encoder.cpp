@@ -7,7 +7,6 @@ extern "C" {
 }
 
 #include "record/av_error.h"
-#include "record/media_file.h"
 
 namespace tribbles::record {
 namespace {
@@ -32,9 +31,7 @@ void set_codec_options(AVCodecContext* c, const VideoStreamDesc& d) {
 
 VideoStreamEncoder::~VideoStreamEncoder() {
     sws_freeContext(sws_);
-    av_packet_free(&packet_);
     av_frame_free(&yuv_);
-    avcodec_free_context(&codec_);
 }
 
 int VideoStreamEncoder::width() const { return codec_ ? codec_->width : 0; }
@@ -42,23 +39,14 @@ int VideoStreamEncoder::height() const { return codec_ ? codec_->height : 0; }
 
 bool VideoStreamEncoder::open(const VideoStreamDesc& d, MediaFile* file, std::string* error) {
     file_ = file;
-    const AVCodec* codec = avcodec_find_encoder_by_name(d.codec);
-    if (!codec) {
-        *error = std::string("this FFmpeg has no ") + d.codec + " encoder";
-        return false;
-    }
+    const AVCodec* codec = find_encoder(d.codec, error);
+    if (!codec) return false;
     const int width = d.width & ~1, height = d.height & ~1;
     if (width < 2 || height < 2) {
         *error = "a video needs a frame of at least 2x2 pixels";
         return false;
     }
-    codec_ = avcodec_alloc_context3(codec);
-    yuv_ = av_frame_alloc();
-    packet_ = av_packet_alloc();
-    if (!codec_ || !yuv_ || !packet_) {
-        *error = "out of memory for the video encoder";
-        return false;
-    }
+    if (!allocate(codec, &yuv_, error)) return false;
     codec_->width = width;
     codec_->height = height;
     codec_->pix_fmt = AV_PIX_FMT_YUV420P;
@@ -70,23 +58,16 @@ bool VideoStreamEncoder::open(const VideoStreamDesc& d, MediaFile* file, std::st
     codec_->colorspace = AVCOL_SPC_BT709;
     codec_->color_primaries = AVCOL_PRI_BT709;
     codec_->color_trc = AVCOL_TRC_BT709;
-    codec_->flags |= AV_CODEC_FLAG_BITEXACT;
-    if (file->wants_global_header()) codec_->flags |= AV_CODEC_FLAG_GLOBAL_HEADER;
     set_codec_options(codec_, d);
-    int code = avcodec_open2(codec_, codec, nullptr);
-    if (code < 0) {
-        *error = std::string("cannot open the ") + d.codec + " encoder: " + av_error_text(code);
-        return false;
-    }
+    if (!open_codec(codec, error)) return false;
     yuv_->format = codec_->pix_fmt;
     yuv_->width = width;
     yuv_->height = height;
-    if ((code = av_frame_get_buffer(yuv_, 0)) < 0) {
+    if (const int code = av_frame_get_buffer(yuv_, 0); code < 0) {
         *error = "cannot allocate a video frame: " + av_error_text(code);
         return false;
     }
-    stream_ = file->add_stream(codec_, error);
-    return stream_ != nullptr;
+    return add_stream(error);
 }
 
 bool VideoStreamEncoder::convert(const Image& frame, std::string* error) {
@@ -126,9 +107,5 @@ bool VideoStreamEncoder::encode(const Image& frame, std::int64_t index, std::str
 }
 
 bool VideoStreamEncoder::flush(std::string* error) { return send(nullptr, error); }
-
-bool VideoStreamEncoder::send(AVFrame* frame, std::string* error) {
-    return file_->encode(codec_, frame, stream_, packet_, "video", error);
-}
 
 } // namespace tribbles::record

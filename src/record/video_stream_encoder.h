@@ -9,11 +9,9 @@
 
 #include "core/image.h"
 
+#include "record/encoder_stream.h"
+
 extern "C" {
-struct AVCodecContext;
-struct AVFrame;
-struct AVPacket;
-struct AVStream;
 struct SwsContext;
 }
 
@@ -28,12 +26,10 @@ struct VideoStreamDesc {
     int crf = 20;              // constant quality: lower is better and bigger (x264 and VP9 scales differ)
 };
 
-class VideoStreamEncoder {
+class VideoStreamEncoder : private EncoderStream {
 public:
-    VideoStreamEncoder() = default;
+    VideoStreamEncoder() : EncoderStream("video") {}
     ~VideoStreamEncoder();
-    VideoStreamEncoder(const VideoStreamEncoder&) = delete;
-    VideoStreamEncoder& operator=(const VideoStreamEncoder&) = delete;
 
     // Opens the encoder and adds its stream to *file (before file->begin()).
     bool open(const VideoStreamDesc& desc, MediaFile* file, std::string* error);
@@ -47,14 +43,9 @@ public:
     int height() const;
 
 private:
-    bool send(AVFrame* frame, std::string* error); // nullptr: drain
     bool convert(const Image& frame, std::string* error);
 
-    MediaFile* file_ = nullptr;
-    AVStream* stream_ = nullptr;
-    AVCodecContext* codec_ = nullptr;
     AVFrame* yuv_ = nullptr;
-    AVPacket* packet_ = nullptr;
     SwsContext* sws_ = nullptr;
     int source_width_ = 0, source_height_ = 0;
 };
