@@ -6,139 +6,57 @@ namespace tribbles::synth {
 
 std::vector<TestTrack> beat_test_tracks(double seconds) {
     std::vector<TestTrack> t;
-    auto add = [&](const char* name, double bpm, Groove g, const char* trap) -> TrackSpec& {
+    // A track's groove is its patterns, one character a 16th ('.' a rest, a
+    // digit the velocity); `vary` changes what else sets it apart.
+    auto add = [&](const char* name, double bpm, const char* trap, Groove g, void (*vary)(TrackSpec&) = nullptr) {
         TrackSpec s;
         s.name = name;
         s.bpm = bpm;
         s.seconds = seconds;
         s.groove = std::move(g);
         s.seed = 1000 + t.size();
+        if (vary) vary(s);
         t.push_back({s, trap});
-        return t.back().spec;
     };
-    {
-        Groove g;
-        g.kick = "9.....6.9.......";
-        g.snare = "....9.......9...";
-        g.closed_hat = "6.4.6.4.6.4.6.4.";
-        g.bass = "7.5.....7.5.....";
-        g.chords = "5.......5.......";
-        add("rock_120", 120, g, "plain rock beat (sanity)");
-    }
-    {
-        Groove g; // 70 BPM, busy 16th hats and bass: a double-tempo trap
-        g.kick = "9.........6.....";
-        g.snare = "....9.......9...";
-        g.closed_hat = "6363636363636363";
-        g.bass = "7.....5.7.....5.";
-        g.chords = "4...............";
-        add("slow_sixteenths_70", 70, g, "16th hats pull towards 140 BPM");
-    }
-    {
-        Groove g; // 90 BPM, bass on every eighth
-        g.kick = "9.......8.......";
-        g.snare = "....9.......9...";
-        g.closed_hat = "5.5.5.5.5.5.5.5.";
-        g.bass = "7.7.7.7.7.7.7.7.";
-        g.chords = "4.......4.......";
-        add("eighth_bass_90", 90, g, "even eighth-note bass pulls towards 180 BPM");
-    }
-    {
-        Groove g; // 180 BPM punk: a kick on every beat
-        g.kick = "9...7...9...7...";
-        g.snare = "....9.......9...";
-        g.closed_hat = "5...5...5...5...";
-        g.bass = "7...7...7...7...";
-        g.chords = "5...............";
-        add("punk_180", 180, g, "fast tempo: a slow-tempo prior halves it");
-    }
-    {
-        Groove g; // 128 BPM house: four to the floor, off-beat open hats and bass
-        g.kick = "9...9...9...9...";
-        g.snare = "....7.......7...";
-        g.closed_hat = "";
-        g.open_hat = "..8...8...8...8.";
-        g.bass = "..7...7...7...7.";
-        g.chords = "......5.......5.";
-        add("offbeat_house_128", 128, g, "off-beat hats and bass: trackers lock onto the off-beat");
-    }
-    {
-        Groove g; // 96 BPM funk: syncopated kick, ghost notes, 16th hats
-        g.kick = "9..6..7...6.7...";
-        g.snare = "....9..3.3..9..3";
-        g.closed_hat = "4343434343434343";
-        g.bass = "8..6..5.8..6.5..";
-        g.chords = "..5...5...5..5..";
-        g.lead = "..4..4....4..4..";
-        add("syncopated_funk_96", 96, g, "syncopated kick and bass, ghost notes");
-    }
-    {
-        Groove g; // 100 BPM shuffle
-        g.kick = "8.......7.......";
-        g.snare = "....8.......8...";
-        g.closed_hat = "6.3.6.3.6.3.6.3.";
-        g.bass = "7...6...7...6...";
-        g.chords = "..4...4...4...4.";
-        TrackSpec& s = add("swing_100", 100, g, "triplet swing: the off-beats sit at 2/3 of the beat");
-        s.swing = 1.0 / 6.0;
-    }
-    {
-        Groove g; // 110 BPM under loud noise
-        g.kick = "9.......9.......";
-        g.snare = "....9.......9...";
-        g.closed_hat = "5.5.5.5.5.5.5.5.";
-        g.bass = "7...7.5.7...7.5.";
-        g.chords = "5.......5.......";
-        TrackSpec& s = add("noisy_110", 110, g, "white noise at -16 dBFS over the music");
-        s.noise_db = -16;
-    }
-    {
-        Groove g; // 140 BPM with a long quiet intro without drums
-        g.kick = "9.....7.9.......";
-        g.snare = "....9.......9...";
-        g.closed_hat = "5.5.5.5.5.5.5.5.";
-        g.bass = "7.....6.7.......";
-        g.chords = "5.......5.......";
-        TrackSpec& s = add("quiet_intro_140", 140, g, "16 beats at -30 dB without drums before the band");
-        s.intro_beats = 16;
-        s.intro_db = -30;
-        s.intro_without_drums = true;
-    }
-    {
-        Groove g; // 160 BPM, mono at 22050 Hz
-        g.kick = "9...9...9...9..6";
-        g.snare = "....9.......9...";
-        g.closed_hat = "4.4.4.4.4.4.4.4.";
-        g.bass = "7.5.7.5.7.5.7.5.";
-        g.chords = "5...............";
-        TrackSpec& s = add("mono_22k_160", 160, g, "mono, 22050 Hz, eighth-note bass at a fast tempo");
-        s.sample_rate = 22050;
-        s.channels = 1;
-    }
-    {
-        Groove g; // 150 BPM shuffle at 48 kHz
-        g.kick = "9.......9.......";
-        g.snare = "....9.......9...";
-        g.closed_hat = "5.3.5.3.5.3.5.3.";
-        g.bass = "7.6.7.6.7.6.7.6.";
-        g.chords = "..5.....5...5...";
-        TrackSpec& s = add("shuffle_48k_150", 150, g, "48 kHz, swing at a fast tempo, syncopated chords");
-        s.sample_rate = 48000;
-        s.swing = 1.0 / 6.0;
-    }
-    {
-        Groove g; // 76 BPM: pads and a sparse kick, noise, loose timing
-        g.kick = "9.......7.......";
-        g.snare = "....8.......8...";
-        g.closed_hat = "4.4.4.4.4.4.4.4.";
-        g.bass = "7.......6...5...";
-        g.chords = "5...............";
-        g.lead = "...4..4....4..4.";
-        TrackSpec& s = add("loose_76", 76, g, "slow, humanised by 15 ms, noise, syncopated lead");
-        s.humanize_ms = 15;
-        s.noise_db = -24;
-        s.sample_rate = 32000;
-    }
+    // Groove columns: kick, snare, closed hat, open hat, bass, chords, lead.
+    add("rock_120", 120, "plain rock beat (sanity)",
+        {"9.....6.9.......", "....9.......9...", "6.4.6.4.6.4.6.4.", "", "7.5.....7.5.....", "5.......5......."});
+    // 70 BPM, busy 16th hats and bass: a double-tempo trap
+    add("slow_sixteenths_70", 70, "16th hats pull towards 140 BPM",
+        {"9.........6.....", "....9.......9...", "6363636363636363", "", "7.....5.7.....5.", "4..............."});
+    // 90 BPM, bass on every eighth
+    add("eighth_bass_90", 90, "even eighth-note bass pulls towards 180 BPM",
+        {"9.......8.......", "....9.......9...", "5.5.5.5.5.5.5.5.", "", "7.7.7.7.7.7.7.7.", "4.......4......."});
+    // 180 BPM punk: a kick on every beat
+    add("punk_180", 180, "fast tempo: a slow-tempo prior halves it",
+        {"9...7...9...7...", "....9.......9...", "5...5...5...5...", "", "7...7...7...7...", "5..............."});
+    // 128 BPM house: four to the floor, off-beat open hats and bass
+    add("offbeat_house_128", 128, "off-beat hats and bass: trackers lock onto the off-beat",
+        {"9...9...9...9...", "....7.......7...", "", "..8...8...8...8.", "..7...7...7...7.", "......5.......5."});
+    // 96 BPM funk: syncopated kick, ghost notes, 16th hats
+    add("syncopated_funk_96", 96, "syncopated kick and bass, ghost notes",
+        {"9..6..7...6.7...", "....9..3.3..9..3", "4343434343434343", "", "8..6..5.8..6.5..", "..5...5...5..5..",
+         "..4..4....4..4.."});
+    add("swing_100", 100, "triplet swing: the off-beats sit at 2/3 of the beat",
+        {"8.......7.......", "....8.......8...", "6.3.6.3.6.3.6.3.", "", "7...6...7...6...", "..4...4...4...4."},
+        [](TrackSpec& s) { s.swing = 1.0 / 6.0; });
+    add("noisy_110", 110, "white noise at -16 dBFS over the music",
+        {"9.......9.......", "....9.......9...", "5.5.5.5.5.5.5.5.", "", "7...7.5.7...7.5.", "5.......5......."},
+        [](TrackSpec& s) { s.noise_db = -16; });
+    add("quiet_intro_140", 140, "16 beats at -30 dB without drums before the band",
+        {"9.....7.9.......", "....9.......9...", "5.5.5.5.5.5.5.5.", "", "7.....6.7.......", "5.......5......."},
+        [](TrackSpec& s) { s.intro_beats = 16; s.intro_db = -30; s.intro_without_drums = true; });
+    add("mono_22k_160", 160, "mono, 22050 Hz, eighth-note bass at a fast tempo",
+        {"9...9...9...9..6", "....9.......9...", "4.4.4.4.4.4.4.4.", "", "7.5.7.5.7.5.7.5.", "5..............."},
+        [](TrackSpec& s) { s.sample_rate = 22050; s.channels = 1; });
+    add("shuffle_48k_150", 150, "48 kHz, swing at a fast tempo, syncopated chords",
+        {"9.......9.......", "....9.......9...", "5.3.5.3.5.3.5.3.", "", "7.6.7.6.7.6.7.6.", "..5.....5...5..."},
+        [](TrackSpec& s) { s.sample_rate = 48000; s.swing = 1.0 / 6.0; });
+    // 76 BPM: pads and a sparse kick, noise, loose timing
+    add("loose_76", 76, "slow, humanised by 15 ms, noise, syncopated lead",
+        {"9.......7.......", "....8.......8...", "4.4.4.4.4.4.4.4.", "", "7.......6...5...", "5...............",
+         "...4..4....4..4."},
+        [](TrackSpec& s) { s.humanize_ms = 15; s.noise_db = -24; s.sample_rate = 32000; });
     return t;
 }
 
