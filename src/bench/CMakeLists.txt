@@ -7,6 +7,5 @@ add_library(tribbles_bench STATIC
   render_bench.cpp
   bench_report.cpp
   bench_command.cpp)
-target_include_directories(tribbles_bench PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_bench PUBLIC tribbles_core tribbles_demo tribbles_platform tribbles_music_bench
   PRIVATE PkgConfig::STB)

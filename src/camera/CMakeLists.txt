@@ -6,5 +6,4 @@ add_library(tribbles_camera STATIC
   flight_camera.cpp
   follow_camera.cpp
   camera_rig.cpp)
-target_include_directories(tribbles_camera PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_camera PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -11,6 +11,8 @@ add_library(tribbles_core STATIC
   summary_stats.cpp
   closed_bspline.cpp
   frustum.cpp)
+# The one include root ("core/...", "fur/..."): every library links core, so
+# each gets it from here.
 target_include_directories(tribbles_core PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_core PUBLIC glm::glm PRIVATE PkgConfig::STB)
 target_compile_definitions(tribbles_core PRIVATE

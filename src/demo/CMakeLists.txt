@@ -6,6 +6,5 @@ add_library(tribbles_demo STATIC
   tunables.cpp
   run_stats.cpp
   demo_world.cpp)
-target_include_directories(tribbles_demo PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_demo PUBLIC
   tribbles_core tribbles_camera tribbles_light tribbles_render tribbles_scene tribbles_audio tribbles_physics)

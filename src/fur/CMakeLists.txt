@@ -5,5 +5,4 @@ add_library(tribbles_fur STATIC
   fur_bend.cpp
   fur_lod.cpp
   fur_tunables.cpp)
-target_include_directories(tribbles_fur PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -10,5 +10,4 @@ add_library(tribbles_gfx STATIC
   pass_state.cpp
   instance_attributes.cpp
   timer_trust.cpp)
-target_include_directories(tribbles_gfx PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_gfx PUBLIC GLEW::GLEW glm::glm tribbles_core tribbles_scene)

@@ -12,7 +12,6 @@ add_library(tribbles_physics STATIC
   physics_world.cpp
   step_passes.cpp
   physics_bench.cpp)
-target_include_directories(tribbles_physics PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_physics PUBLIC tribbles_core tribbles_scene glm::glm PRIVATE PkgConfig::BULLET)
 
 # The benchmark as a program: step cost against tribble count, error against
