@@ -9,6 +9,31 @@
 
 using namespace tribbles;
 
+namespace {
+
+// Flies `frames` frames whose controls and frame time `next(rng, &dt)` draws,
+// and checks after each that the horizon stays level (no roll), the view is
+// never upside down (pitch stops short of vertical) and the basis stays unit
+// length and finite.
+template <class Next>
+void fly_randomly(std::uint64_t seed, int frames, Next next) {
+    FreeFlyCamera cam;
+    Rng rng(seed);
+    for (int i = 0; i < frames; ++i) {
+        double dt = 0;
+        const FlyControls c = next(rng, &dt);
+        cam.update(c, dt);
+        const glm::mat4 v = cam.view_matrix();
+        const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
+        ASSERT_NEAR(right.y, 0.0f, 1e-5f) << "the horizon tilted at frame " << i;
+        ASSERT_GT(up.y, 0.0f) << "upside down at frame " << i;
+        ASSERT_NEAR(glm::length(cam.forward()), 1.0f, 1e-5f) << i;
+        ASSERT_TRUE(std::isfinite(cam.yaw) && std::isfinite(cam.pitch)) << i;
+    }
+}
+
+} // namespace
+
 TEST(FreeFlyCamera, PitchIsClampedShortOfVertical) {
     FreeFlyCamera cam;
     FlyControls c;
@@ -22,17 +47,12 @@ TEST(FreeFlyCamera, PitchIsClampedShortOfVertical) {
 }
 
 TEST(FreeFlyCamera, NeverRollsAfterManyRandomMouseMoves) {
-    FreeFlyCamera cam;
-    Rng rng(7);
-    for (int i = 0; i < 20000; ++i) {
+    fly_randomly(7, 20000, [](Rng& rng, double* dt) {
         FlyControls c;
         c.look = glm::vec2(rng.uniform(-400, 400), rng.uniform(-400, 400));
-        cam.update(c, 0.016);
-        const glm::mat4 v = cam.view_matrix();
-        const glm::vec3 camera_right(v[0][0], v[1][0], v[2][0]);
-        ASSERT_NEAR(camera_right.y, 0.0f, 1e-5f) << "the horizon tilted at move " << i;
-        ASSERT_TRUE(std::isfinite(cam.yaw) && std::isfinite(cam.pitch));
-    }
+        *dt = 0.016;
+        return c;
+    });
 }
 
 TEST(FreeFlyCamera, SpeedDoesNotDependOnFrameRate) {
@@ -84,20 +104,14 @@ TEST(FlyControls, KeysMapToMovement) {
 
 TEST(FreeFlyCamera, NoRollAndUnitBasisWhileFlyingWithJitteryFrames) {
     // Mouse, keys and frame times all random, as in a window under load.
-    FreeFlyCamera cam;
-    Rng rng(21);
-    for (int i = 0; i < 50000; ++i) {
+    fly_randomly(21, 50000, [](Rng& rng, double* dt) {
         FlyControls c;
         c.look = glm::vec2(rng.uniform(-300, 300), rng.uniform(-300, 300));
         c.move = glm::vec3(rng.uniform(-1, 1), rng.uniform(-1, 1), rng.uniform(-1, 1));
         c.fast = rng.uniform() < 0.3f;
-        cam.update(c, rng.uniform(0.0f, 0.1f));
-        const glm::mat4 v = cam.view_matrix();
-        const glm::vec3 right(v[0][0], v[1][0], v[2][0]), up(v[0][1], v[1][1], v[2][1]);
-        ASSERT_NEAR(right.y, 0.0f, 1e-5f) << i;
-        ASSERT_GT(up.y, 0.0f) << "upside down at " << i; // pitch never passes vertical
-        ASSERT_NEAR(glm::length(cam.forward()), 1.0f, 1e-5f) << i;
-    }
+        *dt = rng.uniform(0.0f, 0.1f);
+        return c;
+    });
 }
 
 TEST(FreeFlyCamera, FastAndTurningAreFrameRateIndependentToo) {
