@@ -2,9 +2,9 @@
 
 namespace tribbles {
 
-const TunableTable<FurTunables>& fur_tunable_table() {
+TunableTable<FurTunables> fur_tunable_table() {
     using T = FurTunables;
-    static const TunableTable<T> table = {
+    return {
         // member                  name                      min  max   low   med   ref
         {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
@@ -31,7 +31,6 @@ const TunableTable<FurTunables>& fur_tunable_table() {
         {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {1,    0.75, 0},
          "far tribbles get coarser shell meshes while the silhouette stays within this many pixels (0: finest always)"},
     };
-    return table;
 }
 
 } // namespace tribbles

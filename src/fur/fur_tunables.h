@@ -18,6 +18,6 @@ struct FurTunables {
     float mesh_error_px = 0.5f;       // fur.mesh_error_px: shell silhouette error allowed (fur/shell_mesh_lod.h)
 };
 
-const TunableTable<FurTunables>& fur_tunable_table();
+TunableTable<FurTunables> fur_tunable_table();
 
 } // namespace tribbles
