@@ -47,10 +47,13 @@ TEST(ShellMeshLod, LevelKeepsTheSilhouetteWithinTheErrorAsked) {
             const int level = shell_mesh_level(radius, error);
             ASSERT_GE(level, 0);
             ASSERT_LT(level, kShellMeshLevelCount);
-            if (level > 0) EXPECT_LE(cube_sphere_sag(kShellMeshLevels[level]) * radius, error);
+            if (level > 0) {
+                EXPECT_LE(cube_sphere_sag(kShellMeshLevels[level]) * radius, error);
+            }
             // The coarsest that fits: the next coarser would not.
-            if (level + 1 < kShellMeshLevelCount)
+            if (level + 1 < kShellMeshLevelCount) {
                 EXPECT_GT(cube_sphere_sag(kShellMeshLevels[level + 1]) * radius, error) << radius;
+            }
         }
 }
 
