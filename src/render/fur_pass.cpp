@@ -103,10 +103,15 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
         const float exponent = desc_.reference_shells / v.shells;
         const int n = shell_instances(v.shells);
         const glm::quat& q = b.orientation;
-        for (int s = 0; s < n; ++s) // inner to outer
+        // Inner to outer; into the shadow map outer to inner, nearest the
+        // light first, so the depth test rejects what is behind before it
+        // is shaded (the nearest depth is the same in any order).
+        for (int k = 0; k < n; ++k) {
+            const int s = shadow ? n - 1 - k : k;
             out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w),
                                  glm::vec4(bend, shell_height(s, v.shells)), glm::vec4(b.color, shell_fade(s, v.shells)),
                                  glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
+        }
         out->count += n;
     }
 }
