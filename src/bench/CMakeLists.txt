@@ -4,6 +4,7 @@ add_library(tribbles_bench STATIC
   bench_rows.cpp
   region_error.cpp
   perceptual.cpp
+  fill_rate.cpp
   render_bench.cpp
   bench_report.cpp
   bench_command.cpp)

@@ -18,6 +18,37 @@ std::string format(const char* fmt, double a, double b = 0, double c = 0, double
     return buf;
 }
 
+double x_fill_floor(double ms, double fragments, const FillRate& rate) {
+    const double floor = fill_floor_ms(fragments, rate);
+    return floor > 0 ? ms / floor : 0;
+}
+
+std::string fill_rate_line(const FillRate& f, int width, int height) {
+    return format("\nfill rate: %.0f M fragments/s (median of %.0f rounds of ", f.fragments_per_second / 1e6,
+                  double(f.round_ms.size())) +
+           format("%.0f full-screen %.0fx%.0f quads, one texture fetch, the fur's blend and depth state)\n", double(f.quads),
+                  double(width), double(height));
+}
+
+std::string pass_split_line(const std::string& name, const PassTimes& p) {
+    const double total = p.shadow_ms + p.opaque_ms + p.fur_ms + p.overlay_ms;
+    if (total <= 0) return "";
+    return "where " + name + "'s time goes (medians, overlay shown): " +
+           format("shadow %.1f ms (%.0f%%), ", p.shadow_ms, 100 * p.shadow_ms / total) +
+           format("opaque %.1f ms (%.0f%%), ", p.opaque_ms, 100 * p.opaque_ms / total) +
+           format("fur %.1f ms (%.0f%%), ", p.fur_ms, 100 * p.fur_ms / total) +
+           format("overlay %.2f ms (%.1f%%)\n", p.overlay_ms, 100 * p.overlay_ms / total);
+}
+
+void write_passes(JsonWriter& j, const char* key, const PassTimes& p) {
+    j.begin_object(key)
+        .value("shadow", p.shadow_ms)
+        .value("opaque", p.opaque_ms)
+        .value("fur", p.fur_ms)
+        .value("overlay", p.overlay_ms)
+        .end_object();
+}
+
 void write_numbers(JsonWriter& j, const char* key, const std::vector<double>& v) {
     j.begin_array(key);
     for (double x : v) j.value("", x);
@@ -31,8 +62,9 @@ std::string render_bench_table(const RenderBenchResult& r) {
     const double ref_ms = r.rows.empty() ? 0 : r.rows[0].ms_summary.median;
     std::string t = "| row | ms median | ms p95 | x faster than reference | x faster than naive | "
                     "fragments (M) | draw calls | shells | PSNR min / mean (dB) | SSIM min / mean | "
-                    "fur SSIM min / mean | fur PSNR min / mean (dB) | fur px | shadow SSIM | butteraugli max / mean |\n"
-                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+                    "fur SSIM min / mean | fur PSNR min / mean (dB) | fur px | shadow SSIM | butteraugli max / mean | "
+                    "fill floor (ms) | x fill floor |\n"
+                    "|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const RowResult& row : r.rows) {
         const double ms = row.ms_summary.median;
         const ErrorSummary& e = row.err;
@@ -42,16 +74,13 @@ std::string render_bench_table(const RenderBenchResult& r) {
              format("%.1f / %.1f | %.4f / %.4f | ", e.psnr_min, e.psnr_mean, e.ssim_min, e.ssim_mean) +
              format("%.4f / %.4f | %.1f / %.1f | ", e.fur_ssim_min, e.fur_ssim_mean, e.fur_psnr_min, e.fur_psnr_mean) +
              format("%.0f | %.4f | ", e.fur_pixels, e.shadow_ssim_mean) +
-             (row.butteraugli_frames ? format("%.2f / %.2f |\n", row.butteraugli_max, row.butteraugli_mean) : "- |\n");
+             (row.butteraugli_frames ? format("%.2f / %.2f | ", row.butteraugli_max, row.butteraugli_mean) : "- | ") +
+             format("%.1f | %.2f |\n", fill_floor_ms(row.fragments_mean, r.fill_rate),
+                    x_fill_floor(row.ms_summary.median, row.fragments_mean, r.fill_rate));
     }
-    const PassTimes& p = r.high_passes;
-    const double total = p.shadow_ms + p.opaque_ms + p.fur_ms + p.overlay_ms;
-    if (total > 0)
-        t += "\nwhere high's time goes (medians, overlay shown): " +
-             format("shadow %.1f ms (%.0f%%), ", p.shadow_ms, 100 * p.shadow_ms / total) +
-             format("opaque %.1f ms (%.0f%%), ", p.opaque_ms, 100 * p.opaque_ms / total) +
-             format("fur %.1f ms (%.0f%%), ", p.fur_ms, 100 * p.fur_ms / total) +
-             format("overlay %.2f ms (%.1f%%)\n", p.overlay_ms, 100 * p.overlay_ms / total);
+    t += fill_rate_line(r.fill_rate, r.width, r.height);
+    for (const RowResult& row : r.rows)
+        if (row.has_passes) t += pass_split_line(row.spec.name, row.passes);
     if (r.gpu_timed) {
         const PassTimes& g = r.high_passes_gpu;
         t += format("GPU time of high by pass (medians): shadow %.2f ms, opaque %.2f ms, fur %.2f ms, ", g.shadow_ms,
@@ -79,17 +108,18 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("timing", "CPU wall time of draw + glFinish per frame");
     if (r.gpu_timed) j.value("gpu_timing", "GL_TIME_ELAPSED per frame, GL_TIMESTAMP between passes (ring of queries)");
     else j.value("gpu_timing", "none: " + r.gpu_reason);
-    const PassTimes& p = r.high_passes;
-    j.begin_object("high_passes_ms")
-        .value("shadow", p.shadow_ms)
-        .value("opaque", p.opaque_ms)
-        .value("fur", p.fur_ms)
-        .value("overlay", p.overlay_ms)
-        .end_object();
+    const FillRate& f = r.fill_rate;
+    j.begin_object("fill_rate")
+        .value("fragments_per_second", f.fragments_per_second)
+        .value("quads_per_round", f.quads)
+        .value("fragments_per_round", f.fragments_per_round)
+        .value("what", "full-screen quads, one texture fetch, depth test less-or-equal without writes, over blending; "
+                       "median of the rounds, half before the frames and half after");
+    write_numbers(j, "round_ms", f.round_ms);
+    j.end_object();
+    write_passes(j, "high_passes_ms", r.high_passes);
     if (r.gpu_timed) {
-        const PassTimes& g = r.high_passes_gpu;
-        j.begin_object("high_passes_gpu_ms").value("shadow", g.shadow_ms).value("opaque", g.opaque_ms)
-            .value("fur", g.fur_ms).value("overlay", g.overlay_ms).end_object();
+        write_passes(j, "high_passes_gpu_ms", r.high_passes_gpu);
     } else {
         j.null("high_passes_gpu_ms");
     }
@@ -125,7 +155,11 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
             .value("fur_psnr_mean", row.err.fur_psnr_mean)
             .value("fur_pixels", row.err.fur_pixels)
             .value("shadow_ssim_mean", row.err.shadow_ssim_mean)
-            .value("shadow_pixels", row.err.shadow_pixels);
+            .value("shadow_pixels", row.err.shadow_pixels)
+            .value("fill_floor_ms", fill_floor_ms(row.fragments_mean, r.fill_rate))
+            .value("x_fill_floor", x_fill_floor(row.ms_summary.median, row.fragments_mean, r.fill_rate));
+        if (row.has_passes) write_passes(j, "passes_ms", row.passes);
+        else j.null("passes_ms");
         if (row.butteraugli_frames) {
             j.value("butteraugli_max", row.butteraugli_max)
                 .value("butteraugli_mean", row.butteraugli_mean)

@@ -154,28 +154,36 @@ bool world_tunables(const RenderBenchDesc& desc, Tunables* out, std::string* err
     return true;
 }
 
-// Renderers that are not rows: `high` timed pass by pass with the overlay
-// shown, `high` with and without the shadow cache on a still frame, and the
-// reference's shadow term (its map and filter; 32 shells are plenty for
-// where the fur's shadow falls, at a quarter of the cost).
+// Renderers that are not rows: every preset timed pass by pass with the
+// overlay shown, `high` with and without the shadow cache on a still frame,
+// and the reference's shadow term (its map and filter; 32 shells are plenty
+// for where the fur's shadow falls, at a quarter of the cost).
 struct Extras {
-    Contestant passes, cache_on, cache_off, shade;
+    std::vector<std::unique_ptr<Contestant>> passes; // one per preset row
+    std::vector<std::size_t> passes_row;             // ... and its row
+    Contestant cache_on, cache_off, shade;
 };
 
 bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& desc, const Room& room, Extras* x,
                  std::string* error) {
+    for (std::size_t i = 0; i < specs.size(); ++i) {
+        if (specs[i].group != RowGroup::Preset) continue;
+        x->passes.push_back(std::make_unique<Contestant>());
+        x->passes_row.push_back(i);
+        if (!make_contestant(specs[i], desc, room, Role{true, false, false}, x->passes.back().get(), error))
+            return false;
+        x->passes.back()->renderer.set_pass_timing(true);
+    }
     const BenchRowSpec high = *std::find_if(specs.begin(), specs.end(), [](const BenchRowSpec& r) { return r.name == "high"; });
     BenchRowSpec shade_spec = specs[0];
     shade_spec.change = [reference = specs[0].change](Tunables& t) {
         if (reference) reference(t);
         t.fur.shells = 32;
     };
-    if (!make_contestant(high, desc, room, Role{true, false, false}, &x->passes, error) ||
-        !make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
+    if (!make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
         !make_contestant(high, desc, room, Role{}, &x->cache_off, error) ||
         !make_contestant(shade_spec, desc, room, Role{false, false, true}, &x->shade, error))
         return false;
-    x->passes.renderer.set_pass_timing(true);
     x->cache_on.tunables.shadow.cache = true;
     x->cache_on.renderer.set_shadow(x->cache_on.tunables.shadow);
     x->cache_off.tunables.shadow.cache = false;
@@ -203,6 +211,97 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
     return r;
 }
 
+// Every renderer of the run, and the errors of the rows.
+struct Field {
+    std::vector<BenchRowSpec> specs;
+    std::vector<std::unique_ptr<Contestant>> rows; // rows[0] is the reference
+    Extras extras;
+    std::vector<Contestant*> order;  // turns, rotated each frame
+    std::vector<ErrorSeries> errors; // one per row
+};
+
+bool make_field(const RenderBenchDesc& desc, const Room& room, Field* x, std::string* error) {
+    x->specs = bench_row_specs();
+    for (const BenchRowSpec& spec : x->specs) {
+        x->rows.push_back(std::make_unique<Contestant>());
+        if (!make_contestant(spec, desc, room, Role{false, x->rows.size() == 1, false}, x->rows.back().get(), error))
+            return false;
+    }
+    if (!make_extras(x->specs, desc, room, &x->extras, error)) return false;
+    // The shadow-term reference draws with the reference's own map, right
+    // after it (its turn is the reference's).
+    x->extras.shade.renderer.borrow_shadow_map(&x->rows[0]->renderer);
+    for (auto& r : x->rows) x->order.push_back(r.get());
+    for (auto& p : x->extras.passes) x->order.push_back(p.get());
+    x->order.insert(x->order.end(), {&x->extras.cache_on, &x->extras.cache_off});
+    x->errors.resize(x->rows.size());
+    return true;
+}
+
+// Draws every renderer on every frame and scores the rows against the reference.
+bool draw_frames(const RenderBenchDesc& desc, DemoWorld& world, Platform& platform, double dt, Field& x,
+                 std::string* error) {
+    Contestant &reference = *x.rows[0], &shade = x.extras.shade;
+    PixelMask covered{desc.width, desc.height, {}};
+    FrameView view, still;
+    const InputFrame no_input;
+    for (int f = 0; f < desc.frames; ++f) {
+        world.update(f == 0 ? 0.0 : dt, no_input, desc.width, desc.height, &view);
+        if (f == 0) still = view;
+        for (std::size_t k = 0; k < x.order.size(); ++k) {
+            Contestant& c = *x.order[(k + std::size_t(f)) % x.order.size()];
+            const bool still_frame = &c == &x.extras.cache_on || &c == &x.extras.cache_off;
+            draw_timed(c, still_frame ? still : view, platform, !still_frame && !c.overlay);
+            if (&c != &reference) continue;
+            c.renderer.read_coverage(desc.width, desc.height, &covered.on);
+            draw_timed(shade, view, platform, true);
+        }
+        // Every row against the reference, the reference too (exact: computed, not assumed).
+        const PixelMask fur = dilate(covered, kFurMaskDilation);
+        const PixelMask shadow = shadow_region(shade.image, kShadowTermBelow);
+        for (std::size_t i = 0; i < x.rows.size(); ++i)
+            x.errors[i].add(frame_error(reference.image, x.rows[i]->image, fur, shadow));
+        if (!save_perceptual_frames(desc, x.rows, x.specs, f, fur, shadow, error)) return false;
+        if (desc.progress) desc.progress(f + 1, desc.frames);
+    }
+    return true;
+}
+
+// The rows' results, the pass splits and the shadow cache's.
+bool collect_results(const RenderBenchDesc& desc, const Field& x, RenderBenchResult* out, std::string* error) {
+    out->rows.clear();
+    for (std::size_t i = 0; i < x.rows.size(); ++i) {
+        RowResult r = finish_row(x.specs[i], *x.rows[i], desc.frames);
+        r.error = x.errors[i];
+        r.err = summarize_errors(x.errors[i]);
+        out->rows.push_back(std::move(r));
+    }
+    if (!score_perceptual(desc, &out->rows, error)) return false;
+    for (std::size_t k = 0; k < x.extras.passes.size(); ++k) {
+        RowResult& r = out->rows[x.extras.passes_row[k]];
+        r.has_passes = true;
+        r.passes = median_passes(x.extras.passes[k]->passes);
+        if (r.spec.name == "high") out->high_passes = r.passes;
+    }
+    // GPU passes from the high row itself: the pass-timed renderer's
+    // glFinish between passes would leave the GPU idle inside its stamps.
+    std::size_t high_row = 0;
+    while (x.specs[high_row].name != "high") ++high_row;
+    const Contestant& high = *x.rows[high_row];
+    out->gpu_timed = high.renderer.has_gpu_time();
+    out->gpu_reason = high.renderer.gpu_time_reason();
+    if (!high.gpu_passes.empty()) out->high_passes_gpu = median_passes(high.gpu_passes);
+    const Extras& e = x.extras;
+    out->shadow_cache.ms_on = summarize(e.cache_on.ms).median;
+    out->shadow_cache.ms_off = summarize(e.cache_off.ms).median;
+    out->shadow_cache.renders_on = e.cache_on.renderer.shadow_stats().renders;
+    out->shadow_cache.frames = desc.frames;
+    return true;
+}
+
+// Rounds of the fill-rate probe before and after the frames.
+constexpr int kFillRounds = 3;
+
 } // namespace
 
 bool perceptual_row(const BenchRowSpec& spec) { return spec.group == RowGroup::Preset || spec.name == "high, no fur"; }
@@ -223,73 +322,22 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     DemoWorld world(wd);
     Tunables world_setup;
     if (!world_tunables(desc, &world_setup, error)) return false;
+    Field field;
+    if (!make_field(desc, world.room(), &field, error) || !world.init(world_setup, error)) return false;
 
-    const std::vector<BenchRowSpec> specs = bench_row_specs();
-    std::vector<std::unique_ptr<Contestant>> rows;
-    for (const BenchRowSpec& spec : specs) {
-        rows.push_back(std::make_unique<Contestant>());
-        if (!make_contestant(spec, desc, world.room(), Role{false, rows.size() == 1, false}, rows.back().get(), error))
-            return false;
-    }
-    Extras extras;
-    if (!make_extras(specs, desc, world.room(), &extras, error)) return false;
-    Contestant &passes = extras.passes, &cache_on = extras.cache_on, &cache_off = extras.cache_off,
-               &shade = extras.shade;
-    if (!world.init(world_setup, error)) return false;
-
-    out->renderer = rows[0]->renderer.gl_renderer();
+    out->renderer = field.rows[0]->renderer.gl_renderer();
     out->width = desc.width;
     out->height = desc.height;
     out->frames = desc.frames;
     out->flight_seconds = FlightCamera(world.room()).eye.period();
-    const double dt = out->flight_seconds / desc.frames;
-
-    std::vector<Contestant*> order;
-    for (auto& r : rows) order.push_back(r.get());
-    order.insert(order.end(), {&passes, &cache_on, &cache_off, &shade});
-    std::vector<ErrorSeries> errors(rows.size());
-    PixelMask covered{desc.width, desc.height, {}};
-    FrameView view, still;
-    const InputFrame no_input;
-    for (int f = 0; f < desc.frames; ++f) {
-        world.update(f == 0 ? 0.0 : dt, no_input, desc.width, desc.height, &view);
-        if (f == 0) still = view;
-        for (std::size_t k = 0; k < order.size(); ++k) {
-            Contestant& c = *order[(k + std::size_t(f)) % order.size()];
-            const bool still_frame = &c == &cache_on || &c == &cache_off;
-            draw_timed(c, still_frame ? still : view, *platform, !still_frame && &c != &passes);
-            if (&c == rows[0].get()) c.renderer.read_coverage(desc.width, desc.height, &covered.on);
-        }
-        // Every row against the reference, the reference too (exact: computed, not assumed).
-        const PixelMask fur = dilate(covered, kFurMaskDilation);
-        const PixelMask shadow = shadow_region(shade.image, kShadowTermBelow);
-        for (std::size_t i = 0; i < rows.size(); ++i)
-            errors[i].add(frame_error(rows[0]->image, rows[i]->image, fur, shadow));
-        if (!save_perceptual_frames(desc, rows, specs, f, fur, shadow, error)) return false;
-        if (desc.progress) desc.progress(f + 1, desc.frames);
-    }
-
-    out->rows.clear();
-    for (std::size_t i = 0; i < rows.size(); ++i) {
-        RowResult r = finish_row(specs[i], *rows[i], desc.frames);
-        r.error = errors[i];
-        r.err = summarize_errors(errors[i]);
-        out->rows.push_back(std::move(r));
-    }
-    if (!score_perceptual(desc, &out->rows, error)) return false;
-    out->high_passes = median_passes(passes.passes);
-    // GPU passes from the high row itself: the pass-timed renderer's
-    // glFinish between passes would leave the GPU idle inside its stamps.
-    std::size_t high_row = 0;
-    while (specs[high_row].name != "high") ++high_row;
-    out->gpu_timed = rows[high_row]->renderer.has_gpu_time();
-    out->gpu_reason = rows[high_row]->renderer.gpu_time_reason();
-    if (!rows[high_row]->gpu_passes.empty()) out->high_passes_gpu = median_passes(rows[high_row]->gpu_passes);
-    out->shadow_cache.ms_on = summarize(cache_on.ms).median;
-    out->shadow_cache.ms_off = summarize(cache_off.ms).median;
-    out->shadow_cache.renders_on = cache_on.renderer.shadow_stats().renders;
-    out->shadow_cache.frames = desc.frames;
-    return true;
+    out->fill_rate = FillRate{};
+    // The limit in the same process, before and after: the machine's load
+    // falls on it as on the rows.
+    if (!measure_fill_rate(desc.shader_dir, desc.width, desc.height, kFillRounds, &out->fill_rate, error) ||
+        !draw_frames(desc, world, *platform, out->flight_seconds / desc.frames, field, error) ||
+        !measure_fill_rate(desc.shader_dir, desc.width, desc.height, kFillRounds, &out->fill_rate, error))
+        return false;
+    return collect_results(desc, field, out, error);
 }
 
 } // namespace tribbles

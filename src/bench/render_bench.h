@@ -7,7 +7,8 @@
 // the machine's noise falls on all of them alike. Each frame is timed as
 // draw + glFinish on the CPU (GPU time too where timer queries work), and
 // compared with the reference row's image of the same frame (PSNR, SSIM).
-// Also measured: where `high`'s time goes pass by pass, and what the shadow
+// Also measured: the fill rate (bench/fill_rate.h) before and after the
+// frames, where each preset's time goes pass by pass, and what the shadow
 // cache saves on a still frame (in the flight the light always moves).
 #pragma once
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
+#include "bench/fill_rate.h"
 #include "bench/region_error.h"
 #include "core/summary_stats.h"
 #include "platform/platform.h"
@@ -50,6 +52,10 @@ struct RowResult {
     // butteraugli over the saved frames (perceptual rows only); frames 0: not scored.
     int butteraugli_frames = 0;
     double butteraugli_max = 0, butteraugli_mean = 0;
+    // The preset rows' pass split: medians of a twin timed pass by pass
+    // with the overlay shown (the glFinish between passes stays out of ms).
+    bool has_passes = false;
+    PassTimes passes;
 };
 
 // The rows whose frames are saved and scored with butteraugli: the presets,
@@ -70,6 +76,7 @@ struct RenderBenchResult {
     int width = 0, height = 0, frames = 0;
     double flight_seconds = 0;
     std::vector<RowResult> rows;    // rows[0] is the reference
+    FillRate fill_rate;             // measured before and after the frames
     PassTimes high_passes;          // medians, with the overlay shown
     PassTimes high_passes_gpu;      // GPU medians of the high row (timestamps), where timed
     bool gpu_timed = false;         // timer queries trusted (gfx/timer_trust.h)

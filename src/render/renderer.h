@@ -52,6 +52,9 @@ public:
     const ShadowStats& shadow_stats() const { return shadow_.stats(); }
     // The --stats "shadow" section.
     void write_shadow_stats(JsonWriter& j) const;
+    // Benchmark only: draw with `lender`'s shadow map of the same frame,
+    // drawn just before (ShadowPass::borrow).
+    void borrow_shadow_map(const Renderer* lender) { shadow_.borrow(&lender->shadow_); }
     const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
     // Benchmark only: time every pass of the next frames (costs a glFinish each).
     void set_pass_timing(bool on) { time_passes_ = on; }

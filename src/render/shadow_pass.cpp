@@ -109,6 +109,11 @@ bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
         return false;
     }
     ++stats_.frames;
+    if (lender_) { // its map of this frame: nothing to fit or draw
+        frustum_ = lender_->frustum_;
+        map_size_ = lender_->map_size_;
+        return false;
+    }
     std::string error;
     if (!ensure_map(settings.size, &error)) { // said once; the receivers then see full light
         std::fprintf(stderr, "tribbles: %s; shadows are off\n", error.c_str());
@@ -164,7 +169,8 @@ void ShadowPass::end() {
 
 void ShadowPass::bind_for_receivers() {
     ShadowBlock b;
-    const bool on = settings_.enabled && depth_ && !frustum_.empty;
+    const GLuint map = lender_ ? lender_->depth_.get() : depth_.get();
+    const bool on = settings_.enabled && map && !frustum_.empty;
     b.light_view_projection = frustum_.view_projection;
     b.map_info = glm::vec4(on ? 1.0f : 0.0f, float(map_size_), map_size_ ? 1.0f / map_size_ : 0.0f, 0.0f);
     b.bias = glm::vec4(settings_.normal_bias * std::max(frustum_.texel_size.x, frustum_.texel_size.y), 0, 0, 0);
@@ -179,7 +185,7 @@ void ShadowPass::bind_for_receivers() {
     glBindBuffer(GL_UNIFORM_BUFFER, 0);
     glBindBufferBase(GL_UNIFORM_BUFFER, kShadowBinding, uniforms_.get());
     glActiveTexture(GL_TEXTURE0 + kShadowTextureUnit);
-    glBindTexture(GL_TEXTURE_2D, on ? depth_.get() : 0);
+    glBindTexture(GL_TEXTURE_2D, on ? map : 0);
     glActiveTexture(GL_TEXTURE0);
 }
 

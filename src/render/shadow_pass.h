@@ -66,6 +66,10 @@ public:
     // Fills the Shadow block and binds the map for the main pass.
     void bind_for_receivers();
     const ShadowStats& stats() const { return stats_; }
+    // Benchmark only: read `lender`'s map, drawn earlier in the same frame
+    // for the same view, instead of drawing one (it must have the same
+    // caster settings and outlive this pass).
+    void borrow(const ShadowPass* lender) { lender_ = lender; }
 
 private:
     bool ensure_map(int size, std::string* error);
@@ -84,6 +88,7 @@ private:
     bool have_map_ = false;           // the texture holds a map drawn for last_key_
     bool receivers_have_shadows_ = true; // receivers were built with the lookup
     ShadowStats stats_;
+    const ShadowPass* lender_ = nullptr;
 };
 
 } // namespace tribbles
