@@ -34,6 +34,7 @@ add_executable(tribbles_unit_tests
   unit/light_path_test.cpp
   unit/light_basis_test.cpp
   unit/shadow_frustum_test.cpp
+  unit/shadow_map_rules_test.cpp
   unit/sine_relief_test.cpp
   unit/tweak_panel_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB

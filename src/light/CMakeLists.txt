@@ -3,6 +3,7 @@
 add_library(tribbles_light STATIC
   light_path.cpp
   light_basis.cpp
-  shadow_frustum.cpp)
+  shadow_frustum.cpp
+  shadow_map_size.cpp)
 target_include_directories(tribbles_light PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_light PUBLIC glm::glm tribbles_core tribbles_camera tribbles_scene)

@@ -22,6 +22,13 @@ const TunableTable<ShadowTunables>& shadow_tunable_table() {
          "receiver lookup moved off the surface by this many texels where light grazes: no acne, thinner contact"},
         {&T::cache,         "shadow.cache",         0,   1,    {1,    1,    0},
          "keep the shadow map while light, frustum and casters are unchanged (no cost to the image)"},
+        // 5 per pixel keeps every preset's map at 256 pixels wide and up
+        // (2048 texels for 320 px, the bench's 640 px knee of 3.2 with room
+        // for the power-of-two rounding); a thumbnail gets a small map.
+        {&T::texels_per_pixel, "shadow.texels_per_pixel", 0, 64, {5, 5, 0},
+         "map texels per pixel of the view's longer side, power of two up to shadow.size (0: always shadow.size)"},
+        {&T::static_cache,  "shadow.static_cache",  0,   1,    {1,    1,    0},
+         "keep the walls' shadow depth while the light's frustum is unchanged; draw only tribbles over a copy (exact)"},
     };
     return table;
 }

@@ -56,9 +56,12 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     if (shadow_.begin(view, shadow_tunables_)) {
         const gl::PassState& caster = shadow_.caster_state();
         const glm::mat4& light = shadow_.light_view_projection();
+        if (shadow_.needs_static_casters()) { // else kept from an earlier frame
+            room_.draw_depth(caster, light, counters);
+            shadow_.static_casters_drawn();
+        }
         int culled = 0;
         const int drawn = bodies_.draw_depth(view, caster, light, counters, &culled);
-        room_.draw_depth(caster, light, counters);
         fur_.draw_depth(view, caster, light, counters);
         shadow_.count_casters(drawn, culled);
         shadow_.end();
@@ -112,6 +115,8 @@ void Renderer::write_shadow_stats(JsonWriter& j) const {
         .value("renders", (long long)s.renders)
         .value("cached", (long long)s.cached)
         .value("nothing_visible", (long long)s.nothing_visible)
+        .value("static_kept", (long long)s.static_kept)
+        .value("map_size", shadow_.map_size())
         .value("casters_drawn", s.casters_drawn / renders)
         .value("casters_culled", s.casters_culled / renders)
         .value("texel_mm", s.texel_mm / renders);

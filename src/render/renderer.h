@@ -55,6 +55,7 @@ public:
     // Benchmark only: draw with `lender`'s shadow map of the same frame,
     // drawn just before (ShadowPass::borrow).
     void borrow_shadow_map(const Renderer* lender) { shadow_.borrow(&lender->shadow_); }
+    void read_shadow_map(std::vector<std::uint16_t>* out) const { shadow_.read_map(out); } // tests
     const ShadowFrustum& shadow_frustum() const { return shadow_.frustum(); } // last fitted
     // Benchmark only: time every pass of the next frames (costs a glFinish each).
     void set_pass_timing(bool on) { time_passes_ = on; }

@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "light/shadow_map_size.h"
 #include "render/shadow_receiver.h"
 
 namespace tribbles {
@@ -15,6 +16,23 @@ struct alignas(16) ShadowBlock { // std140, matches `uniform Shadow` in shaders/
     glm::vec4 bias;     // normal offset (metres)
     glm::vec4 slope_u, slope_v; // light right / up scaled by window size over depth range
 };
+
+// Copies a whole depth map between textures (ARB_copy_image: a memcpy on
+// llvmpipe); false where the context cannot, and the static cache is off.
+bool copy_map(GLuint from, GLuint to, int size) {
+    if (!GLEW_ARB_copy_image && !GLEW_VERSION_4_3) return false;
+    glCopyImageSubData(from, GL_TEXTURE_2D, 0, 0, 0, 0, to, GL_TEXTURE_2D, 0, 0, 0, 0, size, size, 1);
+    return true;
+}
+
+gl::Texture make_depth_texture(int size, const char* label) {
+    gl::Texture t = gl::make_texture(GL_TEXTURE_2D, label);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
+    // Bilinear, one level: complete (glCopyImageSubData refuses incomplete textures).
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    return t;
+}
 
 } // namespace
 
@@ -46,12 +64,10 @@ bool ShadowPass::init(const ShadowPassDesc& desc, std::string* error) {
 
 bool ShadowPass::ensure_map(int size, std::string* error) {
     if (depth_ && size == map_size_) return true;
-    have_map_ = false;
-    depth_ = gl::make_texture(GL_TEXTURE_2D, "shadow map");
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT16, size, size, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, nullptr);
+    have_map_ = static_valid_ = false;
+    static_depth_.reset();
+    depth_ = make_depth_texture(size, "shadow map");
     // Hardware comparison with bilinear filtering: each lookup is a 2x2 PCF.
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_MODE, GL_COMPARE_REF_TO_TEXTURE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_COMPARE_FUNC, GL_LEQUAL);
     // Outside the fitted window nothing casts: the border reads as far away.
@@ -115,7 +131,8 @@ bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
         return false;
     }
     std::string error;
-    if (!ensure_map(settings.size, &error)) { // said once; the receivers then see full light
+    const int size = shadow_map_size(settings.size, settings.texels_per_pixel, view.width, view.height);
+    if (!ensure_map(size, &error)) { // said once; the receivers then see full light
         std::fprintf(stderr, "tribbles: %s; shadows are off\n", error.c_str());
         settings_.enabled = receivers_have_shadows_ = false;
         return false;
@@ -151,11 +168,49 @@ bool ShadowPass::begin(const FrameView& view, const ShadowTunables& settings) {
     caster_state_.offset_factor = settings.slope_bias;
     caster_state_.offset_units = settings.constant_bias;
     gl::apply(caster_state_);
-    glClearDepth(1.0);
-    glClear(GL_DEPTH_BUFFER_BIT);
+    start_map();
     ++stats_.renders;
     stats_.texel_mm += 1000.0 * std::max(frustum_.texel_size.x, frustum_.texel_size.y);
     return true;
+}
+
+void ShadowPass::start_map() {
+    const StaticDepthKey key{frustum_.view_projection, settings_.slope_bias, settings_.constant_bias, map_size_};
+    const bool repeated = same_static_depth(static_key_, key);
+    static_restored_ = settings_.static_cache && static_valid_ && repeated &&
+                       copy_map(static_depth_.get(), depth_.get(), map_size_);
+    if (static_restored_) {
+        ++stats_.static_kept;
+        return;
+    }
+    // Kept only once a frustum repeats: in a flight it never does, and
+    // copying every frame would cost without ever paying.
+    static_valid_ = static_valid_ && repeated;
+    static_copy_wanted_ = settings_.static_cache && repeated;
+    static_key_ = key;
+    glClearDepth(1.0);
+    glClear(GL_DEPTH_BUFFER_BIT);
+}
+
+void ShadowPass::static_casters_drawn() {
+    if (!static_copy_wanted_) return;
+    static_copy_wanted_ = false;
+    if (!static_depth_) {
+        static_depth_ = make_depth_texture(map_size_, "static shadow depth");
+        glBindTexture(GL_TEXTURE_2D, 0);
+    }
+    static_valid_ = copy_map(depth_.get(), static_depth_.get(), map_size_);
+}
+
+void ShadowPass::read_map(std::vector<std::uint16_t>* out) const {
+    out->clear();
+    if (!depth_) return;
+    out->resize(std::size_t(map_size_) * std::size_t(map_size_));
+    glBindTexture(GL_TEXTURE_2D, depth_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 2);
+    glGetTexImage(GL_TEXTURE_2D, 0, GL_DEPTH_COMPONENT, GL_UNSIGNED_SHORT, out->data());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void ShadowPass::count_casters(int drawn, int culled) {

@@ -429,3 +429,35 @@ TEST_F(ShadowRender, CacheKeepsTheMapUntilSomethingMoves) {
     render(v);
     EXPECT_EQ(renderer_->shadow_stats().renders, before + 3);
 }
+
+TEST_F(ShadowRender, KeptWallsUnderMovingCastersGiveTheFreshMap) {
+    FrameView v = make_view({0, 2.4f, 5.6f}, {0, 0.8f, 0}, LightPath::from_angles(35, 45));
+    v.bodies = some_tribbles();
+    tunables_->shadow.static_cache = true;
+    render(v);
+    render(v); // the frustum repeated: the walls' depth is kept from here
+    const std::uint64_t kept_before = renderer_->shadow_stats().static_kept;
+    v.bodies[0].position += glm::vec3(0.2f, 0.1f, 0.0f); // casters move, the light and the frustum do not
+    v.bodies[1].position.x += 0.3f;
+    const Image kept = render(v);
+    std::vector<std::uint16_t> kept_map, fresh_map;
+    renderer_->read_shadow_map(&kept_map);
+    ASSERT_EQ(renderer_->shadow_stats().static_kept, kept_before + 1) << "the map started from the kept walls";
+    tunables_->shadow.static_cache = false;
+    const Image fresh = render(v);
+    renderer_->read_shadow_map(&fresh_map);
+    ASSERT_FALSE(fresh_map.empty());
+    EXPECT_EQ(std::count(kept_map.begin(), kept_map.end(), 0xffff) < std::ptrdiff_t(kept_map.size()), true)
+        << "something was drawn into the map";
+    int differ = 0, first = -1;
+    for (std::size_t i = 0; i < kept_map.size(); ++i)
+        if (kept_map[i] != fresh_map[i] && differ++ == 0) first = int(i);
+    EXPECT_EQ(differ, 0) << "kept walls + moving casters = a fresh map, texel for texel; first at " << first << ": "
+                         << (first >= 0 ? kept_map[std::size_t(first)] : 0) << " vs "
+                         << (first >= 0 ? fresh_map[std::size_t(first)] : 0);
+    EXPECT_EQ(kept.rgba, fresh.rgba);
+    v.light_direction = LightPath::from_angles(36, 45).direction; // the light moved: the walls are redrawn
+    tunables_->shadow.static_cache = true;
+    render(v);
+    EXPECT_EQ(renderer_->shadow_stats().static_kept, kept_before + 1);
+}
