@@ -95,6 +95,11 @@ std::string render_bench_table(const RenderBenchResult& r) {
     const ShadowCacheResult& c = r.shadow_cache;
     t += format("shadow cache on a still frame: %.1f ms on, %.1f ms off", c.ms_on, c.ms_off) +
          format(" (map rendered %.0f times in %.0f frames)\n", double(c.renders_on), double(c.frames));
+    const StaticCacheResult& k = r.static_cache;
+    t += format("kept walls under a still light and camera, tribbles moving: frame %.1f ms on, %.1f ms off; ", k.ms_on,
+                k.ms_off) +
+         format("shadow pass %.2f ms on, %.2f ms off (walls kept in %.0f of %.0f renders)\n", k.shadow_ms_on,
+                k.shadow_ms_off, double(k.kept), double(k.renders));
     return t;
 }
 
@@ -128,6 +133,16 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("ms_off", r.shadow_cache.ms_off)
         .value("renders_on", (unsigned long long)r.shadow_cache.renders_on)
         .value("frames", r.shadow_cache.frames)
+        .end_object();
+    const StaticCacheResult& k = r.static_cache;
+    j.begin_object("static_cache_still_light")
+        .value("ms_on", k.ms_on)
+        .value("ms_off", k.ms_off)
+        .value("shadow_ms_on", k.shadow_ms_on)
+        .value("shadow_ms_off", k.shadow_ms_off)
+        .value("kept", (unsigned long long)k.kept)
+        .value("renders", (unsigned long long)k.renders)
+        .value("frames", k.frames)
         .end_object();
     j.end_object();
 

@@ -72,6 +72,12 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "bare cores: what the fur costs and gives"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
+    // The shadow map's size rule pushed further (shadow.texels_per_pixel;
+    // at the default of 5 a 256 px wide view and up keeps shadow.size, and
+    // the kept walls never hit in the flight: both are measured apart).
+    rows.push_back({"high, map 1.6 texels/px", RowGroup::Sweep, Q::High,
+                    [](T& t) { t.shadow.texels_per_pixel = 1.6f; },
+                    "the shadow map at 1.6 texels per pixel of the view's longer side (1024 at 640, 2048 at 1280)"});
     return rows;
 }
 

@@ -156,13 +156,29 @@ bool world_tunables(const RenderBenchDesc& desc, Tunables* out, std::string* err
 
 // Renderers that are not rows: every preset timed pass by pass with the
 // overlay shown, `high` with and without the shadow cache on a still frame,
-// and the reference's shadow term (its map and filter; 32 shells are plenty
+// `high` with and without the kept walls (shadow.static_cache, the full
+// cache off) under a still light and camera while the tribbles move, and the reference's shadow term (its map and filter; 32 shells are plenty
 // for where the fur's shadow falls, at a quarter of the cost).
 struct Extras {
     std::vector<std::unique_ptr<Contestant>> passes; // one per preset row
     std::vector<std::size_t> passes_row;             // ... and its row
-    Contestant cache_on, cache_off, shade;
+    Contestant cache_on, cache_off, static_on, static_off, shade;
 };
+
+// A copy of `frame` seen from `still`'s camera under its light: only the tribbles move.
+void hold_camera_and_light(const FrameView& still, FrameView* frame) {
+    frame->view = still.view;
+    frame->projection = still.projection;
+    frame->eye = still.eye;
+    frame->light_direction = still.light_direction;
+    frame->light_marker = still.light_marker;
+}
+
+void set_shadow_caches(Contestant& c, bool cache, bool static_cache) {
+    c.tunables.shadow.cache = cache;
+    c.tunables.shadow.static_cache = static_cache;
+    c.renderer.set_shadow(c.tunables.shadow);
+}
 
 bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& desc, const Room& room, Extras* x,
                  std::string* error) {
@@ -182,12 +198,16 @@ bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& 
     };
     if (!make_contestant(high, desc, room, Role{}, &x->cache_on, error) ||
         !make_contestant(high, desc, room, Role{}, &x->cache_off, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->static_on, error) ||
+        !make_contestant(high, desc, room, Role{}, &x->static_off, error) ||
         !make_contestant(shade_spec, desc, room, Role{false, false, true}, &x->shade, error))
         return false;
-    x->cache_on.tunables.shadow.cache = true;
-    x->cache_on.renderer.set_shadow(x->cache_on.tunables.shadow);
-    x->cache_off.tunables.shadow.cache = false;
-    x->cache_off.renderer.set_shadow(x->cache_off.tunables.shadow);
+    set_shadow_caches(x->cache_on, true, false);
+    set_shadow_caches(x->cache_off, false, false);
+    set_shadow_caches(x->static_on, false, true);
+    set_shadow_caches(x->static_off, false, false);
+    x->static_on.renderer.set_pass_timing(true);
+    x->static_off.renderer.set_pass_timing(true);
     return true;
 }
 
@@ -233,7 +253,8 @@ bool make_field(const RenderBenchDesc& desc, const Room& room, Field* x, std::st
     x->extras.shade.renderer.borrow_shadow_map(&x->rows[0]->renderer);
     for (auto& r : x->rows) x->order.push_back(r.get());
     for (auto& p : x->extras.passes) x->order.push_back(p.get());
-    x->order.insert(x->order.end(), {&x->extras.cache_on, &x->extras.cache_off});
+    Extras& e = x->extras;
+    x->order.insert(x->order.end(), {&e.cache_on, &e.cache_off, &e.static_on, &e.static_off});
     x->errors.resize(x->rows.size());
     return true;
 }
@@ -243,15 +264,20 @@ bool draw_frames(const RenderBenchDesc& desc, DemoWorld& world, Platform& platfo
                  std::string* error) {
     Contestant &reference = *x.rows[0], &shade = x.extras.shade;
     PixelMask covered{desc.width, desc.height, {}};
-    FrameView view, still;
+    FrameView view, still, casters_move;
     const InputFrame no_input;
+    const Extras& e = x.extras;
     for (int f = 0; f < desc.frames; ++f) {
         world.update(f == 0 ? 0.0 : dt, no_input, desc.width, desc.height, &view);
         if (f == 0) still = view;
+        casters_move = view;
+        hold_camera_and_light(still, &casters_move);
         for (std::size_t k = 0; k < x.order.size(); ++k) {
             Contestant& c = *x.order[(k + std::size_t(f)) % x.order.size()];
-            const bool still_frame = &c == &x.extras.cache_on || &c == &x.extras.cache_off;
-            draw_timed(c, still_frame ? still : view, platform, !still_frame && !c.overlay);
+            const bool still_frame = &c == &e.cache_on || &c == &e.cache_off;
+            const bool held = &c == &e.static_on || &c == &e.static_off;
+            draw_timed(c, still_frame ? still : held ? casters_move : view, platform,
+                       !still_frame && !held && !c.overlay);
             if (&c != &reference) continue;
             c.renderer.read_coverage(desc.width, desc.height, &covered.on);
             draw_timed(shade, view, platform, true);
@@ -296,6 +322,13 @@ bool collect_results(const RenderBenchDesc& desc, const Field& x, RenderBenchRes
     out->shadow_cache.ms_off = summarize(e.cache_off.ms).median;
     out->shadow_cache.renders_on = e.cache_on.renderer.shadow_stats().renders;
     out->shadow_cache.frames = desc.frames;
+    out->static_cache.ms_on = summarize(e.static_on.ms).median;
+    out->static_cache.ms_off = summarize(e.static_off.ms).median;
+    out->static_cache.kept = e.static_on.renderer.shadow_stats().static_kept;
+    out->static_cache.renders = e.static_on.renderer.shadow_stats().renders;
+    out->static_cache.shadow_ms_on = median_passes(e.static_on.passes).shadow_ms;
+    out->static_cache.shadow_ms_off = median_passes(e.static_off.passes).shadow_ms;
+    out->static_cache.frames = desc.frames;
     return true;
 }
 

@@ -71,6 +71,15 @@ struct ShadowCacheResult {
     int frames = 0;
 };
 
+// The kept walls (shadow.static_cache) under a still light and camera
+// while the tribbles move (the full cache cannot hit there).
+struct StaticCacheResult {
+    double ms_on = 0, ms_off = 0;               // median frame, passes timed
+    double shadow_ms_on = 0, shadow_ms_off = 0; // median shadow pass
+    std::uint64_t kept = 0, renders = 0;
+    int frames = 0;
+};
+
 struct RenderBenchResult {
     std::string renderer;           // GL_RENDERER
     int width = 0, height = 0, frames = 0;
@@ -82,6 +91,7 @@ struct RenderBenchResult {
     bool gpu_timed = false;         // timer queries trusted (gfx/timer_trust.h)
     std::string gpu_reason;         // why not
     ShadowCacheResult shadow_cache;
+    StaticCacheResult static_cache;
 };
 
 bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error);
