@@ -27,7 +27,9 @@ const TunableTable<ShadowTunables>& shadow_tunable_table() {
         // for the power-of-two rounding); a thumbnail gets a small map.
         {&T::texels_per_pixel, "shadow.texels_per_pixel", 0, 64, {5, 5, 0},
          "map texels per pixel of the view's longer side, power of two up to shadow.size (0: always shadow.size)"},
-        {&T::static_cache,  "shadow.static_cache",  0,   1,    {1,    1,    0},
+        // Exact, but measured to save nothing: the walls are ~5% of the
+        // shadow pass, about what the copy costs (docs/bench.md, 720p).
+        {&T::static_cache,  "shadow.static_cache",  0,   1,    {0,    0,    0},
          "keep the walls' shadow depth while the light's frustum is unchanged; draw only tribbles over a copy (exact)"},
     };
     return table;

@@ -15,7 +15,7 @@ struct ShadowTunables {
     float normal_bias = 1;      // shadow.normal_bias, receiver normal offset in texels
     bool cache = true;          // shadow.cache: keep the map while nothing it shows changed
     float texels_per_pixel = 5; // shadow.texels_per_pixel: map size follows the view (light/shadow_map_size.h)
-    bool static_cache = true;   // shadow.static_cache: keep the walls' depth, redraw only moving casters
+    bool static_cache = false;  // shadow.static_cache: keep the walls' depth, redraw only moving casters
 };
 
 struct RenderTunables {
