@@ -294,7 +294,8 @@ set(BENCH_CHECKS
   "rows[shells 4].fur_ssim_mean<rows[shells 16].fur_ssim_mean;rows[shells 16].fur_ssim_mean<rows[shells 128].fur_ssim_mean"
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
-  "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells")
+  "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells"
+  "render.fill_rate.fragments_per_second>0;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
 string(REPLACE ";" "@" BENCH_CHECKS "${BENCH_CHECKS}")
 add_test(NAME bench.smoke COMMAND sh -c
   "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png' && '${CMAKE_COMMAND}' -DOUT='${TEST_OUT}/bench/bench.json' '-DCHECKS=${BENCH_CHECKS}' -P '${CMAKE_CURRENT_SOURCE_DIR}/bench/json_checks.cmake'")

@@ -231,6 +231,11 @@ RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) 
     return r;
 }
 
+// The caches' pairs (still frame, held light) draw every this many frames:
+// a median needs fewer frames than the flight's errors, and at 720p they
+// were a tenth of the run.
+constexpr int kCacheFrameEvery = 4;
+
 // Every renderer of the run, and the errors of the rows.
 struct Field {
     std::vector<BenchRowSpec> specs;
@@ -276,6 +281,7 @@ bool draw_frames(const RenderBenchDesc& desc, DemoWorld& world, Platform& platfo
             Contestant& c = *x.order[(k + std::size_t(f)) % x.order.size()];
             const bool still_frame = &c == &e.cache_on || &c == &e.cache_off;
             const bool held = &c == &e.static_on || &c == &e.static_off;
+            if ((still_frame || held) && f % kCacheFrameEvery != 0) continue;
             draw_timed(c, still_frame ? still : held ? casters_move : view, platform,
                        !still_frame && !held && !c.overlay);
             if (&c != &reference) continue;
@@ -321,14 +327,14 @@ bool collect_results(const RenderBenchDesc& desc, const Field& x, RenderBenchRes
     out->shadow_cache.ms_on = summarize(e.cache_on.ms).median;
     out->shadow_cache.ms_off = summarize(e.cache_off.ms).median;
     out->shadow_cache.renders_on = e.cache_on.renderer.shadow_stats().renders;
-    out->shadow_cache.frames = desc.frames;
+    out->shadow_cache.frames = int(e.cache_on.ms.size());
     out->static_cache.ms_on = summarize(e.static_on.ms).median;
     out->static_cache.ms_off = summarize(e.static_off.ms).median;
     out->static_cache.kept = e.static_on.renderer.shadow_stats().static_kept;
     out->static_cache.renders = e.static_on.renderer.shadow_stats().renders;
     out->static_cache.shadow_ms_on = median_passes(e.static_on.passes).shadow_ms;
     out->static_cache.shadow_ms_off = median_passes(e.static_off.passes).shadow_ms;
-    out->static_cache.frames = desc.frames;
+    out->static_cache.frames = int(e.static_on.ms.size());
     return true;
 }
 
