@@ -35,6 +35,7 @@ add_executable(tribbles_unit_tests
   unit/light_path_test.cpp
   unit/light_basis_test.cpp
   unit/shadow_frustum_test.cpp
+  unit/shadow_map_rules_test.cpp
   unit/sine_relief_test.cpp
   unit/tweak_panel_test.cpp
   unit/auto_quality_test.cpp)
@@ -307,7 +308,8 @@ set(BENCH_CHECKS
   "rows[shells 4].fur_ssim_mean<rows[shells 16].fur_ssim_mean;rows[shells 16].fur_ssim_mean<rows[shells 128].fur_ssim_mean"
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
-  "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells")
+  "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells"
+  "render.fill_rate.fragments_per_second>0;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
 bench_json_test(bench.smoke bench "${BENCH_CHECKS}" "${TEST_OUT}/bench/bench.json"
   "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png'")
 cli_test(bench_out_unwritable 1 "cannot create the --out directory /proc/tribbles" --bench --out /proc/tribbles/bench)

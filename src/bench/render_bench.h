@@ -7,7 +7,8 @@
 // the machine's noise falls on all of them alike. Each frame is timed as
 // draw + glFinish on the CPU (GPU time too where timer queries work), and
 // compared with the reference row's image of the same frame (PSNR, SSIM).
-// Also measured: where `high`'s time goes pass by pass, and what the shadow
+// Also measured: the fill rate (bench/fill_rate.h) before and after the
+// frames, where each preset's time goes pass by pass, and what the shadow
 // cache saves on a still frame (in the flight the light always moves).
 #pragma once
 #include <cstdint>
@@ -15,6 +16,7 @@
 #include <vector>
 
 #include "bench/bench_rows.h"
+#include "bench/fill_rate.h"
 #include "bench/region_error.h"
 #include "core/summary_stats.h"
 #include "platform/platform.h"
@@ -50,6 +52,10 @@ struct RowResult {
     // butteraugli over the saved frames (perceptual rows only); frames 0: not scored.
     int butteraugli_frames = 0;
     double butteraugli_max = 0, butteraugli_mean = 0;
+    // The preset rows' pass split: medians of a twin timed pass by pass
+    // with the overlay shown (the glFinish between passes stays out of ms).
+    bool has_passes = false;
+    PassTimes passes;
 };
 
 // The rows whose frames are saved and scored with butteraugli: the presets,
@@ -65,16 +71,27 @@ struct ShadowCacheResult {
     int frames = 0;
 };
 
+// The kept walls (shadow.static_cache) under a still light and camera
+// while the tribbles move (the full cache cannot hit there).
+struct StaticCacheResult {
+    double ms_on = 0, ms_off = 0;               // median frame, passes timed
+    double shadow_ms_on = 0, shadow_ms_off = 0; // median shadow pass
+    std::uint64_t kept = 0, renders = 0;
+    int frames = 0;
+};
+
 struct RenderBenchResult {
     std::string renderer;           // GL_RENDERER
     int width = 0, height = 0, frames = 0;
     double flight_seconds = 0;
     std::vector<RowResult> rows;    // rows[0] is the reference
+    FillRate fill_rate;             // measured before and after the frames
     PassTimes high_passes;          // medians, with the overlay shown
     PassTimes high_passes_gpu;      // GPU medians of the high row (timestamps), where timed
     bool gpu_timed = false;         // timer queries trusted (gfx/timer_trust.h)
     std::string gpu_reason;         // why not
     ShadowCacheResult shadow_cache;
+    StaticCacheResult static_cache;
 };
 
 bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::string* error);
