@@ -3,6 +3,7 @@
 add_library(tribbles_render STATIC
   renderer.cpp
   coverage_pass.cpp
+  float_target.cpp
   render_tunables.cpp
   frame_uniforms.cpp
   room_pass.cpp

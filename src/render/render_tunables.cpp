@@ -33,6 +33,10 @@ const TunableTable<RenderTunables>& render_tunable_table() {
          "skip tribbles outside the view frustum"},
         {&T::cores_first,      "render.cores_first", 0, 1, {1, 1, 1},
          "draw the opaque cores before the room, so the walls behind them fail the depth test unshaded"},
+        // The reference's 128 faint shells need it: in 8 bits each blend
+        // rounds their shares away (render/float_target.h).
+        {&T::float_color,      "render.float_color", 0, 1, {0, 0, 1},
+         "compose the frame in 32-bit float colour, copied to the screen at the end (set at start-up): many faint fur shells add up exactly"},
         {&T::overlay,          "overlay.enabled",    0, 1, {1, 1, 1},
          "overlay in a window (frame time, camera mode, beat meter, key help): one small blended draw"},
         {&T::overlay_headless, "overlay.headless",   0, 1, {0, 0, 0},

@@ -19,6 +19,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     counters_.init(gl::current_timer_trust());
     shadow_tunables_ = desc.shadow;
     cores_first_ = desc.render.cores_first;
+    float_color_ = desc.render.float_color;
     std::vector<std::string> receiver = shadow_receiver_defines(desc.shadow.enabled, desc.shadow.pcf);
     shadow_term_ = desc.shadow_term;
     if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
@@ -67,9 +68,12 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     pass_times_.shadow_ms = clock.lap();
     counters_.mark(); // GPU timestamps at the same boundaries as the CPU laps
 
-    // The main passes draw into the screen's framebuffer (0, or EGL's FBO); each starts from
-    // this state (depth tested and written, no blending, back faces culled).
-    const gl::PassState target = gl::target_state(gl::screen_framebuffer(), view.width, view.height);
+    // The main passes draw into the screen's framebuffer (0, or EGL's FBO), or
+    // the float target copied there at the end; each starts from this state
+    // (depth tested and written, no blending, back faces culled).
+    const GLuint composed = float_color_ ? float_target_.framebuffer(view.width, view.height) : 0;
+    const gl::PassState target =
+        gl::target_state(composed ? composed : gl::screen_framebuffer(), view.width, view.height);
     gl::apply(target);
     if (shadow_term_) glClearColor(1, 1, 1, 1); // surfaces no shadow map lights read as lit
     else glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
@@ -96,6 +100,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     pass_times_.fur_ms = clock.lap();
     counters_.mark();
     if (has_overlay_ && view.overlay.visible) overlay_.draw(view, target, counters);
+    if (composed) float_target_.resolve(gl::screen_framebuffer());
     pass_times_.overlay_ms = clock.lap();
     counters_.mark();
 
@@ -115,6 +120,12 @@ void Renderer::write_shadow_stats(JsonWriter& j) const {
         .value("casters_drawn", s.casters_drawn / renders)
         .value("casters_culled", s.casters_culled / renders)
         .value("texel_mm", s.texel_mm / renders);
+}
+
+void Renderer::read_coverage(int width, int height, std::vector<std::uint8_t>* out) const {
+    if (float_color_) float_target_.bind_for_reading();
+    coverage_.read(width, height, out);
+    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
 }
 
 gl::GpuFrameResult Renderer::collect_counters() { return counters_.collect(wait_for_counters_); }

@@ -10,6 +10,7 @@
 #include "gfx/gpu_counters.h"
 #include "render/body_pass.h"
 #include "render/coverage_pass.h"
+#include "render/float_target.h"
 #include "render/frame_uniforms.h"
 #include "render/overlay_pass.h"
 #include "render/pass_times.h"
@@ -57,9 +58,7 @@ public:
     void set_pass_timing(bool on) { time_passes_ = on; }
     const PassTimes& pass_times() const { return pass_times_; } // of the last frame
     // The coverage marks of the frame just drawn (mark_coverage), top row first.
-    void read_coverage(int width, int height, std::vector<std::uint8_t>* out) const {
-        coverage_.read(width, height, out);
-    }
+    void read_coverage(int width, int height, std::vector<std::uint8_t>* out) const;
 
 private:
     FrameUniforms frame_uniforms_;
@@ -76,6 +75,8 @@ private:
     std::string renderer_name_;
     bool wait_for_counters_ = false;
     bool cores_first_ = true; // render.cores_first
+    bool float_color_ = false; // render.float_color
+    FloatColorTarget float_target_;
     bool time_passes_ = false;
     bool shadow_term_ = false;
     CoverageMarks coverage_;
