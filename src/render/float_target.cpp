@@ -36,6 +36,8 @@ void FloatColorTarget::resolve(GLuint screen) const {
     glBindFramebuffer(GL_FRAMEBUFFER, screen);
 }
 
-void FloatColorTarget::bind_for_reading() const { glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get()); }
+void FloatColorTarget::bind_for_reading() const {
+    if (fbo_) glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_.get());
+}
 
 } // namespace tribbles

@@ -19,7 +19,8 @@ public:
     // Copies the colour to framebuffer `screen` (same size), rounding once;
     // leaves `screen` bound.
     void resolve(GLuint screen) const;
-    // Binds this target for glReadPixels (the coverage marks in its stencil).
+    // Binds this target for glReadPixels (the coverage marks in its stencil);
+    // nothing when it could not be made.
     void bind_for_reading() const;
 
 private:

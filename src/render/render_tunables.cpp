@@ -36,7 +36,7 @@ const TunableTable<RenderTunables>& render_tunable_table() {
         // The reference's 128 faint shells need it: in 8 bits each blend
         // rounds their shares away (render/float_target.h).
         {&T::float_color,      "render.float_color", 0, 1, {0, 0, 1},
-         "compose the frame in 32-bit float colour, copied to the screen at the end (set at start-up): many faint fur shells add up exactly"},
+         "compose in 32-bit float colour, copied to the screen once (set at start-up): faint fur shells add up exactly"},
         {&T::overlay,          "overlay.enabled",    0, 1, {1, 1, 1},
          "overlay in a window (frame time, camera mode, beat meter, key help): one small blended draw"},
         {&T::overlay_headless, "overlay.headless",   0, 1, {0, 0, 0},

@@ -1,6 +1,7 @@
 // The renderer's knobs: the shadow map (shadow.*) and what the passes skip
-// or show (cull.enabled, render.cores_first, render.float_color, overlay.*). Defaults are the
-// `high` preset; the tables beside them name them and give the other presets.
+// or show (cull.enabled, render.cores_first, render.float_color, overlay.*).
+// Defaults are the `high` preset; the tables beside them name them and give
+// the other presets.
 #pragma once
 #include "core/tunable.h"
 

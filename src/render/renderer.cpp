@@ -123,9 +123,9 @@ void Renderer::write_shadow_stats(JsonWriter& j) const {
 }
 
 void Renderer::read_coverage(int width, int height, std::vector<std::uint8_t>* out) const {
-    if (float_color_) float_target_.bind_for_reading();
+    if (float_color_) float_target_.bind_for_reading(); // the marks are in its stencil
     coverage_.read(width, height, out);
-    glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
+    if (float_color_) glBindFramebuffer(GL_FRAMEBUFFER, gl::screen_framebuffer());
 }
 
 gl::GpuFrameResult Renderer::collect_counters() { return counters_.collect(wait_for_counters_); }
