@@ -283,7 +283,9 @@ gtest_discover_tests(tribbles_render_tests PROPERTIES LABELS render DISCOVERY_TI
 # Two frames at 96x54, physics and music benchmarks off. Asserted are
 # properties the benchmark cannot write as constants: the reference row is
 # computed against itself and exact, the masks see tribbles and shadow, the
-# fur-region error falls as shells grow, no fur and no shadows score worse
+# fur-region error falls as shells grow from 4 to 16 (not to 128: against the
+# float reference, 128 shells in 8 bits lose light to rounding, docs/bench.md),
+# no fur and no shadows score worse
 # than high on their regions (and no fur worse on the fur than on the whole
 # frame), butteraugli sees the missing fur, the naive row draws once per
 # shell. Numbers of time are reported, never asserted.
@@ -291,7 +293,7 @@ set(BENCH_CHECKS
   "rows.0.name=^reference$;render.frames=^2$;render.width=^96$;rows[high].ms_median>0;rows[high].fragments>0"
   "rows[reference].ssim_min=1;rows[reference].fur_ssim_min=1;rows[reference].psnr_min=99;rows[reference].fur_psnr_min=99"
   "rows[reference].fur_pixels>50;rows[reference].shadow_pixels>50"
-  "rows[shells 4].fur_ssim_mean<rows[shells 16].fur_ssim_mean;rows[shells 16].fur_ssim_mean<rows[shells 128].fur_ssim_mean"
+  "rows[shells 4].fur_ssim_mean<rows[shells 8].fur_ssim_mean;rows[shells 8].fur_ssim_mean<rows[shells 16].fur_ssim_mean"
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
   "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells")
