@@ -2,7 +2,8 @@
 // Fur shells, per fragment: look up the hair under this point in the seeded
 // hair layout. A hair exists up to its own length; it tapers toward its tip,
 // its alpha falls and its colour brightens with height; roots are darker
-// (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal).
+// (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal);
+// the sky, self-shadowing and rim terms are in fur_shading.glsl.
 // The depth-only variant writes depth where the hair coverage exceeds 0.03,
 // so fur casts shadows without holes.
 #include "frame.glsl"
@@ -50,6 +51,10 @@ float hair_alpha(vec4 hair, float h) {
     return (1.0 - pow(1.0 - min(a, 0.999), v_exponent)) * v_fade;
 }
 
+#ifndef FUR_DEPTH_ONLY
+#include "fur_shading.glsl"
+#endif
+
 void main() {
 #ifdef FUR_DEPTH_ONLY
     // Two mip levels coarser: single hair tips are thinner than a shadow
@@ -77,11 +82,10 @@ void main() {
     vec3 v = normalize(u_eye.xyz - v_world);
     vec3 hv = normalize(l + v);
 
-    // Each hair its own shade (seeded), darker at the root, a little brighter
+    // Each hair its own colour (seeded), darker at the root, a little brighter
     // toward the tip where more light gets in.
-    float variation = (hair.b - 0.5) * 0.6;
     float occlusion = mix(kRootShade, 1.0, h);
-    vec3 albedo = v_color * (1.0 + variation) * mix(1.0, 1.25, h);
+    vec3 albedo = hair_albedo(v_color, hair, h);
 
     // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
     // to the light, not on a surface normal.
@@ -92,8 +96,9 @@ void main() {
     float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
     // Hair on the side of the ball away from the light is in the ball's shade.
     float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
-    float lit = v_shadow * facing * occlusion;
-    vec3 color = albedo * u_ambient.rgb * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit;
+    float lit = v_shadow * facing * fur_self_shadow(v_hair_uvw, hair, h, n, l, occlusion);
+    vec3 color = albedo * fur_sky(n, t) * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
+               + fur_rim(albedo, n, v, l, h) * u_light_color.rgb * v_shadow;
     o_color = vec4(encode_display(color), a);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
     o_color = vec4(vec3(v_shadow), a);

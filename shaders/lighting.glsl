@@ -1,6 +1,7 @@
 // Blinn-Phong lighting from the one directional light, in linear RGB, and the
 // conversion to display values (the framebuffer is not sRGB-capable
 // everywhere, so the shaders encode gamma themselves).
+#include "sky_light.glsl"
 
 // `lit` is 1 where the light reaches the surface, 0 in full shadow.
 vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, float shininess, float lit) {
@@ -11,8 +12,7 @@ vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, floa
     // Normalised Blinn-Phong: the highlight keeps its energy as it narrows.
     float spec = n_dot_l > 0.0 ? specular * (shininess + 8.0) / 25.13 * pow(max(dot(n, h), 0.0), shininess) : 0.0;
     vec3 direct = (albedo * n_dot_l + vec3(spec) * n_dot_l) * u_light_color.rgb * lit;
-    // Hemisphere ambient: a little more from the sky than from the floor.
-    vec3 ambient = albedo * u_ambient.rgb * (0.75 + 0.25 * n.y);
+    vec3 ambient = albedo * sky_light(n);
     return direct + ambient;
 }
 

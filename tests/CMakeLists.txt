@@ -20,6 +20,7 @@ add_executable(tribbles_unit_tests
   unit/camera_rig_test.cpp
   unit/overlay_layout_test.cpp
   unit/fur_test.cpp
+  unit/coat_color_test.cpp
   unit/ssim_test.cpp
   unit/plot_test.cpp
   unit/bench_rows_test.cpp
@@ -68,6 +69,9 @@ target_link_libraries(image_tool PRIVATE tribbles_core)
 add_test(NAME tools.image_tool_unreadable COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_tool_unreadable.sh
   $<TARGET_FILE:image_tool> ${PROJECT_SOURCE_DIR}/tests/golden/fur_rest.png ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(tools.image_tool_unreadable PROPERTIES LABELS unit)
+# How fur reads on the pixels it covers: luma contrast, hue spread (issue 19).
+add_executable(fur_look tools/fur_look.cpp)
+target_link_libraries(fur_look PRIVATE tribbles_core)
 
 set(TRIBBLES_EXE $<TARGET_FILE:tribbles>)
 set(TEST_OUT ${CMAKE_CURRENT_BINARY_DIR}/out)

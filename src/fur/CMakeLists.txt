@@ -1,9 +1,12 @@
 # Fur logic without GL: the seeded hair layout, bend and tremble math, shell
-# level of detail. render/fur_pass draws with it; tests check it directly.
+# level of detail, coat colours, the coat's self-shadow depth. render/fur_pass
+# draws with it; tests check it directly.
 add_library(tribbles_fur STATIC
   hair_layout.cpp
   fur_bend.cpp
   fur_lod.cpp
-  fur_tunables.cpp)
+  fur_tunables.cpp
+  coat_color.cpp
+  fur_self_shadow.cpp)
 target_include_directories(tribbles_fur PUBLIC ${PROJECT_SOURCE_DIR}/src)
 target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -25,6 +25,18 @@ const TunableTable<FurTunables>& fur_tunable_table() {
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
          "how far hair tips tremble on a full beat, in fur depths"},
+        // The look in every light (docs/fur.md): each costs a few fragment
+        // operations, the marched self-shadow a texture read per step.
+        {&T::sky,                  "fur.sky",                0,   1,   {1,    1,    1},
+         "sky and floor light on the fur by strand direction (0: one flat ambient)"},
+        {&T::hair_hue,             "fur.hair_hue",           0,   45,  {10,   10,   10},
+         "largest hue turn of one hair from its coat, degrees (0: hairs differ in brightness only)"},
+        {&T::palettes,             "fur.palettes",           0,   1,   {1,    1,    1},
+         "a seeded natural coat per tribble around the spawn colour (the pale one stays pale)"},
+        {&T::self_shadow,          "fur.self_shadow",        0,   64,  {1,    1,    32},
+         "fur shadowing itself along the light: 0 fixed root occlusion, 1 from the coat's density, N marched in N steps"},
+        {&T::rim,                  "fur.rim",                0,   3,   {0.8,  0.8,  0.8},
+         "light through the tips when the sun is behind a tribble (0: off)"},
     };
     return table;
 }

@@ -1,5 +1,5 @@
 // The fur's knobs (fur.*): how many shells, their level of detail, what the
-// shadow pass draws, how hair trembles. Defaults are the `high` preset; the
+// shadow pass draws, how hair trembles, how it is coloured and shaded. Defaults are the `high` preset; the
 // table beside them names them and gives the other presets.
 #pragma once
 #include "core/tunable.h"
@@ -15,6 +15,11 @@ struct FurTunables {
     int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
+    bool sky = true;                  // fur.sky: sky and floor light by strand direction
+    float hair_hue = 10;              // fur.hair_hue: largest hue turn of one hair, degrees (0: off)
+    bool palettes = true;             // fur.palettes: a seeded natural coat per tribble
+    int self_shadow = 1;              // fur.self_shadow: 0 off, 1 analytic, 2+: marched in this many steps
+    float rim = 0.8f;                 // fur.rim: light through the tips from behind (0: off)
 };
 
 const TunableTable<FurTunables>& fur_tunable_table();

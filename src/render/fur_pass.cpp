@@ -6,6 +6,8 @@
 #include <glm/geometric.hpp>
 
 #include "core/frustum.h"
+#include "fur/coat_color.h"
+#include "fur/fur_self_shadow.h"
 #include "fur/hair_layout.h"
 #include "render/frame_uniforms.h"
 
@@ -18,6 +20,18 @@ namespace {
 constexpr int kShellSubdivisions = 10;
 constexpr GLuint kHairUnit = 0;
 
+// The shading terms the lit program compiles in (shaders/fur_shading.glsl):
+// llvmpipe runs both sides of a branch, so an unused term costs nothing
+// only when it is not compiled at all.
+std::vector<std::string> shading_defines(const FurTunables& t) {
+    std::vector<std::string> d;
+    if (t.sky) d.push_back("FUR_SKY 1");
+    if (t.hair_hue > 0) d.push_back("FUR_HAIR_HUE 1");
+    if (t.self_shadow > 0) d.push_back("FUR_SELF_SHADOW " + std::to_string(t.self_shadow));
+    if (t.rim > 0) d.push_back("FUR_RIM 1");
+    return d;
+}
+
 } // namespace
 
 bool FurPass::init(const FurPassDesc& desc, std::string* error) {
@@ -27,7 +41,9 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     lod_.shells_per_pixel = desc.tunables.lod_shells_per_pixel;
     lod_.min_shells = float(desc.tunables.lod_min_shells);
     bend_.tremble = desc.tunables.tremble;
-    program_ = gl::build_program({desc.shader_dir, "fur", desc.receiver_defines}, error);
+    std::vector<std::string> lit_defines = desc.receiver_defines;
+    for (const std::string& d : shading_defines(desc.tunables)) lit_defines.push_back(d);
+    program_ = gl::build_program({desc.shader_dir, "fur", lit_defines}, error);
     if (!program_) return false;
     depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
     if (!depth_program_) return false;
@@ -65,8 +81,24 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         glUniform1f(gl::uniform(*p, "u_tremble"), bend_.tremble);
         glUniform1f(gl::uniform(*p, "u_max_inward"), kMaxInwardBend);
     }
+    set_shading_uniforms(layout);
     glUseProgram(0);
     return true;
+}
+
+void FurPass::set_shading_uniforms(const HairLayout& layout) {
+    const FurTunables& t = desc_.tunables;
+    glUseProgram(program_.get());
+    glUniform1f(gl::uniform(program_, "u_hair_hue"), t.hair_hue * 0.017453293f);
+    glUniform1f(gl::uniform(program_, "u_hair_saturation"), kHairSaturationSpread);
+    glUniform1f(gl::uniform(program_, "u_rim"), t.rim);
+    CoatMedium medium;
+    medium.reference_shells = desc_.reference_shells;
+    glUniform1f(gl::uniform(program_, "u_extinction"), medium.light_loss * medium.reference_shells);
+    if (t.self_shadow == 1) {
+        const auto depth = coat_optical_depth(layout, medium);
+        glUniform1fv(gl::uniform(program_, "u_optical_depth"), kOpticalDepthSamples, depth.data());
+    }
 }
 
 void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out) {
@@ -103,9 +135,10 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, I
         const float exponent = desc_.reference_shells / v.shells;
         const int n = shell_instances(v.shells);
         const glm::quat& q = b.orientation;
+        const glm::vec3 color = desc_.tunables.palettes ? coat_color(b.id, b.color) : b.color;
         for (int s = 0; s < n; ++s) // inner to outer
             out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w),
-                                 glm::vec4(bend, shell_height(s, v.shells)), glm::vec4(b.color, shell_fade(s, v.shells)),
+                                 glm::vec4(bend, shell_height(s, v.shells)), glm::vec4(color, shell_fade(s, v.shells)),
                                  glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
         out->count += n;
     }

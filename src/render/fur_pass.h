@@ -20,6 +20,8 @@
 
 namespace tribbles {
 
+struct HairLayout;
+
 // The fur's proportions relative to a tribble's physics radius.
 struct FurShape {
     float core_fraction = 0.70f;   // opaque core radius / radius
@@ -62,6 +64,8 @@ private:
     // shadow: cull against the light's frustum (light_vp) and cap the shell count.
     void fill_instances(const FrameView& view, const glm::mat4* light_vp, InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
+    // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
+    void set_shading_uniforms(const HairLayout& layout);
 
     FurPassDesc desc_;
     FurLodParams lod_;   // from desc_.tunables
