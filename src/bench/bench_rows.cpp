@@ -52,6 +52,21 @@ std::vector<BenchRowSpec> bench_row_specs() {
     for (int pcf : {1, 5, 7})
         rows.push_back({"pcf " + std::to_string(pcf), RowGroup::Sweep, Q::High, [pcf](T& t) { t.shadow.pcf = pcf; },
                         "high with this PCF filter width"});
+    // Fur look (issue 19): self-shadowing off, analytic (high itself) and
+    // marched through the hairs (the reference marches 32 steps), and high
+    // without any of the new fur shading, for its cost.
+    for (int steps : {0, 4, 32})
+        rows.push_back({"self-shadow " + (steps ? std::to_string(steps) + " steps" : std::string("off")),
+                        RowGroup::Sweep, Q::High, [steps](T& t) { t.fur.self_shadow = steps; },
+                        steps ? "high, self-shadow marched through the hair layout" : "high, fixed root occlusion"});
+    rows.push_back({"high, old fur shading", RowGroup::Saving, Q::High,
+                    [](T& t) {
+                        t.fur.sky = false;
+                        t.fur.hair_hue = 0;
+                        t.fur.self_shadow = 0;
+                        t.fur.rim = 0;
+                    },
+                    "no sky term, hair hue, self-shadow or rim: what the new fur shading costs and gives"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

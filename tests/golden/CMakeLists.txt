@@ -52,6 +52,23 @@ golden_test(light_zenith --size 320x180 --frames 2 --set light.pin=1 --set light
 golden_test(light_evening --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=300 --set light.elevation=25)
 golden_test(light_grazing --size 320x180 --frames 2 --set light.pin=1 --set light.azimuth=125 --set light.elevation=6)
 
+# The fur's contact sheet, its high row: the light table and the frame come
+# from scripts/contact_sheet.sh, which makes the whole sheet.
+set(sheet_script ${PROJECT_SOURCE_DIR}/scripts/contact_sheet.sh)
+file(STRINGS ${sheet_script} sheet_lights REGEX "^[a-z0-9_]+ [0-9.]+ [0-9.]+$")
+file(STRINGS ${sheet_script} sheet_frame REGEX "^FRAME=")
+string(REGEX REPLACE "^FRAME=\"(.*)\"$" "\\1" sheet_frame "${sheet_frame}")
+separate_arguments(sheet_frame)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${sheet_script})
+foreach(line ${sheet_lights})
+  string(REPLACE " " ";" light "${line}")
+  list(GET light 0 name)
+  list(GET light 1 azimuth)
+  list(GET light 2 elevation)
+  golden_test(sheet_${name} ${sheet_frame} --quality high --set light.pin=1 --set light.azimuth=${azimuth}
+    --set light.elevation=${elevation})
+endforeach()
+
 # Shadows on make a visibly darker frame than shadows off (same frame
 # otherwise): 0.017 of mean luminance since fur no longer shadows itself
 # through the map (0.026 before); the margin is 0.01.

@@ -33,6 +33,7 @@ TEST(BenchRows, ReferenceComesFirstAtTheMostAccurateSettings) {
     EXPECT_EQ(t.fur.shadow_shells, 128);
     EXPECT_EQ(t.shadow.size, 4096);
     EXPECT_EQ(t.shadow.pcf, 7); // the widest filter the tunable allows
+    EXPECT_GE(t.fur.self_shadow, 32); // marched through the hairs, many steps
 }
 
 TEST(BenchRows, NaiveDrawsTheOldWayAtHighsImageSettings) {
