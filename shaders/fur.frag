@@ -97,7 +97,7 @@ void main() {
     // Hair on the side of the ball away from the light is in the ball's shade.
     float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
     float lit = v_shadow * facing * fur_self_shadow(v_hair_uvw, hair, h, n, l, occlusion);
-    vec3 color = albedo * fur_sky(n, t) * occlusion + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
+    vec3 color = albedo * fur_sky(n, t, occlusion) + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
                + fur_rim(albedo, n, v, l, h) * u_light_color.rgb * v_shadow;
     o_color = vec4(encode_display(color), a);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)

@@ -34,12 +34,14 @@ vec3 hair_albedo(vec3 coat, vec4 hair, float h) {
 }
 
 // Sky and floor light on the hair by its direction (between the strand and
-// the surface normal), dimmed by the fur above it (the shell occlusion).
-vec3 fur_sky(vec3 n, vec3 t) {
+// the surface normal), dimmed by the fur above it: the shell occlusion, once
+// more for the sky, whose light crosses the coat at every slant, than for
+// light from straight above.
+vec3 fur_sky(vec3 n, vec3 t, float occlusion) {
 #ifdef FUR_SKY
-    return sky_light(normalize(n + t));
+    return sky_light(normalize(n + t)) * (occlusion * occlusion);
 #else
-    return u_ambient.rgb;
+    return u_ambient.rgb * occlusion;
 #endif
 }
 

@@ -21,7 +21,7 @@ struct CoatPalette {
 };
 
 // Largest change of a hair's saturation from its coat's, either way.
-constexpr float kHairSaturationSpread = 0.25f;
+constexpr float kHairSaturationSpread = 0.4f;
 
 const std::vector<CoatPalette>& coat_palettes();
 // A coat at least this light in every channel is the pale one: kept as it is.

@@ -29,7 +29,7 @@ const TunableTable<FurTunables>& fur_tunable_table() {
         // operations, the marched self-shadow a texture read per step.
         {&T::sky,                  "fur.sky",                0,   1,   {1,    1,    1},
          "sky and floor light on the fur by strand direction (0: one flat ambient)"},
-        {&T::hair_hue,             "fur.hair_hue",           0,   45,  {10,   10,   10},
+        {&T::hair_hue,             "fur.hair_hue",           0,   45,  {20,   20,   20},
          "largest hue turn of one hair from its coat, degrees (0: hairs differ in brightness only)"},
         {&T::palettes,             "fur.palettes",           0,   1,   {1,    1,    1},
          "a seeded natural coat per tribble around the spawn colour (the pale one stays pale)"},

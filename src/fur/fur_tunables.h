@@ -16,7 +16,7 @@ struct FurTunables {
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
     bool sky = true;                  // fur.sky: sky and floor light by strand direction
-    float hair_hue = 10;              // fur.hair_hue: largest hue turn of one hair, degrees (0: off)
+    float hair_hue = 20;              // fur.hair_hue: largest hue turn of one hair, degrees (0: off)
     bool palettes = true;             // fur.palettes: a seeded natural coat per tribble
     int self_shadow = 1;              // fur.self_shadow: 0 off, 1 analytic, 2+: marched in this many steps
     float rim = 0.8f;                 // fur.rim: light through the tips from behind (0: off)
