@@ -69,6 +69,37 @@ foreach(line ${sheet_lights})
     --set light.elevation=${elevation})
 endforeach()
 
+# Fur in the low sun (issue 19), the issue's frame (light pinned at 10
+# degrees, the follow camera) at a quarter of the size: on the fur's pixels
+# (fur_look: where the frame differs from the bare one), the luma contrast
+# with today's fur shading is at least 1.37x that of the shading before
+# (1.47 measured; 1.27 with fur.sky=0 alone, so the sky term's form is what
+# carries it), and per-hair hue moves the fur's chromaticity (paired with
+# fur.hair_hue=0: 5.7 thousandths measured, 0 without).
+set(look_args --headless --no-music --size 320x180 --frames 20 --fps 20 --camera follow --set light.pin=1
+  --set light.elevation=10)
+set(look_renders)
+foreach(run shaded old_shading bare hue_off)
+  set(extra)
+  if(run STREQUAL "old_shading")
+    set(extra --set fur.sky=0 --set fur.hair_hue=0 --set fur.palettes=0 --set fur.self_shadow=0 --set fur.rim=0)
+  elseif(run STREQUAL "bare")
+    set(extra --set fur.enabled=0)
+  elseif(run STREQUAL "hue_off")
+    set(extra --set fur.hair_hue=0)
+  endif()
+  add_test(NAME golden.fur_look.render_${run} COMMAND ${TRIBBLES_EXE} ${look_args} ${extra}
+    --screenshot ${GOLDEN_OUT}/fur_look_${run}.png)
+  list(APPEND look_renders golden.fur_look.render_${run})
+endforeach()
+set(look ${GOLDEN_OUT}/fur_look)
+add_test(NAME golden.fur_look_contrast_in_low_sun COMMAND fur_look contrast ${look}_shaded.png ${look}_bare.png
+  ${look}_old_shading.png ${look}_bare.png 1.37)
+add_test(NAME golden.fur_look_hair_hue COMMAND fur_look hue ${look}_shaded.png ${look}_hue_off.png ${look}_bare.png 2)
+set_tests_properties(${look_renders} PROPERTIES FIXTURES_SETUP fur_look_frames LABELS golden)
+set_tests_properties(golden.fur_look_contrast_in_low_sun golden.fur_look_hair_hue
+  PROPERTIES FIXTURES_REQUIRED fur_look_frames LABELS golden)
+
 # Shadows on make a visibly darker frame than shadows off (same frame
 # otherwise): 0.017 of mean luminance since fur no longer shadows itself
 # through the map (0.026 before); the margin is 0.01.
