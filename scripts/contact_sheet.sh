@@ -27,9 +27,14 @@ TABLE
 }
 
 # The frame every cell and golden uses: the follow camera one second in.
-FRAME="--seed 1 --camera follow --size 320x240 --fps 5 --frames 5"
+FRAME="--seed 1 --camera follow --size 320x240 --fps 2 --frames 2"
 frame_args() {
-    echo --headless --no-music $FRAME --set light.pin=1 --set light.azimuth="$2" --set light.elevation="$3" --quality "$1"
+    # Culling only skips tribbles that cannot be seen: the same reference
+    # image, a fraction of its time.
+    cull=""
+    [ "$1" = reference ] && cull="--set cull.enabled=1"
+    echo --headless --no-music $FRAME --set light.pin=1 --set light.azimuth="$2" --set light.elevation="$3" \
+        --quality "$1" $cull
 }
 
 cells=()
@@ -41,5 +46,5 @@ for quality in low high reference; do
         cells+=(-label "$quality, ${name//_/ }" "$png")
     done < <(lights)
 done
-montage "${cells[@]}" -tile 6x3 -geometry +2+2 -pointsize 14 -background '#202020' -fill white "$out"
+montage "${cells[@]}" -tile 6x3 -geometry +2+2 -font DejaVu-Sans -pointsize 14 -background '#202020' -fill white "$out"
 echo "$out"
