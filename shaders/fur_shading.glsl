@@ -18,7 +18,7 @@ const float kLowestCosine = 0.35; // light slanting further runs through no more
 // also sets how pale it is) and its seeded hue turn (hair.a, the tremble
 // phase's second use), brighter toward the tip. Only the texel decides, so
 // the same hair keeps one colour on every shell; a far, filtered texel
-// averages toward the coat's colour. fur/hair_color.cpp is its reference.
+// averages toward the coat's colour. fur/coat_color.cpp is its reference.
 vec3 hair_albedo(vec3 coat, vec4 hair, float h) {
     float variation = (hair.b - 0.5) * 0.6;
     vec3 c = coat;
@@ -47,7 +47,8 @@ vec3 fur_sky(vec3 n, vec3 t, float occlusion) {
 
 #ifdef FUR_SELF_SHADOW
 // Light reaching height h through the coat above it, with hair coverage c
-// standing for an opacity of c per 1/32 of the depth crossed straight.
+// standing for an opacity of c per 1/32 of the depth crossed straight, a
+// tenth of which leaves the beam (fur/fur_self_shadow.h: the medium).
 float fur_transmittance(float optical_depth, float cosine) {
     return exp(-optical_depth / max(cosine, kLowestCosine));
 }
