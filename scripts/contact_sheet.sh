@@ -1,15 +1,15 @@
 #!/usr/bin/env bash
 # The fur's contact sheet (docs/fur.md): the followed tribble close up under
 # six pinned lights, one row per quality (low, high, reference), assembled
-# into one PNG with ImageMagick's montage. The high row's frames are also
+# into one image with ImageMagick's montage. The high row's frames are also
 # the goldens tests/golden/sheet_*.png (tests/golden/CMakeLists.txt reads
 # the light table below).
-#   scripts/contact_sheet.sh [TRIBBLES] [OUT.png]   (defaults: build/tribbles, docs/fur_contact_sheet.png)
+#   scripts/contact_sheet.sh [TRIBBLES] [OUT.jpg]   (defaults: build/tribbles, docs/fur_contact_sheet.jpg)
 # Extra arguments for every frame (e.g. an old build's switches) go in SHEET_ARGS.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 tribbles=${1:-build/tribbles}
-out=${2:-docs/fur_contact_sheet.png}
+out=${2:-docs/fur_contact_sheet.jpg}
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 
