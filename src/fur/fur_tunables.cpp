@@ -30,6 +30,18 @@ TunableTable<FurTunables> fur_tunable_table() {
         // 0.007, 2 px 0.02; low and medium have the least margin to spare.
         {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {1,    0.75, 0},
          "far tribbles get coarser shell meshes while the silhouette stays within this many pixels (0: finest always)"},
+        // The look in every light (docs/fur.md): each costs a few fragment
+        // operations, the marched self-shadow a texture read per step.
+        {&T::sky,                  "fur.sky",                0,   1,   {1,    1,    1},
+         "sky and floor light on the fur by strand direction (0: one flat ambient)"},
+        {&T::hair_hue,             "fur.hair_hue",           0,   45,  {20,   20,   20},
+         "largest hue turn of one hair from its coat, degrees (0: hairs differ in brightness only)"},
+        {&T::palettes,             "fur.palettes",           0,   1,   {1,    1,    1},
+         "a seeded natural coat per tribble around the spawn colour (the pale one stays pale)"},
+        {&T::self_shadow,          "fur.self_shadow",        0,   64,  {1,    1,    32},
+         "fur shadowing itself along the light: 0 fixed root occlusion, 1 from the coat's density, N marched in N steps"},
+        {&T::rim,                  "fur.rim",                0,   3,   {0.8,  0.8,  0.8},
+         "light through the tips when the sun is behind a tribble (0: off)"},
     };
 }
 

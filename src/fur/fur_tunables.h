@@ -1,5 +1,5 @@
 // The fur's knobs (fur.*): how many shells, their level of detail, what the
-// shadow pass draws, how hair trembles. Defaults are the `high` preset; the
+// shadow pass draws, how hair trembles, how it is coloured and shaded. Defaults are the `high` preset; the
 // table beside them names them and gives the other presets.
 #pragma once
 #include "core/tunable.h"
@@ -16,6 +16,11 @@ struct FurTunables {
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
     float mesh_error_px = 0.5f;       // fur.mesh_error_px: shell silhouette error allowed (fur/shell_mesh_lod.h)
+    bool sky = true;                  // fur.sky: sky and floor light by strand direction
+    float hair_hue = 20;              // fur.hair_hue: largest hue turn of one hair, degrees (0: off)
+    bool palettes = true;             // fur.palettes: a seeded natural coat per tribble
+    int self_shadow = 1;              // fur.self_shadow: 0 off, 1 analytic, 2+: marched in this many steps
+    float rim = 0.8f;                 // fur.rim: light through the tips from behind (0: off)
 };
 
 TunableTable<FurTunables> fur_tunable_table();
