@@ -95,6 +95,7 @@ struct World {
 // --- rendering ---------------------------------------------------------------
 struct Renders {
     Image on, off, dark;   // shadows on, shadows off, no direct light
+    Image term;            // the receivers' shadow term itself (1 lit, 0 shadowed), shadows on
     ShadowFrustum frustum; // the one the renderer fitted for `on`
 };
 
@@ -123,8 +124,13 @@ protected:
         delete renderer_;
         renderer_ = new Renderer;
         ASSERT_TRUE(renderer_->init(rd, &error)) << error;
+        rd.shadow_term = true;
+        delete term_renderer_;
+        term_renderer_ = new Renderer;
+        ASSERT_TRUE(term_renderer_->init(rd, &error)) << error;
     }
     static void TearDownTestSuite() {
+        delete term_renderer_;
         delete renderer_;
         delete room_;
         delete tunables_;
@@ -136,10 +142,10 @@ protected:
         tunables_->fur.enabled = false;
     }
 
-    static Image render(const FrameView& view, RenderCounters* counters = nullptr) {
+    static Image render(const FrameView& view, RenderCounters* counters = nullptr, Renderer* renderer = renderer_) {
         RenderCounters local;
-        renderer_->set_shadow(tunables_->shadow);
-        renderer_->draw(view, counters ? counters : &local);
+        renderer->set_shadow(tunables_->shadow);
+        renderer->draw(view, counters ? counters : &local);
         Image img;
         platform_->read_pixels(&img);
         return img;
@@ -149,6 +155,7 @@ protected:
         tunables_->shadow.enabled = true;
         r.on = render(view);
         r.frustum = renderer_->shadow_frustum();
+        r.term = render(view, nullptr, term_renderer_);
         tunables_->shadow.enabled = false;
         r.off = render(view);
         view.light_color = glm::vec3(0);
@@ -185,11 +192,13 @@ protected:
     static Tunables* tunables_;
     static Room* room_;
     static Renderer* renderer_;
+    static Renderer* term_renderer_; // the same settings drawing the shadow term (OUTPUT_SHADOW_TERM)
 };
 Platform* ShadowRender::platform_ = nullptr;
 Tunables* ShadowRender::tunables_ = nullptr;
 Room* ShadowRender::room_ = nullptr;
 Renderer* ShadowRender::renderer_ = nullptr;
+Renderer* ShadowRender::term_renderer_ = nullptr;
 
 float luminance(const Image& img, int x, int y) {
     const std::uint8_t* p = img.pixel(x, y);
@@ -275,9 +284,12 @@ Agreement check_against_ray_caster(const FrameView& v, const Renders& r, const W
                 clear = w.lit(p + t1 * ab.x + t2 * ab.y, n, L) == centre;
             }
             if (!clear) continue;
-            const float on = luminance(r.on, x, y), off = luminance(r.off, x, y), dark = luminance(r.dark, x, y);
+            const float off = luminance(r.off, x, y), dark = luminance(r.dark, x, y);
             if (off - dark < 0.04f) continue; // too little direct light to tell
-            const float vis = (on - dark) / (off - dark);
+            // The visibility the receiver applied, read from its own output:
+            // (on - dark) / (off - dark) no longer isolates it, as the sky
+            // term's bounce follows the sun's colour that `dark` turns off.
+            const float vis = luminance(r.term, x, y);
             const bool wrong = centre ? vis < 0.9f : vis > 0.1f;
             (centre ? a.lit_checked : a.shadow_checked) += 1;
             if (wrong) {
