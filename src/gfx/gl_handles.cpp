@@ -32,6 +32,15 @@ Texture make_texture(GLenum target, const char* label) {
     return Texture(n);
 }
 
+void finish_mipmapped_texture(GLenum target, GLint wrap) {
+    glGenerateMipmap(target);
+    glTexParameteri(target, GL_TEXTURE_MIN_FILTER, GL_LINEAR_MIPMAP_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);
+    glTexParameteri(target, GL_TEXTURE_WRAP_T, wrap);
+    glBindTexture(target, 0);
+}
+
 Framebuffer make_framebuffer(const char* label) {
     GLuint n = 0;
     glGenFramebuffers(1, &n);

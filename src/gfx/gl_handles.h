@@ -55,6 +55,9 @@ using Query = Handle<detail::delete_query>;
 Buffer make_buffer(GLenum target, const char* label);
 VertexArray make_vertex_array(const char* label);
 Texture make_texture(GLenum target, const char* label);
+// For the bound texture of `target`, whose level 0 is uploaded: its mipmaps,
+// trilinear filtering and `wrap` on both axes; then unbinds it.
+void finish_mipmapped_texture(GLenum target, GLint wrap);
 Framebuffer make_framebuffer(const char* label);
 Query make_query(); // queries can only be labelled once begun
 void label_object(GLenum identifier, GLuint name, const char* label);
