@@ -1,5 +1,5 @@
 // A quick A/B look at render cost for whoever tunes the renderer: several
-// settings (each "--row 'NAME=V NAME=V'" on top of --quality) draw the same
+// settings (each "--row 'NAME=V NAME=V'" on top of --quality, or of "quality=Q" in the row) draw the same
 // flight frames in turn, each pass timed (glFinish between passes), plus the
 // whole frame's CPU time on this thread, pass by pass (run with LP_NUM_THREADS=0 so
 // llvmpipe rasterises here: immune to other processes' load), fragments,
@@ -58,14 +58,23 @@ int main(int argc, char** argv) {
     DemoWorld world(wd);
     std::vector<std::unique_ptr<Row>> rows;
     for (const std::string& sets : rows_sets) {
+        // "quality=Q" in a row: that row's preset (e.g. the first row at
+        // reference, so every row's error is against the truth).
+        std::string row_quality = quality;
+        {
+            std::istringstream in(sets);
+            for (std::string a; in >> a;)
+                if (a.rfind("quality=", 0) == 0) row_quality = a.substr(8);
+        }
         Settings s;
         Quality q;
-        if (!parse_quality(quality, &q)) return std::fprintf(stderr, "bad quality\n"), 2;
+        if (!parse_quality(row_quality, &q)) return std::fprintf(stderr, "bad quality\n"), 2;
         s.apply_quality(q);
         std::istringstream in(sets);
         std::string dir = shaders; // "shaders=DIR" in a row: that row's shader folder (an edited copy)
         for (std::string a; in >> a;)
             if (a.rfind("shaders=", 0) == 0) dir = a.substr(8);
+            else if (a.rfind("quality=", 0) == 0) continue;
             else if (!s.set_assignment(a, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 2;
         rows.push_back(std::make_unique<Row>());
         rows.back()->sets = sets;
