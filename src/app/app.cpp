@@ -10,6 +10,8 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
+#include <string_view>
+#include <vector>
 
 #include "app/auto_host.h"
 #include "app/controls.h"
@@ -37,6 +39,15 @@ struct App {
     std::unique_ptr<Platform> platform;
     DemoWorld world;
     Renderer renderer;
+    // Renderers set aside by a rebuild, each with the settings it was built
+    // from: auto stepping back to a preset swaps one in instead of
+    // compiling its shaders again (~0.3 s on llvmpipe).
+    struct SpareRenderer {
+        std::vector<double> key;
+        Renderer renderer;
+    };
+    std::vector<double> renderer_key; // the settings `renderer` was built from
+    std::vector<SpareRenderer> spare_renderers;
     PanelHost panel;            // F2; never created headless
     AutoHost auto_quality;      // --quality auto and the render scale
     InputFrame input;
@@ -61,6 +72,7 @@ struct App {
     void update(double dt);
     void apply(const PanelWork& work);
     RendererDesc renderer_desc_now();
+    std::vector<double> settings_key() const;
     void rebuild_renderer();
     bool frame_outputs(bool last_frame, std::string* error);
     void save_key_screenshot();
@@ -83,6 +95,7 @@ bool App::init(std::string* error) {
 
     auto_quality.init(auto_quality_on(options), platform->headless(), &settings);
     if (!renderer.init(renderer_desc_now(), error)) return false;
+    renderer_key = settings_key();
     // The world (and its music) starts once the renderer is ready: a broken
     // shader fails before any music is analysed or played.
     if (!world.init(t, error)) return false;
@@ -193,13 +206,33 @@ RendererDesc App::renderer_desc_now() {
 // Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
 // renderer from the changed settings (the panel, or auto's preset); the old
 // one goes on if that fails.
+// Every value but render.scale (read per frame; auto moves it with the preset).
+std::vector<double> App::settings_key() const {
+    std::vector<double> key;
+    for (const Settings::Entry& e : settings.entries())
+        if (std::string_view(e.desc.name) != "render.scale") key.push_back(settings.value(e));
+    return key;
+}
+
 void App::rebuild_renderer() {
-    const RendererDesc rd = renderer_desc_now();
+    const RendererDesc rd = renderer_desc_now(); // also sets overlay_allowed
+    std::vector<double> key = settings_key();
+    auto spare = std::find_if(spare_renderers.begin(), spare_renderers.end(),
+                              [&](const SpareRenderer& r) { return r.key == key; });
+    if (spare != spare_renderers.end()) { // built before from these settings
+        std::swap(renderer, spare->renderer);
+        std::swap(renderer_key, spare->key);
+        panel.set_renderer_status("renderer kept from before", false);
+        return;
+    }
     const double start = platform->seconds();
     Renderer fresh;
     std::string error;
     if (fresh.init(rd, &error)) {
+        if (spare_renderers.size() >= std::size_t(kQualityCount)) spare_renderers.erase(spare_renderers.begin());
+        spare_renderers.push_back({std::move(renderer_key), std::move(renderer)});
         renderer = std::move(fresh);
+        renderer_key = std::move(key);
         char note[64];
         std::snprintf(note, sizeof note, "renderer rebuilt in %.0f ms", (platform->seconds() - start) * 1000.0);
         panel.set_renderer_status(note, false);

@@ -29,7 +29,9 @@ bool AutoHost::apply_level() {
     // apply_quality keeps what --set pinned and puts every other knob at the
     // preset, render.scale included: the level's scale goes in after it.
     if (preset_changed) settings_->apply_quality(l.preset);
-    if (!scale_pinned_) settings_->override_value("render.scale", l.scale);
+    // --set or the panel may pin the scale (then auto moves only the preset).
+    const Settings::Entry* scale = settings_->find("render.scale");
+    if (!scale->explicitly_set) settings_->override_value(*scale, l.scale);
     return preset_changed;
 }
 

@@ -11,7 +11,7 @@ std::vector<AutoLevel> auto_ladder(float min_scale, std::optional<float> pinned_
         scales = {*pinned_scale};
     } else {
         min_scale = std::clamp(min_scale, 0.05f, 1.0f);
-        for (float s : {1.0f, 0.85f, 0.7f, 0.6f, 0.5f})
+        for (float s : {1.0f, 0.85f, 0.7f, 0.6f, 0.5f, 0.42f})
             if (s > min_scale + 1e-3f) scales.push_back(s);
         scales.push_back(min_scale);
     }

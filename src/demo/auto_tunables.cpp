@@ -8,7 +8,9 @@ const TunableTable<AutoTunables>& auto_tunable_table() {
         // member         name                  min    max    low   med   ref
         {&T::fps,         "auto.fps",           5,     240,   {30,  30,   30},
          "--quality auto: the frame rate it holds by moving the render scale and the preset"},
-        {&T::min_scale,   "auto.min_scale",     0.25,  1,     {0.5, 0.5,  0.5},
+        // Below low at 0.5 (640x360 in a 720p window, ~88 ms a frame on
+        // llvmpipe with 2 cores) two more rungs: 0.42 and 0.35 (docs/auto.md).
+        {&T::min_scale,   "auto.min_scale",     0.25,  1,     {0.35, 0.35, 0.35},
          "--quality auto: the smallest render scale it goes to (1: it only moves the preset)"},
         {&T::headless_fill, "auto.headless_fill", 1,   100000, {50, 50,   50},
          "--headless --quality auto: a frame is taken to cost its fragments at this many million per second "

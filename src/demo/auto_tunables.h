@@ -8,7 +8,7 @@ namespace tribbles {
 
 struct AutoTunables {
     float fps = 30;              // auto.fps: the frame rate auto holds
-    float min_scale = 0.5f;      // auto.min_scale: the smallest render scale auto goes to
+    float min_scale = 0.35f;     // auto.min_scale: the smallest render scale auto goes to
     float headless_fill = 50;    // auto.headless_fill: modelled M fragments/s (headless auto)
     float scale = 1;             // render.scale: the scene's size as a fraction of the window's
 };

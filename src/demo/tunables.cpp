@@ -65,6 +65,11 @@ void Settings::override_value(std::string_view name, double value) {
     override_value(*e, value);
 }
 
+void Settings::pin_value(std::string_view name, double value) {
+    override_value(name, value);
+    if (!std::isnan(value)) const_cast<Entry*>(find(name))->explicitly_set = true;
+}
+
 bool Settings::set(std::string_view name, std::string_view text, std::string* error) {
     Entry* e = const_cast<Entry*>(find(name));
     if (!e) {

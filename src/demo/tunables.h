@@ -84,6 +84,9 @@ public:
     // unknown name.
     void override_value(const Entry& e, double value);
     void override_value(std::string_view name, double value);
+    // The same, and the value then survives apply_quality() like a --set one
+    // (a knob moved in the tweak panel holds while auto steps the preset).
+    void pin_value(std::string_view name, double value);
 
     // The text `--list-settings` prints: one entry per tunable.
     std::string describe() const;

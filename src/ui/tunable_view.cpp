@@ -1,6 +1,6 @@
 // The adapter between the tweak panel and the tunables registry
 // (demo/tunables.h): rows from Settings::entries(), changes through
-// Settings::override_value() and apply_quality().
+// Settings::pin_value() and apply_quality().
 #include "ui/tunable_view.h"
 
 #include <cmath>
@@ -74,7 +74,7 @@ void TunableView::refresh() {
 TunableEffect TunableView::set(int i, double value) {
     TunableRow& row = rows_[std::size_t(i)];
     const double before = row.value;
-    settings_->override_value(row.name, value);
+    settings_->pin_value(row.name, value); // it holds while auto steps the preset
     refresh();
     if (row.value == before) return TunableEffect::Live;
     if (row.effect == TunableEffect::Renderer) pending_.renderer = true;

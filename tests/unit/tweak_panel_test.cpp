@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "app/auto_host.h"
 #include "app/controls.h"
 #include "demo/tunables.h"
 #include "ui/frame_history.h"
@@ -147,4 +148,23 @@ TEST_F(DemoTweakPanel, BuildsOnANullImGuiFrame) {
     EXPECT_GT(ImGui::GetDrawData()->TotalVtxCount, 1000);
     EXPECT_TRUE(state.keys_open);
     ImGui::DestroyContext();
+}
+
+// Auto steps the preset with apply_quality(), which puts every knob not
+// pinned back at the preset's value: one moved in the panel is pinned, so it
+// holds (and one never touched follows the preset).
+TEST_F(WithTunables, AKnobMovedInThePanelHoldsWhileAutoStepsThePreset) {
+    TunableView v(&s);
+    v.set(row_of(v, "fur.shells"), 5);
+    AutoHost host;
+    host.init(true, /*headless=*/true, &s); // the modelled cost: fragments at auto.headless_fill M/s
+    gl::GpuFrameResult slow;
+    slow.valid = true;
+    slow.fragments = 50e6; // a second a frame at 50 M/s: far over budget
+    bool moved = false;
+    for (int i = 0; i < 20 && !moved; ++i) moved = host.add_frame(0, 1.0, slow);
+    ASSERT_TRUE(moved);
+    ASSERT_NE(s.quality(), Quality::High);
+    EXPECT_EQ(s.values().fur.shells, 5);
+    EXPECT_EQ(s.values().shadow.size, s.find("shadow.size")->desc.by_quality[int(s.quality())]);
 }
