@@ -19,25 +19,11 @@ uniform sampler2D u_relief;  // rgb: tangent-space normal, a: height / max heigh
 const vec2 kBrickScale = vec2(2.0, 4.0);
 const float kBrickDepth = 0.6;
 
-// ROOM_SURFACE: 1 the floor's program, 2 the walls' (render/room_pass.cpp
-// draws each with its own: llvmpipe runs both sides of a branch, so one
-// program for both pays for both materials), 0 one program that tells them
-// apart per pixel.
-#ifndef ROOM_SURFACE
-#define ROOM_SURFACE 0
-#endif
-
 float hash(vec2 cell) { return fract(sin(dot(cell, vec2(127.1, 311.7))) * 43758.5453); }
 
 void main() {
     vec3 n_geo = normalize(v_normal);
-#if ROOM_SURFACE == 1
-    const bool floor_face = true;
-#elif ROOM_SURFACE == 2
-    const bool floor_face = false;
-#else
     bool floor_face = n_geo.y > 0.5 && v_world.y < 0.01;
-#endif
 
     // Relief coordinates: metres on the floor, staggered bricks on the walls.
     // Derivatives come from the unstaggered coordinates, so the half-brick
@@ -47,11 +33,7 @@ void main() {
     vec2 cell = floor(uv);
     if (!floor_face) uv.x += 0.5 * mod(cell.y, 2.0);
     cell = floor(uv);
-#if ROOM_SURFACE == 1
-    vec4 relief = texture(u_relief, uv); // no stagger: the same derivatives, found by the sampler
-#else
     vec4 relief = textureGrad(u_relief, uv, dFdx(v_uv * scale), dFdy(v_uv * scale));
-#endif
 
     // The stored normal is for slopes per uv unit; stretch it to slopes per
     // metre of this surface (bricks are smaller, so steeper) and its depth.

@@ -42,10 +42,6 @@ const TunableTable<RenderTunables>& render_tunable_table() {
          "skip tribbles outside the view frustum"},
         {&T::cores_first,      "render.cores_first", 0, 1, {1, 1, 1},
          "draw the opaque cores before the room, so the walls behind them fail the depth test unshaded"},
-        // Exact (the same maths, no branch): llvmpipe shades both materials
-        // when one program holds both (docs/bench.md, the opaque pass).
-        {&T::room_split,       "render.room_split",  0, 1, {1, 1, 1},
-         "draw the floor and the walls each with its own program (set at start-up): no per-pixel branch between materials"},
         // The reference's 128 faint shells need it: in 8 bits each blend
         // rounds their shares away (render/float_target.h).
         {&T::float_color,      "render.float_color", 0, 1, {0, 0, 1},

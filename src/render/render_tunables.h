@@ -22,7 +22,6 @@ struct ShadowTunables {
 struct RenderTunables {
     bool cull = true;             // cull.enabled: skip tribbles outside the view frustum
     bool cores_first = true;      // render.cores_first: opaque cores before the room
-    bool room_split = true;       // render.room_split: floor and walls each with its own program
     bool float_color = false;     // render.float_color: compose in float colour (render/float_target.h)
     bool overlay = true;          // overlay.enabled: in a window
     bool overlay_headless = false; // overlay.headless

@@ -24,7 +24,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     shadow_term_ = desc.shadow_term;
     if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
     coverage_.set_enabled(desc.mark_coverage);
-    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_split}, error)) return false;
+    if (!room_.init({desc.shader_dir, desc.room, receiver}, error)) return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;
     fur.tunables = desc.fur;

@@ -14,30 +14,13 @@ constexpr float kUvPerMetre = 1.0f;
 constexpr int kReliefSize = 512;
 constexpr GLint kReliefUnit = 0;
 
-namespace {
-
-// The lit room program for ROOM_SURFACE `surface` (shaders/room.frag: 0 both, 1 floor, 2 walls).
-gl::Program build_lit_program(const RoomPassDesc& desc, int surface, std::string* error) {
-    std::vector<std::string> defines = desc.receiver_defines;
-    defines.push_back("ROOM_SURFACE " + std::to_string(surface));
-    gl::Program program = gl::build_program({desc.shader_dir, "room", defines}, error);
-    if (!program) return program;
-    FrameUniforms::attach(program);
-    glUseProgram(program.get());
-    glUniform1i(gl::uniform(program, "u_relief"), kReliefUnit);
-    glUseProgram(0);
-    return program;
-}
-
-} // namespace
-
 bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
-    floor_ = build_lit_program(desc, desc.split ? 1 : 0, error);
-    if (!floor_) return false;
-    if (desc.split) {
-        walls_ = build_lit_program(desc, 2, error);
-        if (!walls_) return false;
-    }
+    program_ = gl::build_program({desc.shader_dir, "room", desc.receiver_defines}, error);
+    if (!program_) return false;
+    FrameUniforms::attach(program_);
+    glUseProgram(program_.get());
+    glUniform1i(gl::uniform(program_, "u_relief"), kReliefUnit);
+    glUseProgram(0);
     depth_program_ = gl::build_program({desc.shader_dir, "shadow_room", {}}, error);
     if (!depth_program_) return false;
     depth_matrix_ = gl::uniform(depth_program_, "u_caster_view_projection");
@@ -61,20 +44,12 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
 
 void RoomPass::draw(const gl::PassState& target, RenderCounters* counters) const {
     gl::apply(target);
+    glUseProgram(program_.get());
     glActiveTexture(GL_TEXTURE0 + kReliefUnit);
     glBindTexture(GL_TEXTURE_2D, relief_.get());
     glBindVertexArray(mesh_.vao.get());
-    glUseProgram(floor_.get());
-    if (!walls_) {
-        glDrawElements(GL_TRIANGLES, mesh_.index_count, GL_UNSIGNED_INT, nullptr);
-        counters->draw_calls += 1;
-    } else {
-        glDrawElements(GL_TRIANGLES, wall_first_index_, GL_UNSIGNED_INT, nullptr);
-        glUseProgram(walls_.get());
-        glDrawElements(GL_TRIANGLES, mesh_.index_count - wall_first_index_, GL_UNSIGNED_INT,
-                       reinterpret_cast<void*>(std::size_t(wall_first_index_) * sizeof(std::uint32_t)));
-        counters->draw_calls += 2;
-    }
+    glDrawElements(GL_TRIANGLES, mesh_.index_count, GL_UNSIGNED_INT, nullptr);
+    counters->draw_calls += 1;
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
 }

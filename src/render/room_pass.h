@@ -19,7 +19,6 @@ struct RoomPassDesc {
     std::string shader_dir;
     const Room* room = nullptr;
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
-    bool split = true; // render.room_split: the floor and the walls each with its own program
 };
 
 class RoomPass {
@@ -32,9 +31,7 @@ public:
                     RenderCounters* counters) const;
 
 private:
-    // The lit programs: floor_ draws the floor, walls_ the walls (the same
-    // one when not split: it tells them apart per pixel).
-    gl::Program floor_, walls_, depth_program_;
+    gl::Program program_, depth_program_;
     gl::GpuMesh mesh_;
     gl::Texture relief_;              // rgb: tangent-space normal, a: height
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
