@@ -10,7 +10,6 @@
 #include <cstdio>
 #include <ctime>
 #include <memory>
-#include <string_view>
 #include <vector>
 
 #include "app/auto_host.h"
@@ -24,6 +23,7 @@
 #include "platform/platform.h"
 #include "record/recorder.h"
 #include "render/renderer.h"
+#include "ui/tunable_view.h"
 
 namespace tribbles {
 namespace {
@@ -206,11 +206,11 @@ RendererDesc App::renderer_desc_now() {
 // Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
 // renderer from the changed settings (the panel, or auto's preset); the old
 // one goes on if that fails.
-// Every value but render.scale (read per frame; auto moves it with the preset).
+// The values a renderer takes at its build (the rest are read per frame).
 std::vector<double> App::settings_key() const {
     std::vector<double> key;
     for (const Settings::Entry& e : settings.entries())
-        if (std::string_view(e.desc.name) != "render.scale") key.push_back(settings.value(e));
+        if (tunable_effect(e.desc.name) == TunableEffect::Renderer) key.push_back(settings.value(e));
     return key;
 }
 

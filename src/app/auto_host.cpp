@@ -32,6 +32,10 @@ bool AutoHost::apply_level() {
     // --set or the panel may pin the scale (then auto moves only the preset).
     const Settings::Entry* scale = settings_->find("render.scale");
     if (!scale->explicitly_set) settings_->override_value(*scale, l.scale);
+    const Settings::Entry* texels = settings_->find("shadow.texels_per_pixel"); // read per frame
+    if (!texels->explicitly_set)
+        settings_->override_value(*texels, l.shadow_texels_per_pixel > 0 ? double(l.shadow_texels_per_pixel)
+                                                                          : texels->desc.by_quality[int(l.preset)]);
     return preset_changed;
 }
 

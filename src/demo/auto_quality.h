@@ -24,7 +24,14 @@ namespace tribbles {
 struct AutoLevel {
     Quality preset;
     float scale; // of the window, 0..1
+    // shadow.texels_per_pixel at this level; 0: the preset's. Below half
+    // scale the map follows the pixels more tightly (kLowShadowTexelsPerPixel).
+    float shadow_texels_per_pixel = 0;
 };
+
+// Auto's levels below half scale: about one map texel per pixel of the
+// scene's longer side (a 448 px scene gets a 512 map, not low's 1024).
+constexpr float kLowShadowTexelsPerPixel = 1.1f;
 
 // The levels from the most detailed down: high at full scale, then the
 // render scale and the preset stepped in turn (each step ~30% fewer

@@ -3,11 +3,13 @@
 // with the clock advancing by their own time, as in a window.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <functional>
 #include <limits>
 
 #include "demo/auto_quality.h"
+#include "demo/auto_tunables.h"
 
 namespace tribbles {
 namespace {
@@ -183,6 +185,31 @@ TEST(AutoQuality, BacksOffWhenAStepUpIsUndoneAtOnce) {
     // Probing every up_hold_s (2 s) would be ~200 changes; backing off to 32 s is a dozen or so.
     EXPECT_LE(run.changes_after(100), 16);
     EXPECT_GE(a.report().ups, 1); // it does still try
+}
+
+
+// The default ladder (auto.min_scale's default) goes below low at half
+// scale, where a 720p window on llvmpipe still misses 30 fps: those rungs are
+// reached when low at 0.5 is too slow, held on a noisy load that fits them,
+// and left when the load eases. They draw a tighter shadow map.
+TEST(AutoQuality, ReachesAndLeavesTheRungsBelowLowAtHalfScale) {
+    const std::vector<AutoLevel> ladder = auto_ladder(AutoTunables{}.min_scale);
+    ASSERT_EQ(ladder.back().preset, Quality::Low);
+    ASSERT_LT(ladder.back().scale, 0.5f);
+    EXPECT_FLOAT_EQ(ladder.back().shadow_texels_per_pixel, kLowShadowTexelsPerPixel);
+    for (const AutoLevel& l : ladder) EXPECT_EQ(l.shadow_texels_per_pixel > 0, l.scale < 0.5f - 1e-3f);
+    const int half = int(std::find_if(ladder.begin(), ladder.end(), [](const AutoLevel& l) {
+                             return l.preset == Quality::Low && l.scale == 0.5f;
+                         }) - ladder.begin());
+    ASSERT_LT(half, int(ladder.size()) - 1);
+    AutoQuality a(ladder, 30);
+    Noise noise;
+    const double slow_high_ms = 60 / model_ms(ladder[std::size_t(half)], 1.0); // low at 0.5: 60 ms
+    Trace run = simulate(a, 120, [&](const AutoLevel& l) { return model_ms(l, slow_high_ms) * (1 + 0.08 * noise.next()); });
+    EXPECT_EQ(a.level(), a.level_count() - 1);
+    EXPECT_EQ(run.changes_after(30), 0); // settled: no swinging on the noise
+    run = simulate(a, 120, [&](const AutoLevel& l) { return model_ms(l, slow_high_ms / 2); }, run);
+    EXPECT_LE(a.level(), half); // half the load: back to low at 0.5 or above
 }
 
 } // namespace
