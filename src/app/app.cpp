@@ -203,9 +203,6 @@ RendererDesc App::renderer_desc_now() {
     return rd;
 }
 
-// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
-// renderer from the changed settings (the panel, or auto's preset); the old
-// one goes on if that fails.
 // The values a renderer takes at its build (the rest are read per frame).
 std::vector<double> App::settings_key() const {
     std::vector<double> key;
@@ -214,6 +211,9 @@ std::vector<double> App::settings_key() const {
     return key;
 }
 
+// Tunables the passes read at init (fur, culling, shadow pcf/enabled): a new
+// renderer from the changed settings (the panel, or auto's preset), or one
+// set aside earlier from the same settings; the old one goes on if that fails.
 void App::rebuild_renderer() {
     const RendererDesc rd = renderer_desc_now(); // also sets overlay_allowed
     std::vector<double> key = settings_key();

@@ -187,7 +187,6 @@ TEST(AutoQuality, BacksOffWhenAStepUpIsUndoneAtOnce) {
     EXPECT_GE(a.report().ups, 1); // it does still try
 }
 
-
 // The default ladder (auto.min_scale's default) goes below low at half
 // scale, where a 720p window on llvmpipe still misses 30 fps: those rungs are
 // reached when low at 0.5 is too slow, held on a noisy load that fits them,
