@@ -1,9 +1,12 @@
 // Streaming Ogg Vorbis decoding with stb_vorbis, behind the guard
 // (ogg/ogg_guard.h): only files whose pages and headers passed it are handed
-// to the decoder. Memory is the decoder's state (a few hundred KiB) and one
-// decoded block, whatever the track's length: nothing is decoded whole.
+// to the decoder, mapped into memory. Memory is the decoder's state (a few
+// hundred KiB), one decoded block and the file's pages (page cache, not
+// heap), whatever the track's length: nothing is decoded whole.
 #pragma once
+#include <cstddef>
 #include <cstdint>
+#include <cstdio>
 #include <string>
 
 #include "audio/ogg/ogg_guard.h"
@@ -44,8 +47,11 @@ public:
 
 private:
     void note_error();
+    void* map_file(std::FILE* file);
 
     stb_vorbis* decoder_ = nullptr;
+    void* mapped_ = nullptr; // the file, mapped read-only (null: decoded through a FILE)
+    std::size_t mapped_size_ = 0;
     OggFileInfo info_;
     std::string path_, error_;
 };

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace tribbles::audio {
 namespace {
@@ -43,7 +44,7 @@ OnsetEnvelope::OnsetEnvelope(int sample_rate)
     const int d = decimation_;
     const float norm = 1.0f / float(d * d);
     for (int j = 0; j < 2 * d - 1; ++j) fir_.push_back(float(d - std::abs(j - (d - 1))) * norm);
-    history_.assign(2 * fir_.size(), 0.0f); // written twice: a contiguous window without modulo
+    block_.assign(fir_.size() - 1, 0.0f); // silence before the first sample
 
     ring_.assign(std::size_t(fft_size_), 0.0f);
     frame_.resize(std::size_t(fft_size_));
@@ -101,17 +102,19 @@ double OnsetEnvelope::frame_time(double frame) const {
 }
 
 void OnsetEnvelope::push(const float* mono, int count) {
+    // block_ = the last taps - 1 samples of the previous blocks, then this
+    // block: every filter window is contiguous, and no sample is copied twice.
+    const std::size_t keep = fir_.size() - 1;
+    block_.resize(keep + std::size_t(std::max(0, count)));
+    std::copy(mono, mono + std::max(0, count), block_.begin() + std::ptrdiff_t(keep));
+    const float* fir = fir_.data();
     const int taps = int(fir_.size());
-    for (int i = 0; i < count; ++i) {
-        history_[std::size_t(history_pos_)] = mono[i];
-        history_[std::size_t(history_pos_ + taps)] = mono[i];
-        history_pos_ = history_pos_ + 1 == taps ? 0 : history_pos_ + 1;
-        if (++phase_ < decimation_) continue;
-        phase_ = 0;
-        // history_[history_pos_ .. + taps) holds the last `taps` samples, oldest first.
-        const float* h = history_.data() + history_pos_;
+    // The next analysis sample ends on the input sample decimation_ - 1 -
+    // phase_ from here (the filter window block_[i .. i + taps) ends on input i).
+    for (int i = decimation_ - 1 - phase_; i < count; i += decimation_) {
+        const float* h = block_.data() + i;
         float y = 0;
-        for (int j = 0; j < taps; ++j) y += fir_[std::size_t(j)] * h[j];
+        for (int j = 0; j < taps; ++j) y += fir[j] * h[j];
         ring_[std::size_t(ring_pos_)] = y;
         ring_pos_ = ring_pos_ + 1 == fft_size_ ? 0 : ring_pos_ + 1;
         if (++since_frame_ == hop_) {
@@ -119,6 +122,9 @@ void OnsetEnvelope::push(const float* mono, int count) {
             analyse_frame();
         }
     }
+    phase_ = int((phase_ + std::int64_t(std::max(0, count))) % decimation_);
+    std::copy(block_.end() - std::ptrdiff_t(keep), block_.end(), block_.begin());
+    block_.resize(keep);
 }
 
 void OnsetEnvelope::analyse_frame() {

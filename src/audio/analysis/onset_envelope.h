@@ -56,8 +56,9 @@ private:
     int hop_, fft_size_;
     // Decimation filter: a triangle (two cascaded boxes of `decimation_`
     // samples, -26 dB side lobes), evaluated once per output sample.
-    std::vector<float> fir_, history_;
-    int history_pos_ = 0, phase_ = 0;
+    std::vector<float> fir_;
+    std::vector<float> block_; // the filter's history and the block being pushed
+    int phase_ = 0;            // input samples since the last analysis sample
     // The analysis frame: a ring of the last fft_size_ decimated samples.
     std::vector<float> ring_;
     int ring_pos_ = 0, since_frame_ = 0;
