@@ -46,14 +46,7 @@ BeatAnalyzer::BeatAnalyzer(int sample_rate, int channels)
 
 void BeatAnalyzer::push_planar(const float* const* ch, int frames) {
     if (frames <= 0) return;
-    mono_.assign(ch[0], ch[0] + frames);
-    for (int c = 1; c < channels_; ++c) { // channel by channel: the loop vectorises
-        const float* x = ch[c];
-        for (int i = 0; i < frames; ++i) mono_[std::size_t(i)] += x[i];
-    }
-    const float scale = 1.0f / float(channels_);
-    for (float& v : mono_) v *= scale;
-    envelope_.push(mono_.data(), frames);
+    envelope_.push_mix(ch, channels_, frames);
     frames_ += frames;
 }
 

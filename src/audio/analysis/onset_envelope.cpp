@@ -24,6 +24,17 @@ constexpr double kWhiteningSeconds = 3;
 // silence and codec noise divide by something and produce no flux.
 constexpr float kMagnitudeFloor = 3e-4f;
 
+// out[i] = a[i] * b[i]: restrict on the parameters lets the loop vectorise.
+void multiply(const float* __restrict a, const float* __restrict b, float* __restrict out, std::size_t n) {
+    for (std::size_t i = 0; i < n; ++i) out[i] = a[i] * b[i];
+}
+
+// p[k] = (re[k]^2 + im[k]^2) * scale, vectorised likewise.
+void power_spectrum(const float* __restrict re, const float* __restrict im, float scale, float* __restrict p,
+                    std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k) p[k] = (re[k] * re[k] + im[k] * im[k]) * scale;
+}
+
 double mel(double hz) { return 2595.0 * std::log10(1.0 + hz / 700.0); }
 
 // The largest power of two not above n.
@@ -69,6 +80,12 @@ OnsetEnvelope::OnsetEnvelope(int sample_rate)
         bin_band_[k] = band_count_ - 1;
     }
     band_power_.assign(std::size_t(band_count_), 0.0f);
+    power_.assign(spectrum_re_.size(), 0.0f);
+    band_first_bin_.assign(std::size_t(band_count_) + 1, 0);
+    for (std::size_t k = bin_band_.size(); k-- > 0;) // each band's lowest bin; the end after the last
+        if (bin_band_[k] >= 0) band_first_bin_[std::size_t(bin_band_[k])] = int(k);
+    for (std::size_t k = 0; k < bin_band_.size(); ++k)
+        if (bin_band_[k] >= 0) band_first_bin_[std::size_t(band_count_)] = int(k) + 1;
     band_mag_.assign(std::size_t(band_count_), 0.0f);
     prev_mag_.assign(std::size_t(band_count_), 0.0f);
     band_bins_.assign(std::size_t(band_count_), 0);
@@ -101,12 +118,25 @@ double OnsetEnvelope::frame_time(double frame) const {
     return (window_end - fft_size_ / 2.0) / rate_;
 }
 
-void OnsetEnvelope::push(const float* mono, int count) {
+void OnsetEnvelope::push(const float* mono, int count) { push_mix(&mono, 1, count); }
+
+void OnsetEnvelope::push_mix(const float* const* channels, int channel_count, int count) {
+    if (count <= 0 || channel_count <= 0) return;
     // block_ = the last taps - 1 samples of the previous blocks, then this
-    // block: every filter window is contiguous, and no sample is copied twice.
+    // block mixed to mono: every filter window is contiguous. (It only
+    // grows: resizing down and up would clear it for every block.)
     const std::size_t keep = fir_.size() - 1;
-    block_.resize(keep + std::size_t(std::max(0, count)));
-    std::copy(mono, mono + std::max(0, count), block_.begin() + std::ptrdiff_t(keep));
+    if (block_.size() < keep + std::size_t(count)) block_.resize(keep + std::size_t(count));
+    float* mix = block_.data() + keep;
+    std::copy(channels[0], channels[0] + count, mix);
+    for (int c = 1; c < channel_count; ++c) { // channel by channel: the loop vectorises
+        const float* x = channels[c];
+        for (int i = 0; i < count; ++i) mix[i] += x[i];
+    }
+    if (channel_count > 1) {
+        const float scale = 1.0f / float(channel_count);
+        for (int i = 0; i < count; ++i) mix[i] *= scale;
+    }
     const float* fir = fir_.data();
     const int taps = int(fir_.size());
     // The next analysis sample ends on the input sample decimation_ - 1 -
@@ -122,27 +152,26 @@ void OnsetEnvelope::push(const float* mono, int count) {
             analyse_frame();
         }
     }
-    phase_ = int((phase_ + std::int64_t(std::max(0, count))) % decimation_);
-    std::copy(block_.end() - std::ptrdiff_t(keep), block_.end(), block_.begin());
-    block_.resize(keep);
+    phase_ = int((phase_ + std::int64_t(count)) % decimation_);
+    std::copy(mix + count - keep, mix + count, block_.begin());
 }
 
 void OnsetEnvelope::analyse_frame() {
     const std::size_t n = std::size_t(fft_size_);
     const std::size_t split = n - std::size_t(ring_pos_); // ring_pos_ is the oldest sample
-    for (std::size_t i = 0; i < split; ++i) frame_[i] = window_[i] * ring_[std::size_t(ring_pos_) + i];
-    for (std::size_t i = split; i < n; ++i) frame_[i] = window_[i] * ring_[i - split];
+    multiply(window_.data(), ring_.data() + ring_pos_, frame_.data(), split);
+    multiply(window_.data() + split, ring_.data(), frame_.data() + split, n - split);
     fft_.forward(frame_.data(), spectrum_re_.data(), spectrum_im_.data());
 
     // A full-scale sine under the Hann window peaks at |X| = N/4: scale so it reads 1.
     const float scale = 16.0f / float(fft_size_) / float(fft_size_);
-    std::fill(band_power_.begin(), band_power_.end(), 0.0f);
+    power_spectrum(spectrum_re_.data(), spectrum_im_.data(), scale, power_.data(), power_.size());
     float total = 0;
-    for (std::size_t k = 1; k < spectrum_re_.size(); ++k) {
-        const float p = (spectrum_re_[k] * spectrum_re_[k] + spectrum_im_[k] * spectrum_im_[k]) * scale;
-        total += p;
-        const int b = bin_band_[k];
-        if (b >= 0) band_power_[std::size_t(b)] += p;
+    for (std::size_t k = 1; k < power_.size(); ++k) total += power_[k];
+    for (std::size_t b = 0; b < band_power_.size(); ++b) { // a band's bins are contiguous
+        float sum = 0;
+        for (int k = band_first_bin_[b]; k < band_first_bin_[b + 1]; ++k) sum += power_[std::size_t(k)];
+        band_power_[b] = sum;
     }
     // Adaptive whitening (Stowell and Plumbley, "Adaptive whitening for
     // improved real-time audio onset detection", ICMC 2007): each band's rise

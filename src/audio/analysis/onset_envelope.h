@@ -35,6 +35,8 @@ public:
 
     // Mono samples at the input rate, any block size.
     void push(const float* mono, int count);
+    // Planar channels (channels[c][i], i < count), mixed to mono here.
+    void push_mix(const float* const* channels, int channel_count, int count);
 
     double frame_rate() const { return rate_ / hop_; }           // envelope frames per second
     double frame_time(double frame) const;                       // seconds of an onset the frame peaks for
@@ -67,6 +69,8 @@ private:
     std::vector<float> spectrum_re_, spectrum_im_;
     std::vector<int> bin_band_;        // band of each bin, -1: outside 30 Hz..5 kHz
     std::vector<int> band_bins_;       // bins per band
+    std::vector<int> band_first_bin_;  // band b holds bins [first[b], first[b + 1]): bands are contiguous
+    std::vector<float> power_;         // the frame's power spectrum
     std::vector<char> band_is_snare_;  // band reaches into 1-5 kHz
     std::vector<char> band_is_low_;    // band reaches below 200 Hz
     int band_count_ = 0, snare_band_count_ = 0, low_band_count_ = 0;

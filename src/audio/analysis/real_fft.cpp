@@ -4,6 +4,39 @@
 #include <cmath>
 
 namespace tribbles::audio {
+namespace {
+
+// One stage's butterflies of one block: a[k], b[k] <- a[k] +- w[k] b[k].
+// The rows never overlap; restrict on the parameters (GCC ignores it on
+// local pointers) lets the loop vectorise instead of running scalar.
+void butterflies(float* __restrict ar, float* __restrict ai, float* __restrict br, float* __restrict bi,
+                 const float* __restrict wr, const float* __restrict wi, int h) {
+    for (int k = 0; k < h; ++k) {
+        const float tr = br[k] * wr[k] - bi[k] * wi[k];
+        const float ti = br[k] * wi[k] + bi[k] * wr[k];
+        br[k] = ar[k] - tr;
+        bi[k] = ai[k] - ti;
+        ar[k] += tr;
+        ai[k] += ti;
+    }
+}
+
+// One bin of the real spectrum from Z[k] (a) and Z[h-k] (b).
+inline void split_bin(float ar, float ai, float br, float bi, float wr, float wi, float& re, float& im) {
+    const float er = 0.5f * (ar + br), ei = 0.5f * (ai - bi);
+    const float dr = 0.5f * (ar - br), di = 0.5f * (ai + bi);
+    const float pr = wr * dr - wi * di, pi = wr * di + wi * dr; // W^k D
+    re = er + pi;
+    im = ei - pr;
+}
+
+// Bins 1 .. h-1 (Z[h-k] read backwards: the loop still vectorises).
+void split_bins(const float* __restrict zr, const float* __restrict zi, const float* __restrict wr,
+                const float* __restrict wi, float* __restrict re, float* __restrict im, int h) {
+    for (int k = 1; k < h; ++k) split_bin(zr[k], zi[k], zr[h - k], zi[h - k], wr[k], wi[k], re[k], im[k]);
+}
+
+} // namespace
 
 RealFft::RealFft(int size) : n_(size), half_(size / 2) {
     assert(size >= 4 && (size & (size - 1)) == 0);
@@ -60,33 +93,16 @@ void RealFft::forward(const float* in, float* re, float* im) {
     }
     for (; len <= half_; len <<= 1) {
         const int h = len / 2;
-        for (int start = 0; start < half_; start += len) {
-            float* ar = zr + start;
-            float* ai = zi + start;
-            float* br = zr + start + h;
-            float* bi = zi + start + h;
-            for (int k = 0; k < h; ++k) { // contiguous in k: vectorises for the long stages
-                const float tr = br[k] * twr[k] - bi[k] * twi[k];
-                const float ti = br[k] * twi[k] + bi[k] * twr[k];
-                br[k] = ar[k] - tr;
-                bi[k] = ai[k] - ti;
-                ar[k] += tr;
-                ai[k] += ti;
-            }
-        }
+        for (int start = 0; start < half_; start += len)
+            butterflies(zr + start, zi + start, zr + start + h, zi + start + h, twr, twi, h);
         twr += h;
         twi += h;
     }
     // X[k] = E[k] - i W^k D[k], E = (Z[k] + conj Z[h-k]) / 2, D = (Z[k] - conj Z[h-k]) / 2.
-    for (int k = 0; k <= half_; ++k) {
-        const int a = k == half_ ? 0 : k, b = k == 0 ? 0 : half_ - k;
-        const float er = 0.5f * (zr[a] + zr[b]), ei = 0.5f * (zi[a] - zi[b]);
-        const float dr = 0.5f * (zr[a] - zr[b]), di = 0.5f * (zi[a] + zi[b]);
-        const float wr = split_re_[std::size_t(k)], wi = split_im_[std::size_t(k)];
-        const float pr = wr * dr - wi * di, pi = wr * di + wi * dr; // W^k D
-        re[k] = er + pi;
-        im[k] = ei - pr;
-    }
+    split_bin(zr[0], zi[0], zr[0], zi[0], split_re_[0], split_im_[0], re[0], im[0]);
+    split_bins(zr, zi, split_re_.data(), split_im_.data(), re, im, half_);
+    split_bin(zr[0], zi[0], zr[0], zi[0], split_re_[std::size_t(half_)], split_im_[std::size_t(half_)], re[half_],
+              im[half_]);
 }
 
 } // namespace tribbles::audio
