@@ -84,6 +84,27 @@ double refine_peak(const std::vector<double>& r, double lag, int radius) {
     return best + parabola_vertex(r[std::size_t(best - 1)], r[std::size_t(best)], r[std::size_t(best + 1)]);
 }
 
+// The square root of each value, rescaled to unit RMS: what the beats are
+// placed on. Compressed, a part that is there on every beat outweighs a few
+// loud hits between the beats (the summed strength along a beat grid moves
+// from the mean towards the median of what it meets): mean F on the
+// real-music corpus 0.854 -> 0.864 (log(1 + x) and a clip at 2 RMS gave
+// 0.863 and 0.847). Compressing the onset function is common practice (log
+// compression in Klapuri, "Sound onset detection by applying psychoacoustic
+// knowledge", ICASSP 1999, and in Grosche and Müller, IEEE TASLP 2011).
+std::vector<float> compressed(const std::vector<float>& x) {
+    std::vector<float> out(x.size());
+    double sum2 = 0;
+    for (std::size_t i = 0; i < x.size(); ++i) {
+        out[i] = std::sqrt(std::max(0.0f, x[i]));
+        sum2 += double(out[i]) * out[i];
+    }
+    const double rms = std::sqrt(sum2 / double(std::max<std::size_t>(1, x.size())));
+    if (rms > 0)
+        for (float& v : out) v = float(v / rms);
+    return out;
+}
+
 // Moves each beat to the onset peak within +-radius frames, to sub-frame
 // precision.
 void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int radius) {
@@ -99,10 +120,12 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
 }
 
 // The dynamic-programming path (Ellis 2007): beat frames maximising the
-// onset strength at the beats minus the spacing cost, from the first to the
-// last clear onset. The spacing is held to the period at each frame
-// (`periods`, tempo_path.h), or to `period` throughout where it is empty.
-std::vector<double> dp_path(const std::vector<float>& o, double period, const std::vector<float>& periods = {}) {
+// onset strength at the beats (of `scored`, or of `o` where that is null)
+// minus the spacing cost, from the first to the last clear onset of `o`. The
+// spacing is held to the period at each frame (`periods`, tempo_path.h), or
+// to `period` throughout where it is empty.
+std::vector<double> dp_path(const std::vector<float>& o, double period, const std::vector<float>& periods = {},
+                            const std::vector<float>* scored = nullptr) {
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
@@ -131,7 +154,7 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, const st
             const double v = score[std::size_t(i - d)] - kTightness * x * x;
             if (v > best) best = v, arg = i - d;
         }
-        score[std::size_t(i)] = o[std::size_t(i)] + best;
+        score[std::size_t(i)] = (scored ? *scored : o)[std::size_t(i)] + best;
         back[std::size_t(i)] = arg;
     }
     // The path ends on the best-scoring frame within half a beat of the last onset.
@@ -350,7 +373,8 @@ Meter estimate_meter(const OnsetSet& env) {
 
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
-    std::vector<double> beats = shift_beats(dp_path(o, period, periods), period, phase);
+    const std::vector<float> scored = compressed(o);
+    std::vector<double> beats = shift_beats(dp_path(o, period, periods, &scored), period, phase);
     // The grid's frames are whole; the onsets are not.
     snap_to_peaks(o, beats, phase != 0 ? 2 : 1);
     return beats;
