@@ -2,6 +2,7 @@
 
 #include <sys/mman.h>
 #include <sys/stat.h>
+#include <unistd.h>
 
 // Debian builds stb_vorbis into libstb.so; only its declarations are wanted here.
 #define STB_VORBIS_HEADER_ONLY
@@ -16,7 +17,7 @@ void VorbisReader::close() {
     decoder_ = nullptr;
     if (mapped_) ::munmap(mapped_, mapped_size_);
     mapped_ = nullptr;
-    mapped_size_ = 0;
+    mapped_size_ = released_ = 0;
 }
 
 // The checked file mapped read-only: stb_vorbis then reads bytes from memory
@@ -63,11 +64,27 @@ void VorbisReader::note_error() {
         error_ = path_ + ": damaged audio data (stb_vorbis error " + std::to_string(code) + ")";
 }
 
+// Pages of the mapping behind the decoder's position are given back once a
+// chunk of them is read, so the file's pages held stay about one chunk,
+// however long the track (a page read again, after a rewind, comes back
+// from the file).
+void VorbisReader::release_read_pages() {
+    constexpr std::size_t kChunk = std::size_t(1) << 20;
+    if (!mapped_) return;
+    const std::size_t offset = std::size_t(stb_vorbis_get_file_offset(decoder_));
+    const std::size_t page = std::size_t(::sysconf(_SC_PAGESIZE));
+    const std::size_t end = offset / page * page;
+    if (end < released_ + kChunk) return;
+    ::madvise(static_cast<char*>(mapped_) + released_, end - released_, MADV_DONTNEED);
+    released_ = end;
+}
+
 int VorbisReader::read_planar(float*** channels) {
     if (!decoder_) return 0;
     int file_channels = 0;
     const int n = stb_vorbis_get_frame_float(decoder_, &file_channels, channels);
     if (n <= 0) note_error();
+    release_read_pages();
     return n > 0 ? n : 0;
 }
 
@@ -75,9 +92,13 @@ int VorbisReader::read_s16(std::int16_t* out, int out_channels, int max_frames) 
     if (!decoder_) return 0;
     const int n = stb_vorbis_get_samples_short_interleaved(decoder_, out_channels, out, max_frames * out_channels);
     if (n <= 0) note_error();
+    release_read_pages();
     return n > 0 ? n : 0;
 }
 
-bool VorbisReader::rewind() { return decoder_ && stb_vorbis_seek_start(decoder_) != 0; }
+bool VorbisReader::rewind() {
+    released_ = 0;
+    return decoder_ && stb_vorbis_seek_start(decoder_) != 0;
+}
 
 } // namespace tribbles::audio

@@ -1,8 +1,9 @@
 // Streaming Ogg Vorbis decoding with stb_vorbis, behind the guard
 // (ogg/ogg_guard.h): only files whose pages and headers passed it are handed
 // to the decoder, mapped into memory. Memory is the decoder's state (a few
-// hundred KiB), one decoded block and the file's pages (page cache, not
-// heap), whatever the track's length: nothing is decoded whole.
+// hundred KiB), one decoded block and about 1 MiB of the file's pages
+// (page cache, not heap), whatever the track's length: nothing is decoded
+// whole.
 #pragma once
 #include <cstddef>
 #include <cstdint>
@@ -48,10 +49,12 @@ public:
 private:
     void note_error();
     void* map_file(std::FILE* file);
+    void release_read_pages();
 
     stb_vorbis* decoder_ = nullptr;
     void* mapped_ = nullptr; // the file, mapped read-only (null: decoded through a FILE)
     std::size_t mapped_size_ = 0;
+    std::size_t released_ = 0; // the mapping's pages before this offset were given back
     OggFileInfo info_;
     std::string path_, error_;
 };
