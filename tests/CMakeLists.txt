@@ -204,7 +204,7 @@ if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
     ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
   set_tests_properties(realmusic.corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600 LABELS realmusic)
   add_test(NAME realmusic.corpus_beats COMMAND sh -c
-    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.84;music.corpus.ours.mean_f_allowed>0.895;music.corpus.ours.mean_amlt>0.89;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.855;music.corpus.ours.mean_f_allowed>0.91;music.corpus.ours.mean_amlt>0.905;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
   set_tests_properties(realmusic.corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600 LABELS realmusic)
 endif()
 

@@ -106,6 +106,23 @@ TEST(TempoPath, FollowsATempoChange) {
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
+TEST(TempoPath, BeatsFollowWhatIsOnEveryBeatNotAFewLoudHits) {
+    // 120 BPM: an onset of 2 on every beat, and a loud hit of 10 half-way
+    // after every fourth beat. Summed raw, the off-beat grid wins (10 / 4 >
+    // 2); the tracker compresses the onsets first, so the beats stay on the
+    // part that is there every time.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.3, 0.5, 120);
+    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
+        if (k % 4 == 0 && k + 1 < beats.size()) onsets[std::size_t(std::lround((beats[k] + 0.25) * rate))] = 10.0f;
+    }
+    std::vector<double> found;
+    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    EXPECT_GE(score_beats(found, beats).f, 0.97);
+}
+
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
     // Equal clicks at 375 BPM for a minute: two of them (187.5) or four
     // (93.75) make a beat; three (125, nearest the tempo prior) do not.
