@@ -240,7 +240,8 @@ if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.music_plays
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
             ${TEST_OUT}/window_music)
-  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
+  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
   add_test(NAME window.tweak_panel
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
   set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
@@ -254,9 +255,9 @@ else()
 endif()
 if(XVFB AND XDOTOOL)
   add_test(NAME window.stop_continue_term
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall
-            ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake)
-  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall)
+  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 endif()
 
 # The physics benchmark runs and writes the JSON the bench reads. Asserted

@@ -13,6 +13,7 @@
 set -euo pipefail
 tribbles=$(realpath "$1")
 out=$2
+needs="import convert identify compare"
 source "$(dirname "$(realpath "$0")")/xvfb_session.sh"
 demo_size=800x600
 

@@ -10,6 +10,7 @@
 set -euo pipefail
 tribbles=$(realpath "$1")
 out=$2
+needs="import convert identify compare"
 source "$(dirname "$(realpath "$0")")/xvfb_session.sh"
 
 # --- session 1: fly, look, release and recapture the mouse ---------------

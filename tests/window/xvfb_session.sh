@@ -1,8 +1,9 @@
 # Sourced by the window tests: starts Xvfb, and gives the helpers that start
 # the demo in it, quit it with Esc and measure screenshots. Expects
-# $tribbles (the executable) and $out (a folder for logs, stats, screenshots).
-# Exit 77 (skipped) when a tool is missing.
-for tool in Xvfb xdotool import convert identify; do
+# $tribbles (the executable) and $out (a folder for logs, stats, screenshots);
+# $needs may name the tools a test uses besides Xvfb and xdotool (ImageMagick's
+# for the screenshot helpers). Exit 77 (skipped) when a tool is missing.
+for tool in Xvfb xdotool ${needs:-}; do
   command -v $tool >/dev/null || { echo "SKIP: $tool is not installed"; exit 77; }
 done
 mkdir -p "$out"
