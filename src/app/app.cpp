@@ -129,9 +129,7 @@ record::RecordDesc App::record_desc(const std::string& target) const {
     record::RecordDesc d;
     d.target = target;
     d.target_is_folder = is_directory(target);
-    d.width = platform->width();
-    d.height = platform->height();
-    d.fps = options.fps;
+    d.frames = {platform->width(), platform->height(), options.fps};
     if (target == options.record_path) d.total_frames = options.frames;
     d.real_time = !platform->headless();
     const audio::Music& music = world.music();

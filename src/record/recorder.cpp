@@ -32,15 +32,8 @@ bool Recorder::start(const RecordDesc& desc, double now, std::string* error) {
     }
     is_video_ = target.kind == RecordTarget::Kind::Video;
     if (is_video_) {
-        VideoRecorderDesc vd;
-        vd.path = desc.target;
-        vd.container = target.container;
-        vd.width = desc.width;
-        vd.height = desc.height;
-        vd.fps = desc.fps;
-        vd.music = desc.music;
         std::string warning;
-        video_ = open_video_sink(vd, &warning, error);
+        video_ = open_video_sink({desc.target, target.container, desc.frames, desc.music}, &warning, error);
         if (!video_) return false;
         if (!warning.empty()) std::fprintf(stderr, "tribbles: %s\n", warning.c_str());
         else if (desc.music.path.empty())
@@ -66,7 +59,7 @@ bool Recorder::add_frame(const Image& frame, double now, std::string* error) {
             ok = video_->skip_music(now - start_seconds_, error);
             start_seconds_ = now;
         }
-        const std::int64_t slot = desc_.real_time ? std::llround((now - start_seconds_) * desc_.fps)
+        const std::int64_t slot = desc_.real_time ? std::llround((now - start_seconds_) * desc_.frames.fps)
                                                   : std::int64_t(frames_);
         ok = ok && video_->add_frame(frame, slot, error);
     } else {

@@ -17,6 +17,7 @@
 
 #include "core/image.h"
 #include "core/json_writer.h"
+#include "record/frame_format.h"
 #include "record/png_sequence.h"
 #include "record/record_progress.h"
 #include "record/video_sink.h"
@@ -26,8 +27,7 @@ namespace tribbles::record {
 struct RecordDesc {
     std::string target;       // a folder (PNG per frame) or FILE.mp4 / .mkv / .webm
     bool target_is_folder = false;
-    int width = 0, height = 0; // of the frames to come
-    double fps = 60;
+    FrameFormat frames;        // of the frames to come
     std::optional<std::uint64_t> total_frames; // for the progress line
     bool real_time = false;    // window: slots from the wall clock
     MusicClip music;           // path empty: a silent video, for silent_reason

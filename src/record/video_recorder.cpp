@@ -13,9 +13,7 @@ bool VideoRecorder::open(const VideoRecorderDesc& desc, std::string* warning, st
     if (!file_.create(desc.path, spec.muxer, error)) return false;
     VideoStreamDesc vd;
     vd.codec = spec.video_codec;
-    vd.width = desc.width;
-    vd.height = desc.height;
-    vd.fps = desc.fps;
+    vd.frames = desc.frames;
     vd.crf = desc.container == Container::Webm ? 32 : 20; // about the same look (VP9's scale runs to 63)
     return video_.open(vd, &file_, error) && open_audio(warning, error);
 }
@@ -38,7 +36,7 @@ bool VideoRecorder::open_audio(std::string* warning, std::string* error) {
 bool VideoRecorder::audio_up_to(std::int64_t video_frames, std::string* error) {
     if (!audio_) return true;
     // Samples are counted from the start, so rounding never accumulates.
-    const std::int64_t target = std::llround(double(video_frames) / desc_.fps * music_.sample_rate());
+    const std::int64_t target = std::llround(double(video_frames) / desc_.frames.fps * music_.sample_rate());
     constexpr int kChunk = 4096;
     while (audio_samples_ < target) {
         const int n = int(std::min<std::int64_t>(kChunk, target - audio_samples_));

@@ -9,6 +9,7 @@
 
 #include "core/image.h"
 #include "record/audio_track_source.h"
+#include "record/frame_format.h"
 #include "record/record_target.h"
 
 namespace tribbles::record {
@@ -16,8 +17,7 @@ namespace tribbles::record {
 struct VideoRecorderDesc {
     std::string path;
     Container container = Container::Mp4;
-    int width = 0, height = 0; // of the frames to come
-    double fps = 60;
+    FrameFormat frames;        // of the frames to come
     MusicClip music;           // music.path empty: video only
 };
 

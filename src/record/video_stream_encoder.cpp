@@ -41,7 +41,7 @@ bool VideoStreamEncoder::open(const VideoStreamDesc& d, MediaFile* file, std::st
     file_ = file;
     const AVCodec* codec = find_encoder(d.codec, error);
     if (!codec) return false;
-    const int width = d.width & ~1, height = d.height & ~1;
+    const int width = d.frames.width & ~1, height = d.frames.height & ~1;
     if (width < 2 || height < 2) {
         *error = "a video needs a frame of at least 2x2 pixels";
         return false;
@@ -50,9 +50,9 @@ bool VideoStreamEncoder::open(const VideoStreamDesc& d, MediaFile* file, std::st
     codec_->width = width;
     codec_->height = height;
     codec_->pix_fmt = AV_PIX_FMT_YUV420P;
-    codec_->framerate = av_d2q(d.fps, 100000);
+    codec_->framerate = av_d2q(d.frames.fps, 100000);
     codec_->time_base = av_inv_q(codec_->framerate);
-    codec_->gop_size = int(d.fps * 2 + 0.5); // a key frame every 2 s: players can seek
+    codec_->gop_size = int(d.frames.fps * 2 + 0.5); // a key frame every 2 s: players can seek
     codec_->thread_count = 1;                // output identical on every machine
     codec_->color_range = AVCOL_RANGE_MPEG;
     codec_->colorspace = AVCOL_SPC_BT709;

@@ -10,6 +10,7 @@
 #include "core/image.h"
 
 #include "record/encoder_stream.h"
+#include "record/frame_format.h"
 
 extern "C" {
 struct SwsContext;
@@ -21,8 +22,7 @@ class MediaFile;
 
 struct VideoStreamDesc {
     const char* codec = "libx264";
-    int width = 0, height = 0; // of the frames; odd sizes lose their last column / row (4:2:0)
-    double fps = 60;
+    FrameFormat frames;        // odd sizes lose their last column / row (4:2:0)
     int crf = 20;              // constant quality: lower is better and bigger (x264 and VP9 scales differ)
 };
 
