@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <variant>
 
 #include "physics/physics_world.h"
 
@@ -194,38 +195,57 @@ std::string format_physics_bench(const PhysicsBenchResult& r) {
     return out;
 }
 
+namespace {
+
+// A row's members in the order and under the names bench.json gives them.
+template <class Row>
+struct JsonField {
+    const char* key;
+    std::variant<int Row::*, double Row::*, bool Row::*> member;
+};
+
+const JsonField<StepCostRow> kStepCostFields[] = {
+    {"tribbles", &StepCostRow::tribbles},
+    {"ms_median", &StepCostRow::ms_median},
+    {"ms_p95", &StepCostRow::ms_p95},
+    {"us_per_tribble", &StepCostRow::us_per_tribble},
+    {"awake_fraction", &StepCostRow::awake_fraction},
+    {"ms_median_no_sleep", &StepCostRow::ms_median_no_sleep},
+};
+
+const JsonField<TimeStepRow> kTimeStepFields[] = {
+    {"hz", &TimeStepRow::hz},
+    {"projection", &TimeStepRow::projection},
+    {"max_penetration_mm", &TimeStepRow::max_penetration_mm},
+    {"rest_penetration_mm", &TimeStepRow::rest_penetration_mm},
+    {"jitter_mm_s", &TimeStepRow::jitter_mm_s},
+    {"energy_error", &TimeStepRow::energy_error},
+    {"energy_drift", &TimeStepRow::energy_drift},
+    {"ms_per_sim_second", &TimeStepRow::ms_per_sim_second},
+    {"nan_count", &TimeStepRow::nan_count},
+    {"escaped", &TimeStepRow::escaped},
+};
+
+// An array under `key` with one object per row.
+template <class Row, std::size_t N>
+void write_rows(JsonWriter& j, const char* key, const std::vector<Row>& rows, const JsonField<Row> (&fields)[N]) {
+    j.begin_array(key);
+    for (const Row& row : rows) {
+        j.begin_object();
+        for (const JsonField<Row>& f : fields) std::visit([&](auto m) { j.value(f.key, row.*m); }, f.member);
+        j.end_object();
+    }
+    j.end_array();
+}
+
+} // namespace
+
 void write_physics_bench(JsonWriter& j, const PhysicsBenchResult& r) {
     j.value("precision", r.precision);
-    j.begin_array("step_cost");
-    for (const StepCostRow& c : r.cost) {
-        j.begin_object()
-            .value("tribbles", c.tribbles)
-            .value("ms_median", c.ms_median)
-            .value("ms_p95", c.ms_p95)
-            .value("us_per_tribble", c.us_per_tribble)
-            .value("awake_fraction", c.awake_fraction)
-            .value("ms_median_no_sleep", c.ms_median_no_sleep)
-            .end_object();
-    }
-    j.end_array();
+    write_rows(j, "step_cost", r.cost, kStepCostFields);
     j.value("reference_hz", r.reference_hz);
     j.value("error_tribbles", r.error_tribbles);
-    j.begin_array("time_step");
-    for (const TimeStepRow& a : r.accuracy) {
-        j.begin_object()
-            .value("hz", a.hz)
-            .value("projection", a.projection)
-            .value("max_penetration_mm", a.max_penetration_mm)
-            .value("rest_penetration_mm", a.rest_penetration_mm)
-            .value("jitter_mm_s", a.jitter_mm_s)
-            .value("energy_error", a.energy_error)
-            .value("energy_drift", a.energy_drift)
-            .value("ms_per_sim_second", a.ms_per_sim_second)
-            .value("nan_count", a.nan_count)
-            .value("escaped", a.escaped)
-            .end_object();
-    }
-    j.end_array();
+    write_rows(j, "time_step", r.accuracy, kTimeStepFields);
 }
 
 } // namespace tribbles
