@@ -72,6 +72,13 @@ target_link_libraries(image_tool PRIVATE tribbles_core)
 add_test(NAME tools.image_tool_unreadable COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_tool_unreadable.sh
   $<TARGET_FILE:image_tool> ${PROJECT_SOURCE_DIR}/tests/golden/fur_rest.png ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(tools.image_tool_unreadable PROPERTIES LABELS unit)
+# No function over 80 lines in src/ and tools/ (a braced initialiser's rows
+# are data and do not count) but the Ogg header parser's two checks.
+add_executable(function_length tools/function_length.cpp)
+add_test(NAME source.function_length COMMAND function_length 80 ${PROJECT_SOURCE_DIR}
+  --allow src/audio/ogg/ogg_guard.cpp:check_ogg_vorbis_stream
+  --allow src/audio/ogg/vorbis_headers.cpp:check_setup_header src tools)
+set_tests_properties(source.function_length PROPERTIES LABELS unit)
 # How fur reads on the pixels it covers: luma contrast, hue spread (issue 19).
 add_executable(fur_look tools/fur_look.cpp)
 target_link_libraries(fur_look PRIVATE tribbles_core)

@@ -55,6 +55,53 @@ void write_numbers(JsonWriter& j, const char* key, const std::vector<double>& v)
     j.end_array();
 }
 
+// One element of "rows": the row's figures, its settings and its per-frame series.
+void write_row(JsonWriter& j, const RowResult& row, const FillRate& fill_rate) {
+    j.begin_object()
+        .value("name", row.spec.name)
+        .value("group", row_group_name(row.spec.group))
+        .value("what", row.spec.what)
+        .value("quality", quality_name(row.spec.quality))
+        .value("ms_median", row.ms_summary.median)
+        .value("ms_p95", row.ms_summary.p95);
+    if (row.gpu_ms_median >= 0) j.value("gpu_ms_median", row.gpu_ms_median).value("gpu_ms_p95", row.gpu_ms_p95);
+    else j.null("gpu_ms_median").null("gpu_ms_p95");
+    j.value("fragments", row.fragments_mean)
+        .value("draw_calls", row.draw_calls)
+        .value("shells", row.shells)
+        .value("psnr_min", row.err.psnr_min)
+        .value("psnr_mean", row.err.psnr_mean)
+        .value("ssim_min", row.err.ssim_min)
+        .value("ssim_mean", row.err.ssim_mean)
+        .value("fur_ssim_min", row.err.fur_ssim_min)
+        .value("fur_ssim_mean", row.err.fur_ssim_mean)
+        .value("fur_psnr_min", row.err.fur_psnr_min)
+        .value("fur_psnr_mean", row.err.fur_psnr_mean)
+        .value("fur_pixels", row.err.fur_pixels)
+        .value("shadow_ssim_mean", row.err.shadow_ssim_mean)
+        .value("shadow_pixels", row.err.shadow_pixels)
+        .value("fill_floor_ms", fill_floor_ms(row.fragments_mean, fill_rate))
+        .value("x_fill_floor", x_fill_floor(row.ms_summary.median, row.fragments_mean, fill_rate));
+    if (row.has_passes) write_passes(j, "passes_ms", row.passes);
+    else j.null("passes_ms");
+    if (row.butteraugli_frames) {
+        j.value("butteraugli_max", row.butteraugli_max)
+            .value("butteraugli_mean", row.butteraugli_mean)
+            .value("butteraugli_frames", row.butteraugli_frames);
+    } else {
+        j.null("butteraugli_max").null("butteraugli_mean");
+    }
+    j.begin_object("settings");
+    for (const auto& [name, value] : row.changed) j.value(name, value);
+    j.end_object();
+    write_numbers(j, "ms_frames", row.ms);
+    write_numbers(j, "psnr_frames", row.error.psnr);
+    write_numbers(j, "ssim_frames", row.error.ssim);
+    write_numbers(j, "fur_ssim_frames", row.error.fur_ssim);
+    write_numbers(j, "shadow_ssim_frames", row.error.shadow_ssim);
+    j.end_object();
+}
+
 } // namespace
 
 std::string render_bench_table(const RenderBenchResult& r) {
@@ -147,51 +194,7 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
     j.end_object();
 
     j.begin_array("rows");
-    for (const RowResult& row : r.rows) {
-        j.begin_object()
-            .value("name", row.spec.name)
-            .value("group", row_group_name(row.spec.group))
-            .value("what", row.spec.what)
-            .value("quality", quality_name(row.spec.quality))
-            .value("ms_median", row.ms_summary.median)
-            .value("ms_p95", row.ms_summary.p95);
-        if (row.gpu_ms_median >= 0) j.value("gpu_ms_median", row.gpu_ms_median).value("gpu_ms_p95", row.gpu_ms_p95);
-        else j.null("gpu_ms_median").null("gpu_ms_p95");
-        j.value("fragments", row.fragments_mean)
-            .value("draw_calls", row.draw_calls)
-            .value("shells", row.shells)
-            .value("psnr_min", row.err.psnr_min)
-            .value("psnr_mean", row.err.psnr_mean)
-            .value("ssim_min", row.err.ssim_min)
-            .value("ssim_mean", row.err.ssim_mean)
-            .value("fur_ssim_min", row.err.fur_ssim_min)
-            .value("fur_ssim_mean", row.err.fur_ssim_mean)
-            .value("fur_psnr_min", row.err.fur_psnr_min)
-            .value("fur_psnr_mean", row.err.fur_psnr_mean)
-            .value("fur_pixels", row.err.fur_pixels)
-            .value("shadow_ssim_mean", row.err.shadow_ssim_mean)
-            .value("shadow_pixels", row.err.shadow_pixels)
-            .value("fill_floor_ms", fill_floor_ms(row.fragments_mean, r.fill_rate))
-            .value("x_fill_floor", x_fill_floor(row.ms_summary.median, row.fragments_mean, r.fill_rate));
-        if (row.has_passes) write_passes(j, "passes_ms", row.passes);
-        else j.null("passes_ms");
-        if (row.butteraugli_frames) {
-            j.value("butteraugli_max", row.butteraugli_max)
-                .value("butteraugli_mean", row.butteraugli_mean)
-                .value("butteraugli_frames", row.butteraugli_frames);
-        } else {
-            j.null("butteraugli_max").null("butteraugli_mean");
-        }
-        j.begin_object("settings");
-        for (const auto& [name, value] : row.changed) j.value(name, value);
-        j.end_object();
-        write_numbers(j, "ms_frames", row.ms);
-        write_numbers(j, "psnr_frames", row.error.psnr);
-        write_numbers(j, "ssim_frames", row.error.ssim);
-        write_numbers(j, "fur_ssim_frames", row.error.fur_ssim);
-        write_numbers(j, "shadow_ssim_frames", row.error.shadow_ssim);
-        j.end_object();
-    }
+    for (const RowResult& row : r.rows) write_row(j, row, r.fill_rate);
     j.end_array();
 }
 

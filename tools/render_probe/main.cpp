@@ -33,6 +33,52 @@ struct Row {
     std::vector<double> cpu, shadow, opaque, fur, fragments, psnr, fur_ssim;
 };
 
+// A row from "--row" text: NAME=V settings on top of the preset, and
+// optionally "quality=Q" (that row's preset, e.g. the first row at
+// reference, so every row's error is against the truth) and "shaders=DIR"
+// (that row's shader folder, an edited copy). 0, or the exit status with *error.
+int add_row(const std::string& sets, const std::string& quality, const std::string& shaders, const Room& room,
+            std::vector<std::unique_ptr<Row>>* rows, std::string* error) {
+    std::string row_quality = quality, dir = shaders;
+    std::vector<std::string> assignments;
+    std::istringstream in(sets);
+    for (std::string a; in >> a;)
+        if (a.rfind("quality=", 0) == 0) row_quality = a.substr(8);
+        else if (a.rfind("shaders=", 0) == 0) dir = a.substr(8);
+        else assignments.push_back(a);
+    Settings s;
+    Quality q;
+    if (!parse_quality(row_quality, &q)) {
+        *error = "bad quality";
+        return 2;
+    }
+    s.apply_quality(q);
+    for (const std::string& a : assignments)
+        if (!s.set_assignment(a, error)) return 2;
+    rows->push_back(std::make_unique<Row>());
+    Row& row = *rows->back();
+    row.sets = sets;
+    RendererDesc rd = renderer_desc(s.values(), dir, room);
+    rd.wait_for_counters = true;
+    rd.mark_coverage = rows->size() == 1; // the first row marks the fur region
+    if (!row.renderer.init(rd, error)) return 1;
+    row.renderer.set_pass_timing(true);
+    return 0;
+}
+
+void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
+    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min", "fur_ssim_min/mean");
+    for (auto& r : rows) {
+        double frag = 0, pmin = 1e9, fmin = 1, fmean = 0;
+        for (double x : r->fur_ssim) fmin = std::min(fmin, x), fmean += x / r->fur_ssim.size();
+        for (double x : r->fragments) frag += x / r->fragments.size();
+        for (double x : r->psnr) pmin = std::min(pmin, x);
+        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
+                    summarize(r->cpu).median, summarize(r->shadow).median, summarize(r->opaque).median,
+                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean);
+    }
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
@@ -58,31 +104,8 @@ int main(int argc, char** argv) {
     DemoWorld world(wd);
     std::vector<std::unique_ptr<Row>> rows;
     for (const std::string& sets : rows_sets) {
-        // "quality=Q" in a row: that row's preset (e.g. the first row at
-        // reference, so every row's error is against the truth).
-        std::string row_quality = quality;
-        {
-            std::istringstream in(sets);
-            for (std::string a; in >> a;)
-                if (a.rfind("quality=", 0) == 0) row_quality = a.substr(8);
-        }
-        Settings s;
-        Quality q;
-        if (!parse_quality(row_quality, &q)) return std::fprintf(stderr, "bad quality\n"), 2;
-        s.apply_quality(q);
-        std::istringstream in(sets);
-        std::string dir = shaders; // "shaders=DIR" in a row: that row's shader folder (an edited copy)
-        for (std::string a; in >> a;)
-            if (a.rfind("shaders=", 0) == 0) dir = a.substr(8);
-            else if (a.rfind("quality=", 0) == 0) continue;
-            else if (!s.set_assignment(a, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 2;
-        rows.push_back(std::make_unique<Row>());
-        rows.back()->sets = sets;
-        RendererDesc rd = renderer_desc(s.values(), dir, world.room());
-        rd.wait_for_counters = true;
-        rd.mark_coverage = rows.size() == 1; // the first row marks the fur region
-        if (!rows.back()->renderer.init(rd, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
-        rows.back()->renderer.set_pass_timing(true);
+        const int status = add_row(sets, quality, shaders, world.room(), &rows, &error);
+        if (status) return std::fprintf(stderr, "%s\n", error.c_str()), status;
     }
     Tunables setup = Settings().values();
     setup.physics.max_steps = 100;
@@ -123,15 +146,6 @@ int main(int argc, char** argv) {
             if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
         }
     }
-    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min", "fur_ssim_min/mean");
-    for (auto& r : rows) {
-        double frag = 0, pmin = 1e9, fmin = 1, fmean = 0;
-        for (double x : r->fur_ssim) fmin = std::min(fmin, x), fmean += x / r->fur_ssim.size();
-        for (double x : r->fragments) frag += x / r->fragments.size();
-        for (double x : r->psnr) pmin = std::min(pmin, x);
-        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
-                    summarize(r->cpu).median, summarize(r->shadow).median, summarize(r->opaque).median,
-                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean);
-    }
+    print_table(rows);
     return 0;
 }
