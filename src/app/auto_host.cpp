@@ -1,12 +1,17 @@
 #include "app/auto_host.h"
 
 namespace tribbles {
+namespace {
+
+// render.scale in the registry: auto moves it unless --set pinned it.
+const Settings::Entry& scale_entry(const Settings& s) { return *s.entry_of(&s.values().auto_quality.scale); }
+
+} // namespace
 
 void AutoHost::init(bool on, bool headless, Settings* settings) {
     settings_ = settings;
     headless_ = headless;
-    const Settings::Entry* scale = settings->find("render.scale");
-    scale_pinned_ = scale && scale->explicitly_set;
+    scale_pinned_ = scale_entry(*settings).explicitly_set;
     set_on(on);
 }
 
@@ -29,7 +34,7 @@ bool AutoHost::apply_level() {
     // apply_quality keeps what --set pinned and puts every other knob at the
     // preset, render.scale included: the level's scale goes in after it.
     if (preset_changed) settings_->apply_quality(l.preset);
-    if (!scale_pinned_) settings_->override_value("render.scale", l.scale);
+    if (!scale_pinned_) settings_->override_value(scale_entry(*settings_), l.scale);
     return preset_changed;
 }
 

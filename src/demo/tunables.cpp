@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "core/printable.h"
 
@@ -22,7 +23,9 @@ template <class G>
 void Settings::add_table(const char* group, G Tunables::*part, const TunableTable<G>& table) {
     for (const TunableField<G>& f : table) {
         if (find(f.name)) throw std::logic_error(std::string("tunable registered twice: ") + f.name);
-        entries_.push_back({f.desc(), group, false, [part, f](const Tunables& t) { return f.read(t.*part); },
+        const auto* field = std::visit([&](auto m) { return (const char*)&((values_.*part).*m); }, f.member);
+        const std::size_t offset = std::size_t(field - (const char*)&values_);
+        entries_.push_back({f.desc(), group, false, offset, [part, f](const Tunables& t) { return f.read(t.*part); },
                             [part, f](Tunables& t, double v) { f.write(t.*part, v); }});
     }
 }
@@ -49,6 +52,12 @@ void Settings::apply_quality(Quality q) {
 const Settings::Entry* Settings::find(std::string_view name) const {
     for (const Entry& e : entries_)
         if (name == e.desc.name) return &e;
+    return nullptr;
+}
+
+const Settings::Entry* Settings::entry_of(const void* member) const {
+    for (const Entry& e : entries_)
+        if ((const char*)member == (const char*)&values_ + e.offset) return &e;
     return nullptr;
 }
 

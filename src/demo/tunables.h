@@ -8,6 +8,7 @@
 // `--quality`, a tweak panel and the benchmark rows all go through it; an
 // unknown name is an error there and nowhere else.
 #pragma once
+#include <cstddef>
 #include <functional>
 #include <string>
 #include <string_view>
@@ -53,6 +54,7 @@ public:
         TunableDesc desc;
         const char* group;            // the struct it lives in: "fur", "shadow", ...
         bool explicitly_set = false;  // by set(): survives apply_quality()
+        std::size_t offset;           // of its member within Tunables (entry_of)
         std::function<double(const Tunables&)> read;
         std::function<void(Tunables&, double)> write;
     };
@@ -78,6 +80,10 @@ public:
     // The walkable view, in table order (grouped by subsystem).
     const std::vector<Entry>& entries() const { return entries_; }
     const Entry* find(std::string_view name) const; // nullptr when unknown
+    // The entry of the knob stored at `member`, a member of values() (say
+    // &values().auto_quality.scale): a lookup the compiler checks, for code
+    // that needs the registry's view of a knob. nullptr when none is there.
+    const Entry* entry_of(const void* member) const;
     double value(const Entry& e) const { return e.read(values_); }
     // Changes a value from code (tweak panel); clamped to range, rounded for
     // bool and int, NaN ignored. The name form throws std::logic_error for an

@@ -129,3 +129,18 @@ TEST(Settings, QuotedValuesStayOnOneLine) {
     EXPECT_FALSE(s.set_assignment("no\nsuch=1", &error));
     EXPECT_EQ(error.find('\n'), std::string::npos) << error;
 }
+
+// Code that needs a knob's entry names its member, not its string: a typo
+// does not compile, and every member of the tables has exactly its entry.
+TEST(Settings, EntryOfAMemberIsItsOwn) {
+    Settings s = demo_settings();
+    const Settings::Entry* scale = s.entry_of(&s.values().auto_quality.scale);
+    ASSERT_NE(scale, nullptr);
+    EXPECT_STREQ(scale->desc.name, "render.scale");
+    EXPECT_STREQ(s.entry_of(&s.values().fur.shells)->desc.name, "fur.shells");
+    EXPECT_STREQ(s.entry_of(&s.values().shadow.constant_bias)->desc.name, "shadow.constant_bias");
+    const int elsewhere = 0;
+    EXPECT_EQ(s.entry_of(&elsewhere), nullptr);
+    const Settings copy = s; // entries are found by their place in the copy's own values
+    EXPECT_EQ(copy.entry_of(&copy.values().fur.shells), &copy.entries()[std::size_t(s.find("fur.shells") - &s.entries()[0])]);
+}
