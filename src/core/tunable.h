@@ -76,9 +76,9 @@ struct TunableField {
 #pragma GCC diagnostic pop
 #endif
 
-// A subsystem's table: a function `TunableTable<X> x_tunable_table()` that
-// returns its rows by value. The registry copies each row once when it is
-// built, so no table keeps a copy of its own.
+// A subsystem's table: a function `x_tunable_table()` that returns its rows,
+// by value or (shadow, render, auto) as a static table by reference. The
+// registry copies each row once when it is built.
 template <class T>
 using TunableTable = std::vector<TunableField<T>>;
 
