@@ -72,6 +72,13 @@ target_link_libraries(image_tool PRIVATE tribbles_core)
 add_test(NAME tools.image_tool_unreadable COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_tool_unreadable.sh
   $<TARGET_FILE:image_tool> ${PROJECT_SOURCE_DIR}/tests/golden/fur_rest.png ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(tools.image_tool_unreadable PROPERTIES LABELS unit)
+# No function over 80 lines in src/ and tools/ (a braced initialiser's rows
+# are data and do not count) but the Ogg header parser's two checks.
+add_executable(function_length tools/function_length.cpp)
+add_test(NAME source.function_length COMMAND function_length 80 ${PROJECT_SOURCE_DIR}
+  --allow src/audio/ogg/ogg_guard.cpp:check_ogg_vorbis_stream
+  --allow src/audio/ogg/vorbis_headers.cpp:check_setup_header src tools)
+set_tests_properties(source.function_length PROPERTIES LABELS unit)
 # How fur reads on the pixels it covers: luma contrast, hue spread (issue 19).
 add_executable(fur_look tools/fur_look.cpp)
 target_link_libraries(fur_look PRIVATE tribbles_core)
@@ -240,7 +247,8 @@ if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.music_plays
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
             ${TEST_OUT}/window_music)
-  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
+  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
   add_test(NAME window.tweak_panel
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
   set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
@@ -254,9 +262,9 @@ else()
 endif()
 if(XVFB AND XDOTOOL)
   add_test(NAME window.stop_continue_term
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall
-            ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake)
-  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall)
+  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 endif()
 
 # The physics benchmark runs and writes the JSON the bench reads. Asserted

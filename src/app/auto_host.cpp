@@ -5,8 +5,7 @@ namespace tribbles {
 void AutoHost::init(bool on, bool headless, Settings* settings) {
     settings_ = settings;
     headless_ = headless;
-    const Settings::Entry* scale = settings->find("render.scale");
-    scale_pinned_ = scale && scale->explicitly_set;
+    scale_pinned_ = settings->entry_of(&settings->values().auto_quality.scale)->explicitly_set;
     set_on(on);
 }
 
@@ -30,12 +29,12 @@ bool AutoHost::apply_level() {
     // preset, render.scale included: the level's scale goes in after it.
     if (preset_changed) settings_->apply_quality(l.preset);
     // --set or the panel may pin the scale (then auto moves only the preset).
-    const Settings::Entry* scale = settings_->find("render.scale");
-    if (!scale->explicitly_set) settings_->override_value(*scale, l.scale);
-    const Settings::Entry* texels = settings_->find("shadow.texels_per_pixel"); // read per frame
-    if (!texels->explicitly_set)
-        settings_->override_value(*texels, l.shadow_texels_per_pixel > 0 ? double(l.shadow_texels_per_pixel)
-                                                                          : texels->desc.by_quality[int(l.preset)]);
+    const Settings::Entry& scale = *settings_->entry_of(&settings_->values().auto_quality.scale);
+    if (!scale.explicitly_set) settings_->override_value(scale, l.scale);
+    const Settings::Entry& texels = *settings_->entry_of(&settings_->values().shadow.texels_per_pixel); // per frame
+    if (!texels.explicitly_set)
+        settings_->override_value(texels, l.shadow_texels_per_pixel > 0 ? double(l.shadow_texels_per_pixel)
+                                                                         : texels.desc.by_quality[int(l.preset)]);
     return preset_changed;
 }
 
