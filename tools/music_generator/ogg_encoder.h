@@ -15,8 +15,6 @@ class OggWriter {
 public:
     OggWriter();
     ~OggWriter();
-    OggWriter(const OggWriter&) = delete;
-    OggWriter& operator=(const OggWriter&) = delete;
 
     bool open(const std::string& path, int sample_rate, int channels, float quality, const std::string& title,
               const std::string& artist, std::string* error);
@@ -27,7 +25,7 @@ public:
 private:
     bool drain(bool flush);
     struct State;
-    std::unique_ptr<State> s_;
+    std::unique_ptr<State> s_; // also what makes the writer non-copyable
     std::string path_;
 };
 
