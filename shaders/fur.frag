@@ -23,6 +23,10 @@ in float v_fade;
 in float v_exponent;
 in float v_slab;
 in float v_shadow;       // from the shell vertices (fur.vert)
+#ifdef FUR_FIN // fins (fur_fin.vert): the hair seen from the side
+uniform sampler2DArray u_fins;
+in vec3 v_fin_uvw;
+#endif
 #ifndef FUR_DEPTH_ONLY
 out vec4 o_color;
 #endif
@@ -61,6 +65,9 @@ void main() {
     // texel and would alias into speckles; the filtered texel's hair density
     // against the 0.03 threshold gives the shadow a soft, solid rim instead.
     vec4 hair = texture(u_hair, v_hair_uvw, 2.0);
+#elif defined(FUR_FIN)
+    vec4 fin = texture(u_fins, v_fin_uvw);
+    vec4 hair = vec4(0.0, 0.0, fin.gb); // the front hair's colour variation and phase
 #else
     vec4 hair = texture(u_hair, v_hair_uvw);
 #endif
@@ -74,7 +81,11 @@ void main() {
     // converges (the benchmark's `shadow shells` rows).
     if (hair_coverage(hair, max(h - 0.5 * v_slab, 0.0)) * v_fade <= 0.03) discard;
 #else
+#ifdef FUR_FIN
+    float a = fin.r * v_fade;
+#else
     float a = hair_alpha(hair, h);
+#endif
     if (a < 1.0 / 255.0) discard;
     vec3 n = normalize(v_normal);
     vec3 t = normalize(v_strand);

@@ -84,6 +84,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         t.fur.rim = 0;
                     },
                     "no sky term, hair hue, self-shadow or rim: what the new fur shading costs and gives"});
+    // Fins at silhouettes (Lengyel et al. 2001), meant to let fewer shells
+    // look like more there: what they cost and give on high and low.
+    for (Q q : {Q::High, Q::Low})
+        rows.push_back({std::string(q == Q::High ? "high" : "low") + " + fins", RowGroup::Sweep, q,
+                        [](T& t) { t.fur.fins = 1; }, "fins at the silhouettes (fur.fins=1)"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

@@ -8,5 +8,7 @@ add_library(tribbles_fur STATIC
   shell_mesh_lod.cpp
   fur_tunables.cpp
   coat_color.cpp
-  fur_self_shadow.cpp)
+  fur_self_shadow.cpp
+  fin_mesh.cpp
+  fin_texture.cpp)
 target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

@@ -42,6 +42,10 @@ TunableTable<FurTunables> fur_tunable_table() {
          "fur shadowing itself along the light: 0 fixed root occlusion, 1 from the coat's density, N marched in N steps"},
         {&T::rim,                  "fur.rim",                0,   3,   {0.8,  0.8,  0.8},
          "light through the tips when the sun is behind a tribble (0: off)"},
+        // Off everywhere: measured against the reference they cost more than
+        // they give (docs/fur.md, Fins).
+        {&T::fins,                 "fur.fins",               0,   2,   {0,    0,    0},
+         "fins at silhouettes (Lengyel et al. 2001): side views of the hair on the edges there, this opaque (0: none)"},
     };
 }
 

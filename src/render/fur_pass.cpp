@@ -68,8 +68,12 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16, layout.size, layout.size, 6, 0, GL_RGBA, GL_UNSIGNED_SHORT,
                  layout.texels.data());
     gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE);
+    if (desc.tunables.fins > 0 && !fins_.init({desc.shader_dir, lit_defines, &layout, desc.tunables.fins}, error))
+        return false;
 
-    for (const gl::Program* p : {&program_, &depth_program_}) {
+    std::vector<const gl::Program*> programs = {&program_, &depth_program_};
+    if (fins_) programs.push_back(&fins_.program());
+    for (const gl::Program* p : programs) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_hair"), kHairUnit);
@@ -81,23 +85,24 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     }
     face_vertices_uniform_[0] = gl::uniform(program_, "u_face_vertices");
     face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
-    set_shading_uniforms(layout);
+    set_shading_uniforms(program_, layout);
+    if (fins_) set_shading_uniforms(fins_.program(), layout);
     glUseProgram(0);
     return true;
 }
 
-void FurPass::set_shading_uniforms(const HairLayout& layout) {
+void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout& layout) {
     const FurTunables& t = desc_.tunables;
-    glUseProgram(program_.get());
-    glUniform1f(gl::uniform(program_, "u_hair_hue"), t.hair_hue * 0.017453293f);
-    glUniform1f(gl::uniform(program_, "u_hair_saturation"), kHairSaturationSpread);
-    glUniform1f(gl::uniform(program_, "u_rim"), t.rim);
+    glUseProgram(program.get());
+    glUniform1f(gl::uniform(program, "u_hair_hue"), t.hair_hue * 0.017453293f);
+    glUniform1f(gl::uniform(program, "u_hair_saturation"), kHairSaturationSpread);
+    glUniform1f(gl::uniform(program, "u_rim"), t.rim);
     CoatMedium medium;
     medium.reference_shells = desc_.reference_shells;
-    glUniform1f(gl::uniform(program_, "u_extinction"), medium.light_loss * medium.reference_shells);
+    glUniform1f(gl::uniform(program, "u_extinction"), medium.light_loss * medium.reference_shells);
     if (t.self_shadow == 1) {
         const auto depth = coat_optical_depth(layout, medium);
-        glUniform1fv(gl::uniform(program_, "u_optical_depth"), kOpticalDepthSamples, depth.data());
+        glUniform1fv(gl::uniform(program, "u_optical_depth"), kOpticalDepthSamples, depth.data());
     }
 }
 
@@ -199,6 +204,10 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     s.depth_test = gl::DepthTest::LessEqual;
     s.depth_write = false;      // shells blend; they never hide each other by depth
     s.blend = gl::Blend::Over;  // destination alpha stays 1 (the frame is opaque)
+    gl::apply(s);
+    // Fins first: the shells' semi-transparent hair above a fin's root lies
+    // in front of it at a silhouette, and neither writes depth.
+    fins_.draw(main_.data, s, counters);
     gl::apply(s);
     draw_instances(program_, main_, counters);
 }

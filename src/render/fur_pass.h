@@ -16,6 +16,7 @@
 #include "gfx/gpu_mesh.h"
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
+#include "render/fin_pass.h"
 #include "render/frame_view.h"
 #include "render/instance_records.h"
 
@@ -77,12 +78,13 @@ private:
     void fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
-    void set_shading_uniforms(const HairLayout& layout);
+    void set_shading_uniforms(const gl::Program& program, const HairLayout& layout);
 
     FurPassDesc desc_;
     FurLodParams lod_;   // from desc_.tunables
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
+    FinPass fins_; // with fur.fins, drawn after the shells
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
