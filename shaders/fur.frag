@@ -35,6 +35,7 @@ const float kBristle = 0.3;       // how much hairs stretch and shrink on a full
 const float kTipAlpha = 0.4;      // opacity at the tips relative to the roots
 const float kRootShade = 0.12;    // light reaching the roots, relative to the tips
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
+const float kFinShadeLift = 0.5;  // fins: how far toward the tips their hair is shaded
 
 // The share of hairs under this (filtered) texel that reach height h, from the
 // mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
@@ -83,6 +84,9 @@ void main() {
 #else
 #ifdef FUR_FIN
     float a = fin.r * v_fade;
+    // Seen from the side, the hair at a fin's height h lies behind the hair
+    // above h that the grazing view crosses first: lit like that hair.
+    h = mix(h, 1.0, kFinShadeLift);
 #else
     float a = hair_alpha(hair, h);
 #endif
