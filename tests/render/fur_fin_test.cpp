@@ -52,7 +52,7 @@ TEST(FurFins, AddHairOnlyNearTheSilhouette) {
     const BodyInstance b = tribble({0, 0.35f, 0}, 0.35f, glm::vec3(0.32f, 0.15f, 0.06f));
     std::vector<std::uint8_t> shells;
     auto render = [&](const char* fins) {
-        RenderHarness h(kWidth, kHeight, {"fur.lod=0", fins});
+        RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.shells=4", fins});
         EXPECT_TRUE(h.ok()) << h.error();
         if (!h.ok()) return Image(kWidth, kHeight);
         FrameView v = h.view(b.position + glm::vec3(0.0f, 0.3f, 0.95f), b.position, glm::vec3(0.5f, 0.8f, 0.35f));
@@ -66,20 +66,20 @@ TEST(FurFins, AddHairOnlyNearTheSilhouette) {
     ASSERT_EQ(shells.size(), std::size_t(kWidth * kHeight));
     const std::vector<int> outside = distance_to(shells, 1), inside = distance_to(shells, 0);
     // The shells' coverage reaches out to their faintest tips; the fins end
-    // where the shells do, and stand within ~20 degrees of the silhouette:
-    // in this view the fringe of fur is ~10 px wide and the fins change
-    // nothing beyond 2 px outside it or 26 px inside.
+    // where the shells do, and stand within ~20 degrees of the silhouette.
+    // Four shells, so a fin drawn inside would show through them.
     const int kReach = 4, kFringe = 8, kDeep = 30;
-    int far_changed = 0, deep_changed = 0, near_changed = 0, near = 0;
+    int far_changed = 0, deep_changed = 0, deep = 0, near_changed = 0, near = 0;
     for (std::size_t i = 0; i < shells.size(); ++i) {
         const bool changed = differs(with, without, i, 2);
         if (outside[i] > kReach) far_changed += changed;
-        else if (inside[i] > kDeep) deep_changed += changed;
+        else if (inside[i] > kDeep) deep += 1, deep_changed += changed;
         else if (inside[i] > 0 && inside[i] <= kFringe) near += 1, near_changed += differs(with, without, i, 8);
     }
-    std::printf("fins: %d of %d pixels in the shells' fringe changed; far outside %d, deep inside %d\n",
-                near_changed, near, far_changed, deep_changed);
+    std::printf("fins: %d of %d pixels in the shells' fringe changed; far outside %d, %d of %d deep inside\n",
+                near_changed, near, far_changed, deep_changed, deep);
     EXPECT_EQ(far_changed, 0) << "fins drew far outside the silhouette";
+    EXPECT_GT(deep, 1000);
     EXPECT_EQ(deep_changed, 0) << "fins drew inside the tribble, away from its silhouette";
     EXPECT_GT(near_changed, near / 4) << "fins should add hair in the fringe";
 }
