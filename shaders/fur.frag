@@ -5,7 +5,8 @@
 // (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal);
 // the sky, self-shadowing and rim terms are in fur_shading.glsl.
 // The depth-only variant writes depth where the hair coverage exceeds 0.03,
-// so fur casts shadows without holes.
+// so fur casts shadows without holes. The fin variant (fur_fin.frag) reads
+// its hair from the fins' side view instead of the layout.
 #include "frame.glsl"
 #ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"

@@ -8,7 +8,8 @@
 namespace tribbles {
 namespace {
 
-constexpr GLuint kSideViewUnit = 1; // unit 0 holds the hair layout (render/fur_pass.cpp)
+constexpr GLuint kHairUnit = 0;     // the hair layout, where render/fur_pass.cpp binds it
+constexpr GLuint kSideViewUnit = 1;
 constexpr int kSideViewHeight = 32; // texels from root to tip
 constexpr float kTipAlpha = 0.4f;   // shaders/fur.frag's
 // Fins whose edge's surface normal is closer to the view than this cosine
@@ -21,8 +22,7 @@ bool FinPass::init(const FinPassDesc& desc, std::string* error) {
     // Fins stand on the finest shells' edges, so they follow the silhouette
     // of a near tribble's shells.
     const int subdivisions = kShellMeshLevels[0];
-    std::vector<std::string> defines = desc.defines;
-    program_ = gl::build_program({desc.shader_dir, "fur_fin", defines}, error);
+    program_ = gl::build_program({desc.shader_dir, "fur_fin", desc.defines}, error);
     if (!program_) return false;
     mesh_ = gl::upload_mesh(make_fin_mesh(subdivisions), "fur fins");
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fin instances");
@@ -48,7 +48,7 @@ bool FinPass::init(const FinPassDesc& desc, std::string* error) {
     return true;
 }
 
-void FinPass::draw(const std::vector<FurInstanceRecord>& shells, const gl::PassState& shell_state,
+void FinPass::draw(const std::vector<FurInstanceRecord>& shells, const gl::PassState& shell_state, GLuint hair_layout,
                    RenderCounters* counters) {
     if (!program_) return;
     tribbles_.clear();
@@ -59,6 +59,8 @@ void FinPass::draw(const std::vector<FurInstanceRecord>& shells, const gl::PassS
     s.cull = gl::Cull::Off; // a fin is seen from either side
     gl::apply(s);
     glUseProgram(program_.get());
+    glActiveTexture(GL_TEXTURE0 + kHairUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, hair_layout);
     glActiveTexture(GL_TEXTURE0 + kSideViewUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, side_view_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());

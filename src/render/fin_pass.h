@@ -1,6 +1,7 @@
 // Fins at the fur's silhouettes (fur/fin_mesh.h): drawn by the fur pass
-// right after the shells, in the same back-to-front tribble order, with the
-// same blending and depth test, and shaded by the same fragment shader
+// just before the shells (whose hair lies over a fin's root), in the same
+// back-to-front tribble order, with the same blending and depth test, and
+// shaded by the same fragment shader
 // (shaders/fur.frag with FUR_FIN). One instanced draw: an instance is one
 // tribble, the instance record its innermost shell's.
 #pragma once
@@ -32,9 +33,10 @@ public:
     // the shells (fur shape, bend, shading).
     const gl::Program& program() const { return program_; }
     // `shells`: the fur pass's instance records, tribble by tribble in draw
-    // order; the fins use the first record of each tribble. The hair layout
-    // stays bound where the shells left it.
-    void draw(const std::vector<FurInstanceRecord>& shells, const gl::PassState& shell_state, RenderCounters* counters);
+    // order; the fins use the first record of each tribble. `hair_layout`:
+    // the shells' texture, which the marched self-shadow reads.
+    void draw(const std::vector<FurInstanceRecord>& shells, const gl::PassState& shell_state, GLuint hair_layout,
+              RenderCounters* counters);
 
 private:
     gl::Program program_;

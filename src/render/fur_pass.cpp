@@ -207,8 +207,8 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     gl::apply(s);
     // Fins first: the shells' semi-transparent hair above a fin's root lies
     // in front of it at a silhouette, and neither writes depth.
-    fins_.draw(main_.data, s, counters);
-    gl::apply(s);
+    fins_.draw(main_.data, s, hair_.get(), counters);
+    gl::apply(s); // the fins draw both sides
     draw_instances(program_, main_, counters);
 }
 

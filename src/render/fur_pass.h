@@ -84,7 +84,7 @@ private:
     FurLodParams lod_;   // from desc_.tunables
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
-    FinPass fins_; // with fur.fins, drawn after the shells
+    FinPass fins_; // with fur.fins, drawn just before the shells
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
