@@ -5,7 +5,8 @@
 // (shell occlusion). Lit with Kajiya-Kay (strand tangent, not surface normal);
 // the sky, self-shadowing and rim terms are in fur_shading.glsl.
 // The depth-only variant writes depth where the hair coverage exceeds 0.03,
-// so fur casts shadows without holes.
+// so fur casts shadows without holes. The fin variant (fur_fin.frag) reads
+// its hair from the fins' side view instead of the layout.
 #include "frame.glsl"
 #ifndef FUR_DEPTH_ONLY // the depth-only variant needs no lighting
 #include "lighting.glsl"
@@ -23,6 +24,10 @@ in float v_fade;
 in float v_exponent;
 in float v_slab;
 in float v_shadow;       // from the shell vertices (fur.vert)
+#ifdef FUR_FIN // fins (fur_fin.vert): the hair seen from the side
+uniform sampler2DArray u_fins;
+in vec3 v_fin_uvw;
+#endif
 #ifndef FUR_DEPTH_ONLY
 out vec4 o_color;
 #endif
@@ -31,6 +36,7 @@ const float kBristle = 0.3;       // how much hairs stretch and shrink on a full
 const float kTipAlpha = 0.4;      // opacity at the tips relative to the roots
 const float kRootShade = 0.12;    // light reaching the roots, relative to the tips
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
+const float kFinShadeLift = 0.5;  // fins: how far toward the tips their hair is shaded
 
 // The share of hairs under this (filtered) texel that reach height h, from the
 // mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
@@ -61,6 +67,9 @@ void main() {
     // texel and would alias into speckles; the filtered texel's hair density
     // against the 0.03 threshold gives the shadow a soft, solid rim instead.
     vec4 hair = texture(u_hair, v_hair_uvw, 2.0);
+#elif defined(FUR_FIN)
+    vec4 fin = texture(u_fins, v_fin_uvw);
+    vec4 hair = vec4(0.0, 0.0, fin.gb); // the front hair's colour variation and phase
 #else
     vec4 hair = texture(u_hair, v_hair_uvw);
 #endif
@@ -74,7 +83,14 @@ void main() {
     // converges (the benchmark's `shadow shells` rows).
     if (hair_coverage(hair, max(h - 0.5 * v_slab, 0.0)) * v_fade <= 0.03) discard;
 #else
+#ifdef FUR_FIN
+    float a = fin.r * v_fade;
+    // Seen from the side, the hair at a fin's height h lies behind the hair
+    // above h that the grazing view crosses first: lit like that hair.
+    h = mix(h, 1.0, kFinShadeLift);
+#else
     float a = hair_alpha(hair, h);
+#endif
     if (a < 1.0 / 255.0) discard;
     vec3 n = normalize(v_normal);
     vec3 t = normalize(v_strand);
