@@ -42,6 +42,8 @@ TunableTable<FurTunables> fur_tunable_table() {
          "fur shadowing itself along the light: 0 fixed root occlusion, 1 from the coat's density, N marched in N steps"},
         {&T::rim,                  "fur.rim",                0,   3,   {0.8,  0.8,  0.8},
          "light through the tips when the sun is behind a tribble (0: off)"},
+        {&T::scale,                "fur.scale",              0.25, 1,  {1,    1,    1},
+         "shells drawn at this share of the frame's resolution, composited with a depth-aware upsample (1: full)"},
     };
 }
 

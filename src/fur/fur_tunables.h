@@ -21,6 +21,7 @@ struct FurTunables {
     bool palettes = true;             // fur.palettes: a seeded natural coat per tribble
     int self_shadow = 1;              // fur.self_shadow: 0 off, 1 analytic, 2+: marched in this many steps
     float rim = 0.8f;                 // fur.rim: light through the tips from behind (0: off)
+    float scale = 1;                  // fur.scale: the shells' resolution, share of the frame's (render/fur_target.h)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

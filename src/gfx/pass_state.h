@@ -14,6 +14,8 @@ enum class Blend {
     Over,       // colour over what is there (source alpha); destination alpha kept
     OverAlpha,  // the same, alpha blended too
     Add,        // colour and alpha add up
+    OverCoverage,  // over, into a transparent target: premultiplied colour, alpha = coverage
+    Premultiplied, // premultiplied colour over what is there; destination alpha kept
 };
 enum class Cull { Off, Back };
 

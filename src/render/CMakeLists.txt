@@ -9,6 +9,7 @@ add_library(tribbles_render STATIC
   room_pass.cpp
   body_pass.cpp
   fur_pass.cpp
+  fur_target.cpp
   overlay_layout.cpp
   overlay_pass.cpp
   scaled_target.cpp

@@ -83,7 +83,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(layout);
     glUseProgram(0);
-    return true;
+    return desc.tunables.scale >= 1 || reduced_.init(desc.shader_dir, error);
 }
 
 void FurPass::set_shading_uniforms(const HairLayout& layout) {
@@ -101,10 +101,11 @@ void FurPass::set_shading_uniforms(const HairLayout& layout) {
     }
 }
 
-void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out) {
+void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, float pixel_scale,
+                             InstanceList* out) {
     const bool shadow = light_vp != nullptr;
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
-    const float focal = view.projection[1][1] * 0.5f * float(view.height);
+    const float focal = view.projection[1][1] * 0.5f * float(view.height) * pixel_scale;
     // Shadow texels per metre of the light's orthographic projection.
     const float texels_per_metre =
         shadow ? 0.5f * float(shadow_width) * glm::length(glm::vec3((*light_vp)[0][0], (*light_vp)[1][0], (*light_vp)[2][0]))
@@ -192,15 +193,19 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
 
 void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
     main_.count = 0;
-    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, &main_);
-    counters->shells_drawn += main_.count;
-    if (main_.count == 0) return;
     gl::PassState s = target;
-    s.depth_test = gl::DepthTest::LessEqual;
-    s.depth_write = false;      // shells blend; they never hide each other by depth
-    s.blend = gl::Blend::Over;  // destination alpha stays 1 (the frame is opaque)
-    gl::apply(s);
-    draw_instances(program_, main_, counters);
+    s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
+    const bool reduced = desc_.tunables.scale < 1 && desc_.tunables.enabled && reduced_.begin(target, desc_.tunables.scale, &s);
+    const float pixel_scale = reduced ? float(reduced_.height()) / float(target.viewport[3]) : 1.0f;
+    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, &main_);
+    counters->shells_drawn += main_.count;
+    if (main_.count > 0) {
+        s.depth_test = gl::DepthTest::LessEqual;
+        s.depth_write = false; // shells blend; they never hide each other by depth
+        gl::apply(s);
+        draw_instances(program_, main_, counters);
+    }
+    if (reduced) reduced_.composite(target);
 }
 
 void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
@@ -208,7 +213,7 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.tunables.enabled) return;
-    fill_instances(view, &light_view_projection, target.viewport[2], &shadow_);
+    fill_instances(view, &light_view_projection, target.viewport[2], 1.0f, &shadow_);
     if (shadow_.count > 0) {
         // Back faces culled (the caster state): only the side facing the
         // light; the far side of a closed shell lies in the core's own

@@ -17,6 +17,7 @@
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/fur_target.h"
 #include "render/instance_records.h"
 
 namespace tribbles {
@@ -74,7 +75,9 @@ private:
     };
     // shadow: cull against the light's frustum (light_vp, a map `shadow_width`
     // texels wide) and cap the shell count.
-    void fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out);
+    // main pass: `pixel_scale` is the shells' target's pixels per frame pixel.
+    void fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, float pixel_scale,
+                        InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
     void set_shading_uniforms(const HairLayout& layout);
@@ -86,6 +89,7 @@ private:
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
+    FurTarget reduced_; // with fur.scale < 1
     GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;
