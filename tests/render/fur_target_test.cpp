@@ -1,0 +1,120 @@
+// Fur at reduced resolution (fur.scale, render/fur_target.h) drawn for real:
+// composited onto the full-resolution frame it stays close to the shells
+// drawn at full resolution, and the depth-aware upsample keeps an opaque
+// surface in front of fur crisp (no fur bleeds onto it from the coarser
+// pixels behind).
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <fstream>
+#include <string>
+
+#include "bench/region_error.h"
+#include "core/ssim.h"
+#include "render/fur_target.h"
+#include "render_harness.h"
+
+using namespace tribbles;
+using namespace tribbles::test;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+struct Shot {
+    Image image;
+    std::vector<std::uint8_t> coverage;
+};
+
+// Two tribbles, the nearer one overlapping the farther.
+Shot still(const char* scale) {
+    const std::string set = std::string("fur.scale=") + scale;
+    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", set.c_str()});
+    EXPECT_TRUE(h.ok()) << h.error();
+    FrameView v = h.view(glm::vec3(0.0f, 0.5f, 1.6f), glm::vec3(0.0f, 0.2f, 0.0f), glm::vec3(0.5f, 0.8f, 0.35f));
+    v.bodies.push_back(tribble(glm::vec3(0.3f, 0.25f, -0.8f), 0.25f, glm::vec3(0.5f, 0.35f, 0.15f), 2));
+    v.bodies.push_back(tribble(glm::vec3(-0.05f, 0.2f, 0.0f), 0.2f, glm::vec3(0.8f, 0.8f, 0.75f), 1));
+    Shot s;
+    s.image = h.render(v);
+    s.coverage = h.coverage();
+    return s;
+}
+
+PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
+
+} // namespace
+
+TEST(FurTarget, HalfResolutionFurCompositesCloseToFullResolution) {
+    const Shot full = still("1"), half = still("0.5");
+    const PixelMask fur = dilate(PixelMask{kWidth, kHeight, full.coverage}, 2);
+    const FrameError e = frame_error(full.image, half.image, fur, none());
+    EXPECT_GT(e.fur.pixels, 5000);
+    // Hair strands at half resolution lose their finest contrast, not their
+    // colour, light or coverage (premultiplied shells composite exactly).
+    EXPECT_GE(e.fur.ssim, 0.92) << "fur-region SSIM against full-resolution fur";
+    EXPECT_GE(e.fur.psnr, 34.0);
+}
+
+// A flat stand-in for shells: one triangle over the viewport at depth 0.5.
+const char* kQuadVert = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0,"
+                        " float((gl_VertexID & 2) << 1) - 1.0); gl_Position = vec4(p, 0.0, 1.0); }\n";
+const char* kQuadFrag = "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0, 1.0, 1.0, 0.8); }\n";
+
+TEST(FurTarget, NearSurfaceEdgeStaysCrispInFrontOfFurBehindIt) {
+    RenderHarness h(64, 64);
+    ASSERT_TRUE(h.ok()) << h.error();
+    h.render(h.view(glm::vec3(0.0f, 0.5f, 2.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f))); // frame uniforms
+    const std::string dir = ::testing::TempDir();
+    std::ofstream(dir + "/flat.vert") << kQuadVert;
+    std::ofstream(dir + "/flat.frag") << kQuadFrag;
+    std::string error;
+    gl::Program flat = gl::build_program({dir, "flat", {}}, &error);
+    ASSERT_TRUE(flat) << error;
+    FurTarget target;
+    ASSERT_TRUE(target.init(std::string(TRIBBLES_SOURCE_DIR) + "/shaders", &error)) << error;
+
+    // The scene: black; columns 0..29 a near surface (depth 0.2), the rest
+    // far (0.9); "fur" at depth 0.5 lies between them. Column 30 starts a
+    // low-resolution texel, so its fur is one bilinear tap of column 29.
+    gl::Framebuffer fbo = gl::make_framebuffer("scene");
+    gl::Texture color = gl::make_texture(GL_TEXTURE_2D, "scene colour"), depth = gl::make_texture(GL_TEXTURE_2D, "d");
+    glBindTexture(GL_TEXTURE_2D, color.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+    glBindTexture(GL_TEXTURE_2D, depth.get());
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 64, 64, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, nullptr);
+    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color.get(), 0);
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth.get(), 0);
+    const gl::PassState scene = gl::target_state(fbo.get(), 64, 64);
+    gl::apply(scene);
+    glClearColor(0, 0, 0, 1);
+    glClearDepth(0.9);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(0, 0, 30, 64);
+    glClearDepth(0.2);
+    glClear(GL_DEPTH_BUFFER_BIT);
+    glDisable(GL_SCISSOR_TEST);
+    glClearDepth(1.0);
+
+    gl::PassState shells;
+    ASSERT_TRUE(target.begin(scene, 0.5f, &shells));
+    shells.depth_test = gl::DepthTest::LessEqual;
+    shells.depth_write = false;
+    shells.cull = gl::Cull::Off;
+    gl::apply(shells);
+    glUseProgram(flat.get());
+    gl::VertexArray empty = gl::make_vertex_array("flat");
+    glDrawArrays(GL_TRIANGLES, 0, 3);
+    target.composite(scene);
+
+    std::vector<std::uint8_t> px(64 * 64 * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.get());
+    glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+    const auto red = [&](int x, int y) { return int(px[(std::size_t(y) * 64 + std::size_t(x)) * 4]); };
+    for (int y = 0; y < 64; ++y) {
+        for (int x = 0; x < 30; ++x) ASSERT_EQ(red(x, y), 0) << "fur over the near surface at " << x << "," << y;
+        // 0.8 white over black: 204; the column at the edge may lose a tap.
+        for (int x = 32; x < 64; ++x) ASSERT_NEAR(red(x, y), 204, 1) << "fur behind at " << x << "," << y;
+    }
+}
