@@ -12,6 +12,9 @@
 #endif
 
 uniform sampler2DArray u_hair;
+#ifndef FUR_DEPTH_ONLY
+uniform float u_hair_lod_bias; // < 0 at reduced resolution (fur.scale_sharpen): the hair as fine as full resolution's
+#endif
 
 in vec3 v_hair_uvw;
 in float v_height;
@@ -62,7 +65,7 @@ void main() {
     // against the 0.03 threshold gives the shadow a soft, solid rim instead.
     vec4 hair = texture(u_hair, v_hair_uvw, 2.0);
 #else
-    vec4 hair = texture(u_hair, v_hair_uvw);
+    vec4 hair = texture(u_hair, v_hair_uvw, u_hair_lod_bias);
 #endif
     float h = v_height;
 #ifdef FUR_DEPTH_ONLY

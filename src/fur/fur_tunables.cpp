@@ -44,6 +44,10 @@ TunableTable<FurTunables> fur_tunable_table() {
          "light through the tips when the sun is behind a tribble (0: off)"},
         {&T::scale,                "fur.scale",              0.25, 1,  {1,    1,    1},
          "shells drawn at this share of the frame's resolution, composited with a depth-aware upsample (1: full)"},
+        {&T::shadow_pcf,           "fur.shadow_pcf",         0,   7,   {0,    0,    0},
+         "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
+        {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {1,    1,    1},
+         "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
     };
 }
 

@@ -43,6 +43,11 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     lod_.min_shells = float(desc.tunables.lod_min_shells);
     bend_.tremble = desc.tunables.tremble;
     std::vector<std::string> lit_defines = desc.receiver_defines;
+    // The shells look the shadow up per vertex, blurred across a triangle
+    // anyway: fur.shadow_pcf may filter it with fewer taps than the room.
+    for (std::string& d : lit_defines)
+        if (desc.tunables.shadow_pcf > 0 && d.rfind("SHADOW_PCF ", 0) == 0 && d != "SHADOW_PCF 0")
+            d = "SHADOW_PCF " + std::to_string(desc.tunables.shadow_pcf);
     for (const std::string& d : shading_defines(desc.tunables)) lit_defines.push_back(d);
     program_ = gl::build_program({desc.shader_dir, "fur", lit_defines}, error);
     if (!program_) return false;
@@ -92,6 +97,7 @@ void FurPass::set_shading_uniforms(const HairLayout& layout) {
     glUniform1f(gl::uniform(program_, "u_hair_hue"), t.hair_hue * 0.017453293f);
     glUniform1f(gl::uniform(program_, "u_hair_saturation"), kHairSaturationSpread);
     glUniform1f(gl::uniform(program_, "u_rim"), t.rim);
+    glUniform1f(gl::uniform(program_, "u_hair_lod_bias"), t.scale < 1 ? t.scale_sharpen * std::log2(t.scale) : 0.0f);
     CoatMedium medium;
     medium.reference_shells = desc_.reference_shells;
     glUniform1f(gl::uniform(program_, "u_extinction"), medium.light_loss * medium.reference_shells);
