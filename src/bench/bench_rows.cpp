@@ -26,6 +26,14 @@ void append_frame_cost_rows(std::vector<BenchRowSpec>* rows) {
         rows->push_back({"shell mesh " + std::to_string(px).substr(0, 3) + " px", RowGroup::Sweep, Quality::High,
                          [px](T& t) { t.fur.mesh_error_px = px; },
                          "high with this shell silhouette error (fur.mesh_error_px)"});
+    // Fur at reduced resolution (render/fur_target.h): low draws its shells
+    // at half the frame's size; high's hair detail needs the full size.
+    rows->push_back({"low, fur at full resolution", RowGroup::Saving, Quality::Low, [](T& t) { t.fur.scale = 1; },
+                     "low's shells at the frame's resolution (fur.scale 1)"});
+    for (float scale : {0.5f, 0.71f})
+        rows->push_back({"high, fur at " + std::to_string(scale).substr(0, 4) + " scale", RowGroup::Sweep,
+                         Quality::High, [scale](T& t) { t.fur.scale = scale; },
+                         "high's shells at this share of the frame's resolution (fur.scale)"});
 }
 
 } // namespace

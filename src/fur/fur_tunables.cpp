@@ -8,7 +8,9 @@ TunableTable<FurTunables> fur_tunable_table() {
         // member                  name                      min  max   low   med   ref
         {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
-        {&T::shells,               "fur.shells",             1,   128, {8,    16,   128},
+        // low 12: drawn at half resolution at 720p (fur.scale), its 8 shells
+        // scored 0.88 against the reference there, 12 shells 0.906.
+        {&T::shells,               "fur.shells",             1,   128, {12,   16,   128},
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {&T::lod,                  "fur.lod",                0,   1,   {1,    1,    0},
          "fewer shells for tribbles that cover fewer pixels"},
@@ -17,7 +19,7 @@ TunableTable<FurTunables> fur_tunable_table() {
         // more than shells per pixel.
         {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {6,    8,    3},
+        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {8,    8,    3},
          "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
         {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
@@ -42,11 +44,13 @@ TunableTable<FurTunables> fur_tunable_table() {
          "fur shadowing itself along the light: 0 fixed root occlusion, 1 from the coat's density, N marched in N steps"},
         {&T::rim,                  "fur.rim",                0,   3,   {0.8,  0.8,  0.8},
          "light through the tips when the sun is behind a tribble (0: off)"},
-        {&T::scale,                "fur.scale",              0.25, 1,  {1,    1,    1},
+        {&T::scale,                "fur.scale",              0.25, 1,  {0.5,  1,    1},
          "shells drawn at this share of the frame's resolution, composited with a depth-aware upsample (1: full)"},
+        {&T::scale_min_height,     "fur.scale_min_height",   1,   4320, {360, 360,  360},
+         "with fur.scale < 1: the shells' target is never shorter than this (or the frame): small frames keep full resolution"},
         {&T::shadow_pcf,           "fur.shadow_pcf",         0,   7,   {0,    0,    0},
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
-        {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {1,    1,    1},
+        {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0,    1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
     };
 }

@@ -22,6 +22,7 @@ struct FurTunables {
     int self_shadow = 1;              // fur.self_shadow: 0 off, 1 analytic, 2+: marched in this many steps
     float rim = 0.8f;                 // fur.rim: light through the tips from behind (0: off)
     float scale = 1;                  // fur.scale: the shells' resolution, share of the frame's (render/fur_target.h)
+    int scale_min_height = 360;       // fur.scale_min_height: the reduced target is never shorter (pixels)
     int shadow_pcf = 0;               // fur.shadow_pcf: the shells' own shadow filter width (0: the scene's)
     float scale_sharpen = 1;          // fur.scale_sharpen: share of the finer hair mip kept at reduced resolution
 };

@@ -201,7 +201,8 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     main_.count = 0;
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
-    const bool reduced = desc_.tunables.scale < 1 && desc_.tunables.enabled && reduced_.begin(target, desc_.tunables.scale, &s);
+    const float scale = fur_target_scale(target.viewport[3], desc_.tunables.scale, desc_.tunables.scale_min_height);
+    const bool reduced = scale < 1 && desc_.tunables.enabled && reduced_.begin(target, scale, &s);
     const float pixel_scale = reduced ? float(reduced_.height()) / float(target.viewport[3]) : 1.0f;
     if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, &main_);
     counters->shells_drawn += main_.count;

@@ -1,5 +1,7 @@
 #include "render/fur_target.h"
 
+#include <algorithm>
+
 #include "render/frame_uniforms.h"
 #include "render/scaled_target.h"
 
@@ -32,6 +34,11 @@ void draw_viewport_triangle(const gl::Program& program, const gl::VertexArray& e
 }
 
 } // namespace
+
+float fur_target_scale(int height, float scale, int min_height) {
+    if (!(scale < 1) || height <= min_height) return 1.0f;
+    return std::max(scale, float(min_height) / float(height));
+}
 
 bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     reduce_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1"}}, error);

@@ -19,6 +19,10 @@
 
 namespace tribbles {
 
+// The share of a frame `height` pixels tall the shells draw at: `scale`, but
+// never below `min_height` pixels (nor above the frame).
+float fur_target_scale(int height, float scale, int min_height);
+
 class FurTarget {
 public:
     bool init(const std::string& shader_dir, std::string* error);

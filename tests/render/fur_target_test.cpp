@@ -29,7 +29,7 @@ struct Shot {
 // Two tribbles, the nearer one overlapping the farther.
 Shot still(const char* scale) {
     const std::string set = std::string("fur.scale=") + scale;
-    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", set.c_str()});
+    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", "fur.scale_min_height=1", set.c_str()});
     EXPECT_TRUE(h.ok()) << h.error();
     FrameView v = h.view(glm::vec3(0.0f, 0.5f, 1.6f), glm::vec3(0.0f, 0.2f, 0.0f), glm::vec3(0.5f, 0.8f, 0.35f));
     v.bodies.push_back(tribble(glm::vec3(0.3f, 0.25f, -0.8f), 0.25f, glm::vec3(0.5f, 0.35f, 0.15f), 2));
@@ -43,6 +43,14 @@ Shot still(const char* scale) {
 PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
 
 } // namespace
+
+TEST(FurTarget, ScaleKeepsSmallFramesAtFullResolution) {
+    EXPECT_EQ(fur_target_scale(720, 0.5f, 360), 0.5f);
+    EXPECT_EQ(fur_target_scale(540, 0.5f, 360), 360.0f / 540.0f);
+    EXPECT_EQ(fur_target_scale(360, 0.5f, 360), 1.0f);
+    EXPECT_EQ(fur_target_scale(180, 0.5f, 360), 1.0f);
+    EXPECT_EQ(fur_target_scale(720, 1.0f, 1), 1.0f);
+}
 
 TEST(FurTarget, HalfResolutionFurCompositesCloseToFullResolution) {
     const Shot full = still("1"), half = still("0.5");

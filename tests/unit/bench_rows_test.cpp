@@ -34,6 +34,8 @@ TEST(BenchRows, ReferenceComesFirstAtTheMostAccurateSettings) {
     EXPECT_EQ(t.shadow.size, 4096);
     EXPECT_EQ(t.shadow.pcf, 7); // the widest filter the tunable allows
     EXPECT_GE(t.fur.self_shadow, 32); // marched through the hairs, many steps
+    EXPECT_EQ(t.fur.scale, 1.0f); // the shells at the frame's full resolution
+    EXPECT_EQ(t.fur.shadow_pcf, 0); // the fur's shadow filtered as the room's
 }
 
 TEST(BenchRows, NaiveDrawsTheOldWayAtHighsImageSettings) {

@@ -34,7 +34,7 @@ TEST(Settings, EveryTunableIsDescribedAndItsPresetsAreInRange) {
 TEST(Settings, QualityPresetsApply) {
     Settings s = demo_settings();
     s.apply_quality(Quality::Low);
-    EXPECT_EQ(s.values().fur.shells, 8);
+    EXPECT_EQ(s.values().fur.shells, 12);
     s.apply_quality(Quality::Reference);
     EXPECT_EQ(s.values().fur.shells, 128);
     EXPECT_FALSE(s.values().render.cull);
