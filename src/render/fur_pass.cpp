@@ -88,7 +88,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(layout);
     glUseProgram(0);
-    return desc.tunables.scale >= 1 || reduced_.init(desc.shader_dir, error);
+    return reduced_.init(desc.shader_dir, error); // also when fur.scale is 1: a panel may lower it
 }
 
 void FurPass::set_shading_uniforms(const HairLayout& layout) {
