@@ -10,6 +10,7 @@ add_library(tribbles_render STATIC
   body_pass.cpp
   fur_pass.cpp
   fin_pass.cpp
+  fur_target.cpp
   overlay_layout.cpp
   overlay_pass.cpp
   scaled_target.cpp

@@ -43,6 +43,11 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     lod_.min_shells = float(desc.tunables.lod_min_shells);
     bend_.tremble = desc.tunables.tremble;
     std::vector<std::string> lit_defines = desc.receiver_defines;
+    // The shells look the shadow up per vertex, blurred across a triangle
+    // anyway: fur.shadow_pcf may filter it with fewer taps than the room.
+    for (std::string& d : lit_defines)
+        if (desc.tunables.shadow_pcf > 0 && d.rfind("SHADOW_PCF ", 0) == 0 && d != "SHADOW_PCF 0")
+            d = "SHADOW_PCF " + std::to_string(desc.tunables.shadow_pcf);
     for (const std::string& d : shading_defines(desc.tunables)) lit_defines.push_back(d);
     program_ = gl::build_program({desc.shader_dir, "fur", lit_defines}, error);
     if (!program_) return false;
@@ -88,7 +93,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
     glUseProgram(0);
-    return true;
+    return reduced_.init(desc.shader_dir, error); // also when fur.scale is 1: a panel may lower it
 }
 
 void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout& layout) {
@@ -97,6 +102,7 @@ void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout&
     glUniform1f(gl::uniform(program, "u_hair_hue"), t.hair_hue * 0.017453293f);
     glUniform1f(gl::uniform(program, "u_hair_saturation"), kHairSaturationSpread);
     glUniform1f(gl::uniform(program, "u_rim"), t.rim);
+    glUniform1f(gl::uniform(program, "u_hair_lod_bias"), t.scale < 1 ? t.scale_sharpen * std::log2(t.scale) : 0.0f);
     CoatMedium medium;
     medium.reference_shells = desc_.reference_shells;
     glUniform1f(gl::uniform(program, "u_extinction"), medium.light_loss * medium.reference_shells);
@@ -106,10 +112,11 @@ void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout&
     }
 }
 
-void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, InstanceList* out) {
+void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, float pixel_scale,
+                             InstanceList* out) {
     const bool shadow = light_vp != nullptr;
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
-    const float focal = view.projection[1][1] * 0.5f * float(view.height);
+    const float focal = view.projection[1][1] * 0.5f * float(view.height) * pixel_scale;
     // Shadow texels per metre of the light's orthographic projection.
     const float texels_per_metre =
         shadow ? 0.5f * float(shadow_width) * glm::length(glm::vec3((*light_vp)[0][0], (*light_vp)[1][0], (*light_vp)[2][0]))
@@ -197,19 +204,24 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
 
 void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
     main_.count = 0;
-    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, &main_);
-    counters->shells_drawn += main_.count;
-    if (main_.count == 0) return;
     gl::PassState s = target;
-    s.depth_test = gl::DepthTest::LessEqual;
-    s.depth_write = false;      // shells blend; they never hide each other by depth
-    s.blend = gl::Blend::Over;  // destination alpha stays 1 (the frame is opaque)
-    gl::apply(s);
-    // Fins first: the shells' semi-transparent hair above a fin's root lies
-    // in front of it at a silhouette, and neither writes depth.
-    fins_.draw(main_.data, s, hair_.get(), counters);
-    gl::apply(s); // the fins draw both sides
-    draw_instances(program_, main_, counters);
+    s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
+    const float scale = fur_target_scale(target.viewport[3], desc_.tunables.scale, desc_.tunables.scale_min_height);
+    const bool reduced = scale < 1 && desc_.tunables.enabled && reduced_.begin(target, scale, &s);
+    const float pixel_scale = reduced ? float(reduced_.height()) / float(target.viewport[3]) : 1.0f;
+    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, &main_);
+    counters->shells_drawn += main_.count;
+    if (main_.count > 0) {
+        s.depth_test = gl::DepthTest::LessEqual;
+        s.depth_write = false; // shells blend; they never hide each other by depth
+        gl::apply(s);
+        // Fins first: the shells' semi-transparent hair above a fin's root lies
+        // in front of it at a silhouette, and neither writes depth.
+        fins_.draw(main_.data, s, hair_.get(), counters);
+        gl::apply(s); // the fins draw both sides
+        draw_instances(program_, main_, counters);
+    }
+    if (reduced) reduced_.composite(target);
 }
 
 void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
@@ -217,7 +229,7 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.tunables.enabled) return;
-    fill_instances(view, &light_view_projection, target.viewport[2], &shadow_);
+    fill_instances(view, &light_view_projection, target.viewport[2], 1.0f, &shadow_);
     if (shadow_.count > 0) {
         // Back faces culled (the caster state): only the side facing the
         // light; the far side of a closed shell lies in the core's own
