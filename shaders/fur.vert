@@ -5,6 +5,7 @@
 // farther out the shell: fur/fur_bend.cpp is the reference of this math.
 #include "frame.glsl"
 #include "instance.glsl"
+#include "fur_bend.glsl"
 #ifndef FUR_DEPTH_ONLY
 // Fur is lit per fragment but shadowed per shell vertex: the lookup (k x k
 // taps) would otherwise run on every fragment of every shell, and a soft
@@ -39,21 +40,10 @@ out float v_exponent;
 out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
 
-// The same smooth field as tremble_direction() in fur/fur_bend.cpp.
-vec3 tremble_direction(vec3 n, float time) {
-    vec3 helper = abs(n.y) < 0.9 ? vec3(0.0, 1.0, 0.0) : vec3(1.0, 0.0, 0.0);
-    vec3 t1 = normalize(cross(helper, n)), t2 = cross(n, t1);
-    float phase = 6.2831853 * (n.x * 0.9 + n.y * 1.3 + n.z * 0.7);
-    return t1 * sin(time * 23.0 + phase) + t2 * cos(time * 17.0 + phase * 1.3);
-}
-
 void main() {
     vec3 n = a_position;
     float h = i_bend_height.w;
-    vec3 bend = i_bend_height.xyz;
-    bend += tremble_direction(n, u_time_beat.x) * (u_tremble * u_time_beat.y);
-    float radial = dot(bend, n);
-    if (radial < -u_max_inward) bend += n * (-u_max_inward - radial); // never inside out
+    vec3 bend = fur_bend(n, i_bend_height.xyz, u_tremble, u_max_inward);
     vec3 offset = bend * (h * h);
     float radius = i_position_radius.w;
     vec3 model = n * (u_core + u_depth * h) + offset * u_depth;
