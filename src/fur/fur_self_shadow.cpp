@@ -5,25 +5,55 @@
 #include <vector>
 
 namespace tribbles {
+namespace {
+
+// The moments (S, S^2) of the layout's texels at a mip level: means over
+// blocks of 2^level texels a side, as mipmapping filters them.
+struct Moments {
+    std::vector<float> mean, square;
+};
+
+Moments filtered_moments(const HairLayout& layout, int level) {
+    Moments m;
+    const int n = layout.size, block = std::min(1 << std::max(level, 0), std::max(n, 1)), side = n / block;
+    const double scale = 1.0 / (65535.0 * block * block);
+    for (int layer = 0; layer < 6; ++layer)
+        for (int by = 0; by < side; ++by)
+            for (int bx = 0; bx < side; ++bx) {
+                double s = 0, s2 = 0;
+                for (int y = by * block; y < (by + 1) * block; ++y)
+                    for (int x = bx * block; x < (bx + 1) * block; ++x) {
+                        const std::uint16_t* t = &layout.texels[((std::size_t(layer) * n + y) * n + x) * 4];
+                        s += t[0];
+                        s2 += t[1];
+                    }
+                m.mean.push_back(float(s * scale));
+                m.square.push_back(float(s2 * scale));
+            }
+    return m;
+}
+
+} // namespace
+
+float filtered_hair_coverage(float mean, float square, float h, const CoatMedium& m) {
+    const float spread = std::sqrt(std::max(square - mean * mean, m.min_variance));
+    const float share = 1.0f / (1.0f + std::exp(1.702f * (h - mean) / spread));
+    return std::min(share * (1.0f + (m.tip_alpha - 1.0f) * h), m.max_coverage);
+}
 
 std::array<float, kOpticalDepthSamples> coat_optical_depth(const HairLayout& layout, const CoatMedium& m) {
-    // Optical depth per unit height at `steps` heights: the mean over texels
-    // of -ln(1 - coverage), a texel's coverage being its hair's (crisp at
-    // the finest level) times the taper toward the tip.
+    // Optical depth per unit height at kSteps heights: the mean over the
+    // filtered texels of -ln(1 - coverage), as the march sums it.
     constexpr int kSteps = 128;
-    // Texels by the height of their hair, in 1/kSteps bins: those in bins
-    // above step i reach past its middle.
-    std::vector<double> taller(kSteps + 1, 0.0);
-    const std::size_t texels = layout.texels.size() / 4;
-    for (std::size_t t = 0; t < texels; ++t)
-        taller[std::min<std::size_t>(std::size_t(layout.texels[t * 4] * double(kSteps) / 65535.0), kSteps)] += 1;
-    for (int i = kSteps - 1; i >= 0; --i) taller[std::size_t(i)] += taller[std::size_t(i) + 1];
+    const Moments texels = filtered_moments(layout, m.mip_level);
+    const std::size_t count = std::max<std::size_t>(texels.mean.size(), 1);
     std::vector<double> density(kSteps, 0.0);
     for (int i = 0; i < kSteps; ++i) {
         const float h = (i + 0.5f) / kSteps;
-        const float c = std::min((1.0f + (m.tip_alpha - 1.0f) * h), m.max_coverage);
-        const double share = taller[std::size_t(i) + 1] / double(std::max<std::size_t>(texels, 1));
-        density[std::size_t(i)] = -std::log(1.0 - double(c)) * share * m.light_loss * m.reference_shells;
+        double sum = 0;
+        for (std::size_t t = 0; t < texels.mean.size(); ++t)
+            sum -= std::log(1.0 - double(filtered_hair_coverage(texels.mean[t], texels.square[t], h, m)));
+        density[std::size_t(i)] = sum / double(count) * m.light_loss * m.reference_shells;
     }
     std::array<float, kOpticalDepthSamples> out{};
     for (int s = 0; s < kOpticalDepthSamples; ++s) {

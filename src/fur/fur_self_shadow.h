@@ -10,7 +10,18 @@
 // which a hair takes light_loss out of the beam (the rest it scatters on,
 // mostly forward: fur is bright), so a slab dh has optical depth
 // -ln(1 - c) * light_loss * reference_shells * dh; it is averaged over the
-// hairs (the mean of the log, as the march sums logs).
+// texels (the mean of the log, as the march sums logs).
+//
+// The texels are those the march samples: mipmapped. A tribble a few dozen
+// pixels wide (most of the flight's) reads a texel that averages many hairs,
+// whose coverage is the share of them reaching a height, and -ln(1 - share)
+// is far less than share * -ln(1 - c) of the crisp hairs near the roots
+// (optical depth above the root 1.44 against 2.24): the crisp layout's
+// table left `high`'s coats up to 5% darker than the march, a white coat
+// visibly grey (fur-region SSIM 0.937 on one 320x180 bench frame). From
+// mip level 3 on the table hardly changes (level 6 is within 0.5%); a
+// close-up's crisp hairs sit between the two, the march skipping each
+// hair's own texels.
 #pragma once
 #include <array>
 
@@ -25,7 +36,14 @@ struct CoatMedium {
     float reference_shells = 32;   // the slab one coverage value stands for
     float max_coverage = 0.999f;   // as the shader clamps it
     float light_loss = 0.1f;       // share of the light a hair takes out of the beam
+    float min_variance = 0.0004f;  // a single texel's spread of heights (shaders/fur.frag kMinVariance)
+    int mip_level = 3;             // the hair texture's level the coat is averaged at
 };
+
+// A filtered texel's hair coverage at height h from its moments (mean and
+// mean square of the hair heights under it), as shaders/fur.frag's
+// hair_coverage() computes it at rest.
+float filtered_hair_coverage(float mean, float square, float h, const CoatMedium& medium);
 
 std::array<float, kOpticalDepthSamples> coat_optical_depth(const HairLayout& layout, const CoatMedium& medium);
 

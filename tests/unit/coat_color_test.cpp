@@ -127,3 +127,17 @@ TEST(CoatOpticalDepth, FallsFromRootToNothingAtTheTips) {
     dense.hairs_per_steradian *= 2;
     EXPECT_GT(coat_optical_depth(generate_hair_layout(dense), CoatMedium{})[2], d[2]);
 }
+
+TEST(CoatOpticalDepth, AveragedOverTheFilteredTexelsTheMarchReads) {
+    // The march reads mipmapped texels: a share of hairs, not crisp hairs,
+    // so the coat is lighter near the roots than the crisp layout's mean
+    // (-ln(1 - mean) < mean of -ln), and from level 3 on the table settles.
+    const HairLayout l = generate_hair_layout(HairLayoutDesc{});
+    CoatMedium crisp, filtered, coarsest;
+    crisp.mip_level = 0;
+    coarsest.mip_level = 6;
+    const auto d0 = coat_optical_depth(l, crisp), d3 = coat_optical_depth(l, filtered), d6 = coat_optical_depth(l, coarsest);
+    EXPECT_EQ(filtered.mip_level, 3);
+    EXPECT_LT(d3[0], 0.8f * d0[0]);
+    for (int i = 0; i < kOpticalDepthSamples; ++i) EXPECT_NEAR(d3[std::size_t(i)], d6[std::size_t(i)], 0.02f * d6[0]) << i;
+}

@@ -3,7 +3,10 @@
 // flight frames in turn, each pass timed (glFinish between passes), plus the
 // whole frame's CPU time on this thread, pass by pass (run with LP_NUM_THREADS=0 so
 // llvmpipe rasterises here: immune to other processes' load), fragments,
-// and each row's PSNR against the first row. Not a benchmark of record:
+// and each row's PSNR against the first row ("--music PATH": the world moves
+// to that track, as the benchmark's does, so frame f is the benchmark's frame
+// f; "--per-frame": each frame's fur-region SSIM; "--save DIR": every row's
+// frames as DIR/row<k>_<f>.png). Not a benchmark of record:
 // tribbles --bench is (docs/bench.md).
 #include <cstdio>
 #include <cstdlib>
@@ -37,14 +40,20 @@ struct Row {
 
 int main(int argc, char** argv) {
     int width = 640, height = 360, frames = 6;
-    std::string quality = "high", shaders = TRIBBLES_SHADER_DIR;
+    std::string quality = "high", shaders = TRIBBLES_SHADER_DIR, music, save_dir;
+    bool per_frame = false;
     std::vector<std::string> rows_sets;
+    for (int i = 1; i < argc; ++i)
+        if (std::string(argv[i]) == "--per-frame") per_frame = true;
     for (int i = 1; i + 1 < argc; i += 2) {
         const std::string a = argv[i], v = argv[i + 1];
+        if (a == "--per-frame") { --i; continue; }
         if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
         else if (a == "--frames") frames = std::atoi(v.c_str());
         else if (a == "--quality") quality = v;
         else if (a == "--row") rows_sets.push_back(v);
+        else if (a == "--music") music = v;
+        else if (a == "--save") save_dir = v;
     }
     if (rows_sets.empty()) rows_sets.push_back("");
     std::string error;
@@ -55,6 +64,7 @@ int main(int argc, char** argv) {
     if (!platform) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
     DemoWorldDesc wd;
     wd.camera = CameraMode::Flight;
+    wd.music_path = music;
     DemoWorld world(wd);
     std::vector<std::unique_ptr<Row>> rows;
     for (const std::string& sets : rows_sets) {
@@ -121,6 +131,9 @@ int main(int argc, char** argv) {
             const FrameError e = frame_error(rows[0]->image, r->image, fur, none);
             r->psnr.push_back(e.psnr);
             if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
+            if (per_frame) std::printf("frame %d row %d fur_ssim %.4f\n", f, int(&r - &rows[0]), e.fur.ssim);
+            if (!save_dir.empty())
+                write_png(save_dir + "/row" + std::to_string(&r - &rows[0]) + "_" + std::to_string(f) + ".png", r->image, &error);
         }
     }
     std::printf("%-40s %9s %9s %9s %9s %10s %8s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min", "fur_ssim_min/mean");
