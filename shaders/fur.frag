@@ -36,9 +36,14 @@ const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft
 // mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
 // stand-in for the normal distribution's tail. One texel of a near tribble is
 // one hair with a crisp edge; a far, mipmapped texel is a soft haze of many.
+// Per-hair tremble: on a beat each hair stretches in its own phase (a far,
+// filtered texel's phases average out: the whole coat stretches together).
+float hair_stretch(vec4 hair) {
+    return 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
+}
+
 float hair_coverage(vec4 hair, float h) {
-    // Per-hair tremble: on a beat each hair stretches in its own phase.
-    float stretch = 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
+    float stretch = hair_stretch(hair);
     float mean = hair.r * stretch;
     float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
     return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);

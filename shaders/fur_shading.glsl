@@ -95,9 +95,12 @@ float fur_self_shadow(vec3 uvw, vec4 hair, float h, vec3 n, vec3 l, float occlus
 #elif FUR_SELF_SHADOW > 1
     return fur_self_shadow_marched(uvw, h, n, l, hair.a);
 #else
-    float x = clamp(h, 0.0, 1.0) * 8.0;
+    // The coat stretched by s (a beat) holds at h what it held at h / s,
+    // over s times the height: the march sees its hairs stretch too.
+    float s = hair_stretch(hair);
+    float x = clamp(h / s, 0.0, 1.0) * 8.0;
     int i = min(int(x), 7);
-    return fur_transmittance(mix(u_optical_depth[i], u_optical_depth[i + 1], x - float(i)), dot(n, l));
+    return fur_transmittance(s * mix(u_optical_depth[i], u_optical_depth[i + 1], x - float(i)), dot(n, l));
 #endif
 }
 

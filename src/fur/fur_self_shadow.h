@@ -17,11 +17,10 @@
 // whose coverage is the share of them reaching a height, and -ln(1 - share)
 // is far less than share * -ln(1 - c) of the crisp hairs near the roots
 // (optical depth above the root 1.44 against 2.24): the crisp layout's
-// table left `high`'s coats up to 5% darker than the march, a white coat
-// visibly grey (fur-region SSIM 0.937 on one 320x180 bench frame). From
+// table left coats up to 5% darker than the march, a white coat grey. From
 // mip level 3 on the table hardly changes (level 6 is within 0.5%); a
-// close-up's crisp hairs sit between the two, the march skipping each
-// hair's own texels.
+// close-up's crisp hairs agree with it too, the march skipping each hair's
+// own texels (tests/render/fur_self_shadow_test.cpp).
 #pragma once
 #include <array>
 

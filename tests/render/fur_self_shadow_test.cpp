@@ -25,6 +25,9 @@ struct Scene {
     const char* name;
     float sun_degrees;  // the sun's height above the floor
     float distance;     // eye to the tribble, metres (radius 0.35)
+    float beat = 0;     // the music's beat energy: hairs stretch and shrink
+    double time = 0;    // with the beat: the coat's mean phase shrinks it at 0.083 s, stretches it at 0.248 s
+    double min_ssim = 0.99;
 };
 
 // A low sun beside the eye, a low sun from the side (the coat's lit half
@@ -34,6 +37,11 @@ const Scene kScenes[] = {
     {"low sun, close-up", 22, 1.0f},  {"low sun from the side, close-up", 22, 1.2f},
     {"high sun, close-up", 65, 1.0f}, {"low sun, far", 22, 6.0f},
     {"high sun, far", 65, 6.0f},
+    {"on a beat, shrunk, far", 40, 6.0f, 1.0f, 0.0827},
+    {"on a beat, stretched, far", 40, 6.0f, 1.0f, 0.2480},
+    // Nearer, each texel's hairs stretch in their own phase, its neighbours
+    // in theirs: the brightness agrees, the texture a little less.
+    {"on a beat, close-up", 40, 1.0f, 1.0f, 0.0827, 0.975},
 };
 
 FrameView scene_view(RenderHarness& h, const Scene& s, int index) {
@@ -43,6 +51,8 @@ FrameView scene_view(RenderHarness& h, const Scene& s, int index) {
     const glm::vec3 light(std::sin(side) * std::cos(e), std::sin(e), std::cos(side) * std::cos(e));
     FrameView v = h.view(at + glm::vec3(0.0f, 0.25f, 1.0f) * s.distance, at, light);
     v.bodies.push_back(tribble(at, 0.35f, kFurColor));
+    v.beat = s.beat;
+    v.time = s.time;
     return v;
 }
 
@@ -101,8 +111,9 @@ TEST(FurSelfShadow, AnalyticAgreesWithTheMarchedReference) {
         // The term matters here: without it the coat is visibly off.
         EXPECT_LT(o.fur.ssim, a.fur.ssim - 0.01) << kScenes[i].name;
         // The crisp layout's table (before the coat was averaged as the march
-        // samples it) scored 0.983-0.996 and was 1.5-2% darker.
-        EXPECT_GE(a.fur.ssim, 0.99) << kScenes[i].name;
+        // samples it) scored 0.983-0.996 and was 1.5-2% darker; without the
+        // beat's stretch the coat was 3.5% darker on a beat.
+        EXPECT_GE(a.fur.ssim, kScenes[i].min_ssim) << kScenes[i].name;
         EXPECT_NEAR(la, lm, 0.01 * lm) << kScenes[i].name;
     }
 }

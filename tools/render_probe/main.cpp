@@ -5,8 +5,8 @@
 // llvmpipe rasterises here: immune to other processes' load), fragments,
 // and each row's PSNR against the first row ("--music PATH": the world moves
 // to that track, as the benchmark's does, so frame f is the benchmark's frame
-// f; "--per-frame": each frame's fur-region SSIM; "--save DIR": every row's
-// frames as DIR/row<k>_<f>.png). Not a benchmark of record:
+// f; "--from F": draw from frame F on; "--per-frame": each frame's
+// fur-region SSIM; "--save DIR": every row's frames as DIR/row<k>_<f>.png). Not a benchmark of record:
 // tribbles --bench is (docs/bench.md).
 #include <cstdio>
 #include <cstdlib>
@@ -39,17 +39,21 @@ struct Row {
 } // namespace
 
 int main(int argc, char** argv) {
-    int width = 640, height = 360, frames = 6;
+    int width = 640, height = 360, frames = 6, first = 0;
     std::string quality = "high", shaders = TRIBBLES_SHADER_DIR, music, save_dir;
     bool per_frame = false;
     std::vector<std::string> rows_sets;
-    for (int i = 1; i < argc; ++i)
-        if (std::string(argv[i]) == "--per-frame") per_frame = true;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i], v = argv[i + 1];
-        if (a == "--per-frame") { --i; continue; }
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--per-frame") {
+            per_frame = true;
+            continue;
+        }
+        if (i + 1 >= argc) break;
+        const std::string v = argv[++i];
         if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
         else if (a == "--frames") frames = std::atoi(v.c_str());
+        else if (a == "--from") first = std::atoi(v.c_str());
         else if (a == "--quality") quality = v;
         else if (a == "--row") rows_sets.push_back(v);
         else if (a == "--music") music = v;
@@ -103,7 +107,8 @@ int main(int argc, char** argv) {
     const InputFrame no_input;
     for (int f = 0; f < frames; ++f) {
         world.update(f == 0 ? 0.0 : dt, no_input, width, height, &view);
-        if (f == 0) // untimed: llvmpipe compiles shader variants at their first draw
+        if (f < first) continue;
+        if (f == first) // untimed: llvmpipe compiles shader variants at their first draw
             for (auto& r : rows) {
                 RenderCounters counters;
                 r->renderer.draw(view, &counters);
