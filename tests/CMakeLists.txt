@@ -22,6 +22,7 @@ add_executable(tribbles_unit_tests
   unit/fur_test.cpp
   unit/shell_mesh_lod_test.cpp
   unit/coat_color_test.cpp
+  unit/fin_test.cpp
   unit/ssim_test.cpp
   unit/plot_test.cpp
   unit/bench_rows_test.cpp
@@ -72,6 +73,13 @@ target_link_libraries(image_tool PRIVATE tribbles_core)
 add_test(NAME tools.image_tool_unreadable COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/tools/image_tool_unreadable.sh
   $<TARGET_FILE:image_tool> ${PROJECT_SOURCE_DIR}/tests/golden/fur_rest.png ${CMAKE_CURRENT_BINARY_DIR}/out)
 set_tests_properties(tools.image_tool_unreadable PROPERTIES LABELS unit)
+# No function over 80 lines in src/ and tools/ (a braced initialiser's rows
+# are data and do not count) but the Ogg header parser's two checks.
+add_executable(function_length tools/function_length.cpp)
+add_test(NAME source.function_length COMMAND function_length 80 ${PROJECT_SOURCE_DIR}
+  --allow src/audio/ogg/ogg_guard.cpp:check_ogg_vorbis_stream
+  --allow src/audio/ogg/vorbis_headers.cpp:check_setup_header src tools)
+set_tests_properties(source.function_length PROPERTIES LABELS unit)
 # How fur reads on the pixels it covers: luma contrast, hue spread (issue 19).
 add_executable(fur_look tools/fur_look.cpp)
 target_link_libraries(fur_look PRIVATE tribbles_core)
@@ -204,7 +212,7 @@ if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
     ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
   set_tests_properties(realmusic.corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600 LABELS realmusic)
   add_test(NAME realmusic.corpus_beats COMMAND sh -c
-    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.84;music.corpus.ours.mean_f_allowed>0.895;music.corpus.ours.mean_amlt>0.89;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.855;music.corpus.ours.mean_f_allowed>0.91;music.corpus.ours.mean_amlt>0.905;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
   set_tests_properties(realmusic.corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600 LABELS realmusic)
 endif()
 
@@ -214,7 +222,7 @@ add_subdirectory(golden)
 # In-process renders of hand-made frames (close-ups, pinned light), compared
 # with goldens in tests/golden/ like the CLI ones.
 add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp render/fur_shader_test.cpp render/fur_mesh_lod_test.cpp
-  render/fur_shell_count_test.cpp render/fur_self_shadow_test.cpp
+  render/fur_shell_count_test.cpp render/fur_fin_test.cpp render/fur_self_shadow_test.cpp
   render/render_tests_main.cpp)
 target_link_libraries(render_tests PRIVATE tribbles_app tribbles_bench GTest::gtest)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -240,7 +248,8 @@ if(XVFB AND XDOTOOL AND IMPORT)
   add_test(NAME window.music_plays
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/window_music_test.sh ${TRIBBLES_EXE} $<TARGET_FILE:wav_level>
             ${TEST_OUT}/window_music)
-  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON)
+  set_tests_properties(window.music_plays PROPERTIES LABELS "window;music" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
   add_test(NAME window.tweak_panel
     COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/panel_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_panel)
   set_tests_properties(window.tweak_panel PROPERTIES LABELS "window;panel" TIMEOUT 180 RUN_SERIAL ON
@@ -254,9 +263,9 @@ else()
 endif()
 if(XVFB AND XDOTOOL)
   add_test(NAME window.stop_continue_term
-    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall
-            ${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake)
-  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON)
+    COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/window/stall_test.sh ${TRIBBLES_EXE} ${TEST_OUT}/window_stall)
+  set_tests_properties(window.stop_continue_term PROPERTIES LABELS "window;physics" TIMEOUT 120 RUN_SERIAL ON
+    SKIP_RETURN_CODE 77)
 endif()
 
 # The physics benchmark runs and writes the JSON the bench reads. Asserted

@@ -1,5 +1,7 @@
 #include "bench/bench_rows.h"
 
+#include "demo/auto_quality.h"
+
 namespace tribbles {
 
 const char* row_group_name(RowGroup g) {
@@ -84,6 +86,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         t.fur.rim = 0;
                     },
                     "no sky term, hair hue, self-shadow or rim: what the new fur shading costs and gives"});
+    // Fins at silhouettes (Lengyel et al. 2001), meant to let fewer shells
+    // look like more there: what they cost and give on high and low.
+    for (Q q : {Q::High, Q::Low})
+        rows.push_back({std::string(q == Q::High ? "high" : "low") + " + fins", RowGroup::Sweep, q,
+                        [](T& t) { t.fur.fins = 1; }, "fins at the silhouettes (fur.fins=1)"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,
@@ -111,6 +118,9 @@ std::vector<BenchRowSpec> bench_row_specs() {
     rows.push_back({"high, map 1.6 texels/px", RowGroup::Sweep, Q::High,
                     [](T& t) { t.shadow.texels_per_pixel = 1.6f; },
                     "the shadow map at 1.6 texels per pixel of the view's longer side (1024 at 640, 2048 at 1280)"});
+    rows.push_back({"low, map 1.1 texels/px", RowGroup::Sweep, Q::Low,
+                    [](T& t) { t.shadow.texels_per_pixel = kLowShadowTexelsPerPixel; },
+                    "low with --quality auto's map below half scale (512 for a scene up to 465 px wide)"});
     return rows;
 }
 

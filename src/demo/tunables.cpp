@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 #include <stdexcept>
+#include <variant>
 
 #include "core/printable.h"
 
@@ -22,7 +23,9 @@ template <class G>
 void Settings::add_table(const char* group, G Tunables::*part, const TunableTable<G>& table) {
     for (const TunableField<G>& f : table) {
         if (find(f.name)) throw std::logic_error(std::string("tunable registered twice: ") + f.name);
-        entries_.push_back({f.desc(), group, false, [part, f](const Tunables& t) { return f.read(t.*part); },
+        const auto* field = std::visit([&](auto m) { return (const char*)&((values_.*part).*m); }, f.member);
+        const std::size_t offset = std::size_t(field - (const char*)&values_);
+        entries_.push_back({f.desc(), group, false, offset, [part, f](const Tunables& t) { return f.read(t.*part); },
                             [part, f](Tunables& t, double v) { f.write(t.*part, v); }});
     }
 }
@@ -52,6 +55,12 @@ const Settings::Entry* Settings::find(std::string_view name) const {
     return nullptr;
 }
 
+const Settings::Entry* Settings::entry_of(const void* member) const {
+    for (const Entry& e : entries_)
+        if ((const char*)member == (const char*)&values_ + e.offset) return &e;
+    return nullptr;
+}
+
 void Settings::override_value(const Entry& e, double value) {
     if (std::isnan(value)) return;
     value = std::fmin(std::fmax(value, e.desc.min), e.desc.max);
@@ -63,6 +72,11 @@ void Settings::override_value(std::string_view name, double value) {
     const Entry* e = find(name);
     if (!e) throw std::logic_error("unknown tunable: " + std::string(name));
     override_value(*e, value);
+}
+
+void Settings::pin_value(std::string_view name, double value) {
+    override_value(name, value);
+    if (!std::isnan(value)) const_cast<Entry*>(find(name))->explicitly_set = true;
 }
 
 bool Settings::set(std::string_view name, std::string_view text, std::string* error) {

@@ -46,14 +46,7 @@ BeatAnalyzer::BeatAnalyzer(int sample_rate, int channels)
 
 void BeatAnalyzer::push_planar(const float* const* ch, int frames) {
     if (frames <= 0) return;
-    mono_.resize(std::size_t(frames));
-    const float scale = 1.0f / float(channels_);
-    for (int i = 0; i < frames; ++i) {
-        float s = 0;
-        for (int c = 0; c < channels_; ++c) s += ch[c][i];
-        mono_[std::size_t(i)] = s * scale;
-    }
-    envelope_.push(mono_.data(), frames);
+    envelope_.push_mix(ch, channels_, frames);
     frames_ += frames;
 }
 
