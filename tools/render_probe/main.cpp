@@ -82,30 +82,40 @@ void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
     }
 }
 
-} // namespace
-
-int main(int argc, char** argv) {
+struct Args {
     int width = 640, height = 360, frames = 6, first = 0;
     std::string quality = "high", shaders = TRIBBLES_SHADER_DIR, music, save_dir;
     bool per_frame = false;
     std::vector<std::string> rows_sets;
+};
+
+Args parse_args(int argc, char** argv) {
+    Args r;
     for (int i = 1; i < argc; ++i) {
         const std::string a = argv[i];
         if (a == "--per-frame") {
-            per_frame = true;
+            r.per_frame = true;
             continue;
         }
         if (i + 1 >= argc) break;
         const std::string v = argv[++i];
-        if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
-        else if (a == "--frames") frames = std::atoi(v.c_str());
-        else if (a == "--from") first = std::atoi(v.c_str());
-        else if (a == "--quality") quality = v;
-        else if (a == "--row") rows_sets.push_back(v);
-        else if (a == "--music") music = v;
-        else if (a == "--save") save_dir = v;
+        if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &r.width, &r.height);
+        else if (a == "--frames") r.frames = std::atoi(v.c_str());
+        else if (a == "--from") r.first = std::atoi(v.c_str());
+        else if (a == "--quality") r.quality = v;
+        else if (a == "--row") r.rows_sets.push_back(v);
+        else if (a == "--music") r.music = v;
+        else if (a == "--save") r.save_dir = v;
     }
-    if (rows_sets.empty()) rows_sets.push_back("");
+    if (r.rows_sets.empty()) r.rows_sets.push_back("");
+    return r;
+}
+
+} // namespace
+
+int main(int argc, char** argv) {
+    const Args args = parse_args(argc, argv);
+    const int width = args.width, height = args.height, frames = args.frames, first = args.first;
     std::string error;
     PlatformDesc pd;
     pd.width = width;
@@ -114,11 +124,11 @@ int main(int argc, char** argv) {
     if (!platform) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
     DemoWorldDesc wd;
     wd.camera = CameraMode::Flight;
-    wd.music_path = music;
+    wd.music_path = args.music;
     DemoWorld world(wd);
     std::vector<std::unique_ptr<Row>> rows;
-    for (const std::string& sets : rows_sets) {
-        const int status = add_row(sets, quality, shaders, world.room(), &rows, &error);
+    for (const std::string& sets : args.rows_sets) {
+        const int status = add_row(sets, args.quality, args.shaders, world.room(), &rows, &error);
         if (status) return std::fprintf(stderr, "%s\n", error.c_str()), status;
     }
     Tunables setup = Settings().values();
@@ -159,9 +169,9 @@ int main(int argc, char** argv) {
             const FrameError e = frame_error(rows[0]->image, r->image, fur, none);
             r->psnr.push_back(e.psnr);
             if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
-            if (per_frame) std::printf("frame %d row %d fur_ssim %.4f\n", f, int(&r - &rows[0]), e.fur.ssim);
-            if (!save_dir.empty())
-                write_png(save_dir + "/row" + std::to_string(&r - &rows[0]) + "_" + std::to_string(f) + ".png", r->image, &error);
+            if (args.per_frame) std::printf("frame %d row %d fur_ssim %.4f\n", f, int(&r - &rows[0]), e.fur.ssim);
+            if (!args.save_dir.empty())
+                write_png(args.save_dir + "/row" + std::to_string(&r - &rows[0]) + "_" + std::to_string(f) + ".png", r->image, &error);
         }
     }
     print_table(rows);
