@@ -38,16 +38,16 @@ const float kRootShade = 0.12;    // light reaching the roots, relative to the t
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
 const float kFinShadeLift = 0.5;  // fins: how far toward the tips their hair is shaded
 
-// The share of hairs under this (filtered) texel that reach height h, from the
-// mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
-// stand-in for the normal distribution's tail. One texel of a near tribble is
-// one hair with a crisp edge; a far, mipmapped texel is a soft haze of many.
 // Per-hair tremble: on a beat each hair stretches in its own phase (a far,
 // filtered texel's phases average out: the whole coat stretches together).
 float hair_stretch(vec4 hair) {
     return 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
 }
 
+// The share of hairs under this (filtered) texel that reach height h, from the
+// mean and spread of the hair heights below it (fur/hair_layout.h): a logistic
+// stand-in for the normal distribution's tail. One texel of a near tribble is
+// one hair with a crisp edge; a far, mipmapped texel is a soft haze of many.
 float hair_coverage(vec4 hair, float h) {
     float stretch = hair_stretch(hair);
     float mean = hair.r * stretch;
