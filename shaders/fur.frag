@@ -13,6 +13,9 @@
 #endif
 
 uniform sampler2DArray u_hair;
+#ifndef FUR_DEPTH_ONLY
+uniform float u_hair_lod_bias; // < 0 at reduced resolution (fur.scale_sharpen): the hair as fine as full resolution's
+#endif
 
 in vec3 v_hair_uvw;
 in float v_height;
@@ -76,7 +79,7 @@ void main() {
     vec4 fin = texture(u_fins, v_fin_uvw);
     vec4 hair = vec4(0.0, 0.0, fin.gb); // the front hair's colour variation and phase
 #else
-    vec4 hair = texture(u_hair, v_hair_uvw);
+    vec4 hair = texture(u_hair, v_hair_uvw, u_hair_lod_bias);
 #endif
     float h = v_height;
 #ifdef FUR_DEPTH_ONLY
