@@ -3,7 +3,10 @@
 // flight frames in turn, each pass timed (glFinish between passes), plus the
 // whole frame's CPU time on this thread, pass by pass (run with LP_NUM_THREADS=0 so
 // llvmpipe rasterises here: immune to other processes' load), fragments,
-// and each row's PSNR against the first row. Not a benchmark of record:
+// and each row's PSNR against the first row ("--music PATH": the world moves
+// to that track, as the benchmark's does, so frame f is the benchmark's frame
+// f; "--from F": draw from frame F on; "--per-frame": each frame's
+// fur-region SSIM; "--save DIR": every row's frames as DIR/row<k>_<f>.png). Not a benchmark of record:
 // tribbles --bench is (docs/bench.md).
 #include <cstdio>
 #include <cstdlib>
@@ -79,20 +82,40 @@ void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
     }
 }
 
+struct Args {
+    int width = 640, height = 360, frames = 6, first = 0;
+    std::string quality = "high", shaders = TRIBBLES_SHADER_DIR, music, save_dir;
+    bool per_frame = false;
+    std::vector<std::string> rows_sets;
+};
+
+Args parse_args(int argc, char** argv) {
+    Args r;
+    for (int i = 1; i < argc; ++i) {
+        const std::string a = argv[i];
+        if (a == "--per-frame") {
+            r.per_frame = true;
+            continue;
+        }
+        if (i + 1 >= argc) break;
+        const std::string v = argv[++i];
+        if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &r.width, &r.height);
+        else if (a == "--frames") r.frames = std::atoi(v.c_str());
+        else if (a == "--from") r.first = std::atoi(v.c_str());
+        else if (a == "--quality") r.quality = v;
+        else if (a == "--row") r.rows_sets.push_back(v);
+        else if (a == "--music") r.music = v;
+        else if (a == "--save") r.save_dir = v;
+    }
+    if (r.rows_sets.empty()) r.rows_sets.push_back("");
+    return r;
+}
+
 } // namespace
 
 int main(int argc, char** argv) {
-    int width = 640, height = 360, frames = 6;
-    std::string quality = "high", shaders = TRIBBLES_SHADER_DIR;
-    std::vector<std::string> rows_sets;
-    for (int i = 1; i + 1 < argc; i += 2) {
-        const std::string a = argv[i], v = argv[i + 1];
-        if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &width, &height);
-        else if (a == "--frames") frames = std::atoi(v.c_str());
-        else if (a == "--quality") quality = v;
-        else if (a == "--row") rows_sets.push_back(v);
-    }
-    if (rows_sets.empty()) rows_sets.push_back("");
+    const Args args = parse_args(argc, argv);
+    const int width = args.width, height = args.height, frames = args.frames, first = args.first;
     std::string error;
     PlatformDesc pd;
     pd.width = width;
@@ -101,10 +124,11 @@ int main(int argc, char** argv) {
     if (!platform) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
     DemoWorldDesc wd;
     wd.camera = CameraMode::Flight;
+    wd.music_path = args.music;
     DemoWorld world(wd);
     std::vector<std::unique_ptr<Row>> rows;
-    for (const std::string& sets : rows_sets) {
-        const int status = add_row(sets, quality, shaders, world.room(), &rows, &error);
+    for (const std::string& sets : args.rows_sets) {
+        const int status = add_row(sets, args.quality, args.shaders, world.room(), &rows, &error);
         if (status) return std::fprintf(stderr, "%s\n", error.c_str()), status;
     }
     Tunables setup = Settings().values();
@@ -116,7 +140,8 @@ int main(int argc, char** argv) {
     const InputFrame no_input;
     for (int f = 0; f < frames; ++f) {
         world.update(f == 0 ? 0.0 : dt, no_input, width, height, &view);
-        if (f == 0) // untimed: llvmpipe compiles shader variants at their first draw
+        if (f < first) continue;
+        if (f == first) // untimed: llvmpipe compiles shader variants at their first draw
             for (auto& r : rows) {
                 RenderCounters counters;
                 r->renderer.draw(view, &counters);
@@ -144,6 +169,9 @@ int main(int argc, char** argv) {
             const FrameError e = frame_error(rows[0]->image, r->image, fur, none);
             r->psnr.push_back(e.psnr);
             if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
+            if (args.per_frame) std::printf("frame %d row %d fur_ssim %.4f\n", f, int(&r - &rows[0]), e.fur.ssim);
+            if (!args.save_dir.empty())
+                write_png(args.save_dir + "/row" + std::to_string(&r - &rows[0]) + "_" + std::to_string(f) + ".png", r->image, &error);
         }
     }
     print_table(rows);
