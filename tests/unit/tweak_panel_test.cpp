@@ -105,12 +105,12 @@ TEST_F(DemoTunableView, PresetsAndResetReachEveryTunableEvenSetOnes) {
     v.set(row_of(v, "shadow.pcf"), 5);
     v.set_quality(Quality::Low);
     EXPECT_EQ(s.quality(), Quality::Low);
-    EXPECT_EQ(s.values().fur.shells, 8);
+    EXPECT_EQ(s.values().fur.shells, 12);
     EXPECT_EQ(s.values().shadow.pcf, 1);
-    EXPECT_EQ(v.rows()[std::size_t(row_of(v, "fur.shells"))].preset, 8);
+    EXPECT_EQ(v.rows()[std::size_t(row_of(v, "fur.shells"))].preset, 12);
     v.set(row_of(v, "fur.shells"), 99);
     v.reset_to_preset();
-    EXPECT_EQ(s.values().fur.shells, 8);
+    EXPECT_EQ(s.values().fur.shells, 12);
     EXPECT_TRUE(v.take_pending().renderer);
 }
 
