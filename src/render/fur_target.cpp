@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "gfx/gl_debug.h"
 #include "render/frame_uniforms.h"
 #include "render/scaled_target.h"
 
@@ -89,8 +90,9 @@ bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* sh
     int lw = 0, lh = 0;
     scaled_size(w, h, scale, &lw, &lh);
     make_storage(w, h, lw, lh);
-    while (glGetError() != GL_NO_ERROR) {
-    }
+    // Errors from earlier passes are counted (not swallowed), so the one
+    // checked below is the blit's own.
+    gl::drain_errors("the passes before the fur's reduced target");
     glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer);
     glBindFramebuffer(GL_DRAW_FRAMEBUFFER, scene_depth_fbo_.get());
     glDisable(GL_SCISSOR_TEST);
