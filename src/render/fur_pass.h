@@ -45,7 +45,9 @@ public:
     bool init(const FurPassDesc& desc, std::string* error);
     // Main pass into `target`'s framebuffer, after every opaque surface:
     // culls, sorts, picks shell counts, fills the instance list and draws
-    // the shells blended over what is there, testing depth without writing it.
+    // the fins (fur.fins) and then the shells blended over what is there,
+    // testing depth without writing it; at fur.scale < 1 into a reduced
+    // target composited onto `target` (render/fur_target.h).
     void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
     // Shadow pass with the caster state `target`: shells write depth where
     // their hair coverage exceeds 0.03 (shaders/fur.frag), with at most
