@@ -1,8 +1,9 @@
 // Fur shading beyond Kajiya-Kay (docs/fur.md): a colour per hair, sky light
 // by strand direction, the coat shadowing itself along the light, and light
 // through the tips. Each term is compiled in by a define (render/fur_pass.cpp)
-// and the fur shades as before without it. Included by fur.frag after
-// hair_coverage(), which the marched self-shadow samples.
+// and the fur shades as before without it; fur_shade() at the end puts them
+// together with Kajiya-Kay. Needs fur_hair.glsl (the marched self-shadow
+// samples the coverage) and lighting.glsl.
 
 uniform float u_hair_hue;        // largest hue turn of one hair, radians
 uniform float u_hair_saturation; // largest saturation change of one hair
@@ -13,6 +14,7 @@ uniform float u_optical_depth[9]; // the coat's optical depth above heights 0, 1
 uniform float u_extinction;      // optical depth per unit of height and of -ln(1 - coverage) (the same medium)
 
 const float kLowestCosine = 0.35; // light slanting further runs through no more fur than this
+const float kRootShade = 0.12;    // light reaching the roots, relative to the tips
 
 // A hair's colour from its coat colour: its seeded shade (hair.b, which
 // also sets how pale it is) and its seeded hue turn (hair.a, the tremble
@@ -115,4 +117,32 @@ vec3 fur_rim(vec3 albedo, vec3 n, vec3 v, vec3 l, float h) {
 #else
     return vec3(0.0);
 #endif
+}
+
+// The light leaving the hair at height h (linear colour): coat colour `coat`,
+// its texel `hair` at layout coordinate `uvw`, world surface normal n and
+// strand direction t (unit), at world point `world`, with `shadow` of the
+// light reaching it past other casters.
+vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
+    vec3 l = u_light_direction.xyz;
+    vec3 v = normalize(u_eye.xyz - world);
+    vec3 hv = normalize(l + v);
+
+    // Each hair its own colour (seeded), darker at the root, a little brighter
+    // toward the tip where more light gets in.
+    float occlusion = mix(kRootShade, 1.0, h);
+    vec3 albedo = hair_albedo(coat, hair, h);
+
+    // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
+    // to the light, not on a surface normal.
+    float tl = dot(t, l), th = dot(t, hv);
+    // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
+    // ball under a high sun); real fur scatters some light there anyway.
+    float diffuse = mix(sqrt(max(1.0 - tl * tl, 0.0)), 1.0, 0.4);
+    float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
+    // Hair on the side of the ball away from the light is in the ball's shade.
+    float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
+    float lit = shadow * facing * fur_self_shadow(uvw, hair, h, n, l, occlusion);
+    return albedo * fur_sky(n, t, occlusion) + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
+           + fur_rim(albedo, n, v, l, h) * u_light_color.rgb * shadow;
 }

@@ -23,7 +23,7 @@ struct FinTexture {
 };
 
 // tip_alpha: a hair's opacity at its tip relative to its root (the shells'
-// kTipAlpha in shaders/fur.frag).
+// kTipAlpha in shaders/fur_hair.glsl).
 FinTexture make_fin_texture(const HairLayout& layout, int subdivisions, int height, float tip_alpha);
 
 } // namespace tribbles

@@ -31,16 +31,16 @@ namespace tribbles {
 constexpr int kOpticalDepthSamples = 9; // heights 0, 1/8, .. 1
 
 struct CoatMedium {
-    float tip_alpha = 0.4f;        // coverage at the tips relative to the roots (shaders/fur.frag kTipAlpha)
+    float tip_alpha = 0.4f;        // coverage at the tips relative to the roots (shaders/fur_hair.glsl kTipAlpha)
     float reference_shells = 32;   // the slab one coverage value stands for
     float max_coverage = 0.999f;   // as the shader clamps it
     float light_loss = 0.1f;       // share of the light a hair takes out of the beam
-    float min_variance = 0.0004f;  // a single texel's spread of heights (shaders/fur.frag kMinVariance)
+    float min_variance = 0.0004f;  // a single texel's spread of heights (shaders/fur_hair.glsl kMinVariance)
     int mip_level = 3;             // the hair texture's level the coat is averaged at
 };
 
 // A filtered texel's hair coverage at height h from its moments (mean and
-// mean square of the hair heights under it), as shaders/fur.frag's
+// mean square of the hair heights under it), as shaders/fur_hair.glsl's
 // hair_coverage() computes it at rest.
 float filtered_hair_coverage(float mean, float square, float h, const CoatMedium& medium);
 

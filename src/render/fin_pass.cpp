@@ -11,7 +11,7 @@ namespace {
 constexpr GLuint kHairUnit = 0;     // the hair layout, where render/fur_pass.cpp binds it
 constexpr GLuint kSideViewUnit = 1;
 constexpr int kSideViewHeight = 32; // texels from root to tip
-constexpr float kTipAlpha = 0.4f;   // shaders/fur.frag's
+constexpr float kTipAlpha = 0.4f;   // shaders/fur_hair.glsl's
 // Fins whose edge's surface normal is closer to the view than this cosine
 // are not drawn: only the few rings of edges around a silhouette are.
 constexpr float kSilhouetteCosine = 0.35f;

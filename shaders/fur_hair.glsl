@@ -1,0 +1,32 @@
+// The hair under a point of the coat (fur/hair_layout.h): how far it reaches
+// and how much of it covers the point at a height. Every fur program reads
+// hair through these (shells, fins, the shadow map's casters); the CPU
+// mirror is fur/fur_self_shadow.cpp. Needs frame.glsl (u_time_beat).
+
+const float kBristle = 0.3;        // how much hairs stretch and shrink on a full beat
+const float kTipAlpha = 0.4;       // opacity at the tips relative to the roots
+const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
+
+// Per-hair tremble: on a beat each hair stretches in its own phase (a far,
+// filtered texel's phases average out: the whole coat stretches together).
+float hair_stretch(vec4 hair) {
+    return 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
+}
+
+// The share of hairs under this (filtered) texel that reach height h, from the
+// mean and spread of the hair heights below it: a logistic stand-in for the
+// normal distribution's tail. One texel of a near tribble is one hair with a
+// crisp edge; a far, mipmapped texel is a soft haze of many.
+float hair_coverage(vec4 hair, float h) {
+    float stretch = hair_stretch(hair);
+    float mean = hair.r * stretch;
+    float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
+    return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);
+}
+
+// A shell's opacity: the coverage matched to the reference shell count
+// (exponent: reference shells / shells), times its fade-in when partial.
+float hair_alpha(vec4 hair, float h, float exponent, float fade) {
+    float a = hair_coverage(hair, h);
+    return (1.0 - pow(1.0 - min(a, 0.999), exponent)) * fade;
+}
