@@ -329,6 +329,15 @@ set(BENCH_CHECKS
   "render.fill_rate.fragments_per_second>0;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
 bench_json_test(bench.smoke bench "${BENCH_CHECKS}" "${TEST_OUT}/bench/bench.json"
   "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png'")
+# Scoring a stride of the frames (bench.scored_frames): of 3 frames 2 are
+# scored (0 and 2); the reference and the rows that cost like it draw on those
+# only, every other row on all 3.
+set(SCORED_CHECKS
+  "render.frames=^3$;render.scored_frames=^2$;rows[high].ms_frames=^[^,]+,[^,]+,[^,]+$"
+  "rows[reference].ms_frames=^[^,]+,[^,]+$;rows[self-shadow 32 steps].ms_frames=^[^,]+,[^,]+$"
+  "rows[high].fur_ssim_frames=^[^,]+,[^,]+$;rows[reference].fur_ssim_min=1")
+bench_json_test(bench.scored_frames bench "${SCORED_CHECKS}" "${TEST_OUT}/bench_scored/bench.json"
+  "rm -rf '${TEST_OUT}/bench_scored' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench_scored' --size 96x54 --frames 3 --set bench.scored_frames=2 --set bench.physics=0 --set bench.music=0 >/dev/null")
 cli_test(bench_out_unwritable 1 "cannot create the --out directory /proc/tribbles" --bench --out /proc/tribbles/bench)
 
 # --- the shadow sweep for the benchmark (a program that reports; not a test) --

@@ -51,6 +51,7 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     rd.width = options.size_given ? options.width : kBenchWidth;
     rd.height = options.size_given ? options.height : kBenchHeight;
     rd.frames = options.frames ? int(*options.frames) : kBenchFrames;
+    rd.scored_frames = settings.values().bench.scored_frames;
     rd.seed = options.seed;
     rd.tribbles = options.tribbles;
     rd.music_path = demo_world_desc(options, paths).music_path;
@@ -67,8 +68,9 @@ int run_bench_command(const Options& options, const Settings& settings, const Da
     }
     RenderBenchResult render;
     if (!run_render_bench(rd, &render, &error)) return fail(error);
-    std::printf("render: %s, %dx%d, %d frames over one %.1f s flight\n\n", render.renderer.c_str(), render.width,
-                render.height, render.frames, render.flight_seconds);
+    std::printf("render: %s, %dx%d, %d frames over one %.1f s flight, %d of them scored against the reference\n\n",
+                render.renderer.c_str(), render.width, render.height, render.frames, render.flight_seconds,
+                render.scored_frames);
     std::fputs(render_bench_table(render).c_str(), stdout);
     std::fflush(stdout);
 

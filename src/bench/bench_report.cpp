@@ -156,6 +156,7 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("width", r.width)
         .value("height", r.height)
         .value("frames", r.frames)
+        .value("scored_frames", r.scored_frames)
         .value("flight_seconds", r.flight_seconds)
         .value("timing", "CPU wall time of draw + glFinish per frame");
     if (r.gpu_timed) j.value("gpu_timing", "GL_TIME_ELAPSED per frame, GL_TIMESTAMP between passes (ring of queries)");

@@ -68,7 +68,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
                             t.fur.shells = shells;
                             t.fur.lod = false;
                         },
-                        "high, no LOD, this many shells"});
+                        "high, no LOD, this many shells", shells == 128});
     for (int size : {512, 1024, 4096})
         rows.push_back({"shadow " + std::to_string(size), RowGroup::Sweep, Q::High,
                         [size](T& t) { t.shadow.size = size; }, "high with this shadow map size"});
@@ -85,7 +85,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
     for (int steps : {0, 4, 32})
         rows.push_back({"self-shadow " + (steps ? std::to_string(steps) + " steps" : std::string("off")),
                         RowGroup::Sweep, Q::High, [steps](T& t) { t.fur.self_shadow = steps; },
-                        steps ? "high, self-shadow marched through the hair layout" : "high, fixed root occlusion"});
+                        steps ? "high, self-shadow marched through the hair layout" : "high, fixed root occlusion",
+                        steps > 0});
     rows.push_back({"high, old fur shading", RowGroup::Saving, Q::High,
                     [](T& t) {
                         t.fur.sky = false;

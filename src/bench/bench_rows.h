@@ -21,6 +21,9 @@ struct BenchRowSpec {
     Quality quality;                          // the preset it starts from
     std::function<void(Tunables&)> change;    // then this (none: the preset as it is)
     std::string what;                         // one line for the table
+    // Drawn on the scored frames only (bench/render_bench.h): the rows that
+    // cost like the reference and are there for their error.
+    bool scored_frames_only = false;
 };
 
 std::vector<BenchRowSpec> bench_row_specs();

@@ -96,7 +96,16 @@ std::string frame_png(const RenderBenchDesc& desc, const std::string& row, int f
     return desc.frames_dir + "/" + name + "_" + std::to_string(frame) + ".png";
 }
 
-int perceptual_step(int frames) { return std::max(1, (frames + kPerceptualFrames - 1) / kPerceptualFrames); }
+// Every this many frames is scored against the reference.
+int scoring_step(const RenderBenchDesc& desc) {
+    return std::max(1, (desc.frames + desc.scored_frames - 1) / std::max(desc.scored_frames, 1));
+}
+
+// butteraugli's frames: scored ones, about kPerceptualFrames of them.
+int perceptual_step(const RenderBenchDesc& desc) {
+    const int step = scoring_step(desc), scored = (desc.frames + step - 1) / step;
+    return step * std::max(1, (scored + kPerceptualFrames - 1) / kPerceptualFrames);
+}
 
 // The regions drawn over the reference for a reader to check: fur red,
 // shadow blue, both magenta; elsewhere the reference darkened.
@@ -115,7 +124,7 @@ Image region_picture(const Image& reference, const PixelMask& fur, const PixelMa
 bool save_perceptual_frames(const RenderBenchDesc& desc, const std::vector<std::unique_ptr<Contestant>>& rows,
                             const std::vector<BenchRowSpec>& specs, int f, const PixelMask& fur,
                             const PixelMask& shadow, std::string* error) {
-    if (desc.frames_dir.empty() || f % perceptual_step(desc.frames) != 0) return true;
+    if (desc.frames_dir.empty() || f % perceptual_step(desc) != 0) return true;
     if (!write_png(frame_png(desc, "regions", f), region_picture(rows[0]->image, fur, shadow), error)) return false;
     for (std::size_t i = 0; i < rows.size(); ++i)
         if ((i == 0 || perceptual_row(specs[i])) && !write_png(frame_png(desc, specs[i].name, f), rows[i]->image, error))
@@ -129,7 +138,7 @@ bool score_perceptual(const RenderBenchDesc& desc, std::vector<RowResult>* rows,
     for (RowResult& r : *rows) {
         if (!perceptual_row(r.spec)) continue;
         double sum = 0;
-        for (int f = 0; f < desc.frames; f += perceptual_step(desc.frames)) {
+        for (int f = 0; f < desc.frames; f += perceptual_step(desc)) {
             double score = 0;
             if (!butteraugli_score(frame_png(desc, rows->front().spec.name, f), frame_png(desc, r.spec.name, f),
                                    &score, error))
@@ -212,7 +221,8 @@ bool make_extras(const std::vector<BenchRowSpec>& specs, const RenderBenchDesc& 
 }
 
 // The row's result: its timings and counts (its errors are added by the caller).
-RowResult finish_row(const BenchRowSpec& spec, const Contestant& c, int frames) {
+RowResult finish_row(const BenchRowSpec& spec, const Contestant& c) {
+    const double frames = double(std::max<std::size_t>(c.ms.size(), 1)); // the frames it drew
     RowResult r;
     r.spec = spec;
     r.changed = tunable_differences(c.preset, c.tunables);
@@ -242,6 +252,7 @@ struct Field {
     std::vector<std::unique_ptr<Contestant>> rows; // rows[0] is the reference
     Extras extras;
     std::vector<Contestant*> order;  // turns, rotated each frame
+    std::vector<bool> scored_only;   // ... whether it draws on scored frames only
     std::vector<ErrorSeries> errors; // one per row
 };
 
@@ -256,10 +267,14 @@ bool make_field(const RenderBenchDesc& desc, const Room& room, Field* x, std::st
     // The shadow-term reference draws with the reference's own map, right
     // after it (its turn is the reference's).
     x->extras.shade.renderer.borrow_shadow_map(&x->rows[0]->renderer);
-    for (auto& r : x->rows) x->order.push_back(r.get());
+    for (std::size_t i = 0; i < x->rows.size(); ++i) {
+        x->order.push_back(x->rows[i].get());
+        x->scored_only.push_back(i == 0 || x->specs[i].scored_frames_only);
+    }
     for (auto& p : x->extras.passes) x->order.push_back(p.get());
     Extras& e = x->extras;
     x->order.insert(x->order.end(), {&e.cache_on, &e.cache_off, &e.static_on, &e.static_off});
+    x->scored_only.resize(x->order.size(), false);
     x->errors.resize(x->rows.size());
     return true;
 }
@@ -277,24 +292,28 @@ bool draw_frames(const RenderBenchDesc& desc, DemoWorld& world, Platform& platfo
         if (f == 0) still = view;
         casters_move = view;
         hold_camera_and_light(still, &casters_move);
+        const bool scored = f % scoring_step(desc) == 0;
         for (std::size_t k = 0; k < x.order.size(); ++k) {
-            Contestant& c = *x.order[(k + std::size_t(f)) % x.order.size()];
+            const std::size_t turn = (k + std::size_t(f)) % x.order.size();
+            Contestant& c = *x.order[turn];
             const bool still_frame = &c == &e.cache_on || &c == &e.cache_off;
             const bool held = &c == &e.static_on || &c == &e.static_off;
             if ((still_frame || held) && f % kCacheFrameEvery != 0) continue;
+            if (x.scored_only[turn] && !scored) continue;
             draw_timed(c, still_frame ? still : held ? casters_move : view, platform,
-                       !still_frame && !held && !c.overlay);
+                       scored && !still_frame && !held && !c.overlay);
             if (&c != &reference) continue;
             c.renderer.read_coverage(desc.width, desc.height, &covered.on);
             draw_timed(shade, view, platform, true);
         }
+        if (desc.progress) desc.progress(f + 1, desc.frames);
+        if (!scored) continue;
         // Every row against the reference, the reference too (exact: computed, not assumed).
         const PixelMask fur = dilate(covered, kFurMaskDilation);
         const PixelMask shadow = shadow_region(shade.image, kShadowTermBelow);
         for (std::size_t i = 0; i < x.rows.size(); ++i)
             x.errors[i].add(frame_error(reference.image, x.rows[i]->image, fur, shadow));
         if (!save_perceptual_frames(desc, x.rows, x.specs, f, fur, shadow, error)) return false;
-        if (desc.progress) desc.progress(f + 1, desc.frames);
     }
     return true;
 }
@@ -303,7 +322,7 @@ bool draw_frames(const RenderBenchDesc& desc, DemoWorld& world, Platform& platfo
 bool collect_results(const RenderBenchDesc& desc, const Field& x, RenderBenchResult* out, std::string* error) {
     out->rows.clear();
     for (std::size_t i = 0; i < x.rows.size(); ++i) {
-        RowResult r = finish_row(x.specs[i], *x.rows[i], desc.frames);
+        RowResult r = finish_row(x.specs[i], *x.rows[i]);
         r.error = x.errors[i];
         r.err = summarize_errors(x.errors[i]);
         out->rows.push_back(std::move(r));
@@ -368,6 +387,7 @@ bool run_render_bench(const RenderBenchDesc& desc, RenderBenchResult* out, std::
     out->width = desc.width;
     out->height = desc.height;
     out->frames = desc.frames;
+    out->scored_frames = (desc.frames + scoring_step(desc) - 1) / scoring_step(desc);
     out->flight_seconds = FlightCamera(world.room()).eye.period();
     out->fill_rate = FillRate{};
     // The limit in the same process, before and after: the machine's load

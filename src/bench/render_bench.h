@@ -6,7 +6,8 @@
 // tribbles, and at every frame the rows take turns in a rotating order, so
 // the machine's noise falls on all of them alike. Each frame is timed as
 // draw + glFinish on the CPU (GPU time too where timer queries work), and
-// compared with the reference row's image of the same frame (PSNR, SSIM).
+// compared with the reference row's image of the same frame (PSNR, SSIM)
+// on up to bench.scored_frames of the frames.
 // Also measured: the fill rate (bench/fill_rate.h) before and after the
 // frames, where each preset's time goes pass by pass, and what the shadow
 // cache saves on a still frame (in the flight the light always moves).
@@ -27,6 +28,11 @@ namespace tribbles {
 struct RenderBenchDesc {
     int width = 640, height = 360;
     int frames = 120;                      // spread over one flight loop
+    // At most this many frames, evenly spread, are scored: the reference
+    // draws only on them (at 720p it costs as much as all the other rows
+    // together), and so do the rows marked `scored_frames_only`; every other
+    // row is timed on every frame.
+    int scored_frames = BenchTunables{}.scored_frames;
     std::uint64_t seed = 1;
     int tribbles = 24;
     std::string music_path;                // beat source; empty: silent
@@ -83,6 +89,7 @@ struct StaticCacheResult {
 struct RenderBenchResult {
     std::string renderer;           // GL_RENDERER
     int width = 0, height = 0, frames = 0;
+    int scored_frames = 0;          // of the frames, those scored against the reference
     double flight_seconds = 0;
     std::vector<RowResult> rows;    // rows[0] is the reference
     FillRate fill_rate;             // measured before and after the frames

@@ -16,6 +16,8 @@ TunableTable<BenchTunables> bench_tunable_table() {
          "--bench also runs the physics benchmark (step cost, time-step error): about a minute"},
         {&T::music,   "bench.music",   0, 1, {1, 1, 1},
          "--bench also runs the music benchmark (beat accuracy, analysis time): about a minute"},
+        {&T::scored_frames, "bench.scored_frames", 1, 100000, {20, 20, 20},
+         "--bench scores at most this many of its frames, evenly spread, against the reference (the rest are timed only)"},
     };
 }
 

@@ -30,6 +30,7 @@ namespace tribbles {
 struct BenchTunables {
     bool physics = true; // bench.physics: the physics benchmark, about a minute
     bool music = true;   // bench.music: the music benchmark, about a minute
+    int scored_frames = 20; // bench.scored_frames: frames scored against the reference (bench/render_bench.h)
 };
 TunableTable<BenchTunables> bench_tunable_table();
 
