@@ -4,6 +4,7 @@
 
 #include "audio/analysis/beat_analyzer.h"
 #include "audio/beat_cache.h"
+#include "audio/decode_ahead.h"
 #include "audio/vorbis_reader.h"
 
 namespace tribbles::audio {
@@ -29,8 +30,7 @@ bool analyze_reader(VorbisReader& reader, const std::string& cache_dir, BeatTrac
     }
     const std::string& path = reader.path();
     BeatAnalyzer analyzer(reader.sample_rate(), reader.channels());
-    float** block = nullptr;
-    while (const int n = reader.read_planar(&block)) analyzer.push_planar(block, n);
+    decode_ahead(reader, [&](const float* const* block, int n) { analyzer.push_planar(block, n); });
     if (!reader.error().empty()) {
         *error = reader.error();
         return false;

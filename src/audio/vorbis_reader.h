@@ -1,30 +1,29 @@
-// Streaming Ogg Vorbis decoding with stb_vorbis, behind the guard
-// (ogg/ogg_guard.h): only files whose pages and headers passed it are handed
-// to the decoder, mapped into memory. Memory is the decoder's state (a few
-// hundred KiB), one decoded block and about 1 MiB of the file's pages
-// (page cache, not heap), whatever the track's length: nothing is decoded
-// whole.
+// Streaming Ogg Vorbis decoding behind the guard (ogg/ogg_guard.h): only
+// files whose pages and headers passed it are handed to a decoder
+// (decode/vorbis_decoder.h: libavcodec where the build has FFmpeg, else
+// stb_vorbis), which reads the same open file through stdio. Memory is the
+// decoder's state (a few hundred KiB), one decoded block and one Ogg page,
+// whatever the track's length: nothing is decoded whole.
 #pragma once
 #include <cstddef>
 #include <cstdint>
-#include <cstdio>
+#include <memory>
 #include <string>
 
+#include "audio/decode/vorbis_decoder.h"
 #include "audio/ogg/ogg_guard.h"
-
-struct stb_vorbis;
 
 namespace tribbles::audio {
 
 class VorbisReader {
 public:
-    VorbisReader() = default;
+    VorbisReader();
     ~VorbisReader();
     VorbisReader(const VorbisReader&) = delete;
     VorbisReader& operator=(const VorbisReader&) = delete;
 
     // Checks and opens the file; false with one line in *error.
-    bool open(const std::string& path, std::string* error);
+    bool open(const std::string& path, std::string* error, VorbisDecoderKind kind = VorbisDecoderKind::fastest);
     void close();
     bool is_open() const { return decoder_ != nullptr; }
 
@@ -32,31 +31,28 @@ public:
     int sample_rate() const { return info_.stream.sample_rate; }
     const OggFileInfo& info() const { return info_; }
     const std::string& path() const { return path_; }
+    const char* decoder_name() const { return decoder_ ? decoder_->name() : ""; }
 
     // The next decoded block, planar: *channels[c][i] for i < the returned
     // frame count, valid until the next call. 0 at the end of the track or
     // on a decoding error (error() then says which).
     int read_planar(float*** channels);
-    // Interleaved 16-bit frames for `out_channels` (1 or 2: stb_vorbis
-    // mixes the file's channels down or up). Returns frames written.
+    // Interleaved 16-bit frames for `out_channels` (1 or 2: the file's
+    // channels are mixed down or up, decode/pcm_s16.h). Returns frames
+    // written. Not to be mixed with read_planar between rewinds.
     int read_s16(std::int16_t* out, int out_channels, int max_frames);
     // Back to the first sample (for looping).
     bool rewind();
 
     // Non-empty after the decoder reported damage (not at a clean end).
-    const std::string& error() const { return error_; }
+    const std::string& error() const;
 
 private:
-    void note_error();
-    void* map_file(std::FILE* file);
-    void release_read_pages();
-
-    stb_vorbis* decoder_ = nullptr;
-    void* mapped_ = nullptr; // the file, mapped read-only (null: decoded through a FILE)
-    std::size_t mapped_size_ = 0;
-    std::size_t released_ = 0; // the mapping's pages before this offset were given back
+    std::unique_ptr<VorbisDecoder> decoder_;
+    float** pending_ = nullptr; // read_s16: the block being handed out
+    int pending_frames_ = 0, pending_at_ = 0;
     OggFileInfo info_;
-    std::string path_, error_;
+    std::string path_;
 };
 
 } // namespace tribbles::audio
