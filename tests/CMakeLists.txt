@@ -30,6 +30,7 @@ add_executable(tribbles_unit_tests
   unit/region_error_test.cpp
   unit/beat_metrics_test.cpp
   unit/ogg_guard_test.cpp
+  unit/vorbis_decode_test.cpp
   unit/music_test.cpp
   tools/ogg_craft.cpp
   unit/physics_parts_test.cpp

@@ -1,8 +1,9 @@
 // libFuzzer target: an OGG file from outside, through the header guard,
-// stb_vorbis and the beat analysis, exactly as `--beats` and the demo read
-// it. Debian's stb_vorbis is unpatched for CVE-2023-45675..45682, so this
-// runs the guard and the decoder together: whatever the guard lets through
-// must decode without a crash, a hang or undefined behaviour.
+// the decoder and the beat analysis, exactly as `--beats` and the demo read
+// it, then once more through stb_vorbis (the decoder of builds without
+// FFmpeg). Debian's stb_vorbis is unpatched for CVE-2023-45675..45682, so
+// this runs the guard and the decoders together: whatever the guard lets
+// through must decode without a crash, a hang or undefined behaviour.
 #include <sys/mman.h>
 #include <unistd.h>
 
@@ -14,6 +15,7 @@
 
 #include "audio/ogg/ogg_guard.h"
 #include "audio/track_analysis.h"
+#include "audio/vorbis_reader.h"
 
 namespace {
 
@@ -50,5 +52,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (!tribbles::audio::analyze_file(path, &track, &report, &error) &&
         (error.empty() || error.find('\n') != std::string::npos))
         __builtin_trap(); // a refusal is one clear line
+    tribbles::audio::VorbisReader reader;
+    if (reader.open(path, &error, tribbles::audio::VorbisDecoderKind::stb_vorbis)) {
+        float** block = nullptr;
+        while (reader.read_planar(&block) > 0) {
+        }
+    }
     return 0;
 }

@@ -280,7 +280,7 @@ TEST(VorbisHeaders, RefusesHugeCodebooks) {
     EXPECT_NE(error.find("over-specified"), std::string::npos) << error;
 }
 
-// Whatever the guard lets through, stb_vorbis decodes without crashing
+// Whatever the guard lets through, the decoders decode without crashing
 // (the fuzz half), and everything else is refused with one line.
 TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
     const OggParts base = split(original());
@@ -293,21 +293,24 @@ TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
         for (int e = 0; e < edits; ++e) (*packet)[7 + rng.below(std::uint32_t(packet->size() - 7))] ^= std::uint8_t(1u << rng.below(8));
         const std::string path = temp_path("mutated.ogg");
         ASSERT_TRUE(write_bytes(path, assemble(parts, 20)));
-        VorbisReader reader;
-        std::string error;
-        if (!reader.open(path, &error)) {
-            ++refused;
-            EXPECT_EQ(error.find('\n'), std::string::npos);
-            continue;
+        // Both decoders: libavcodec (where the build has FFmpeg) and stb_vorbis.
+        for (VorbisDecoderKind kind : {VorbisDecoderKind::fastest, VorbisDecoderKind::stb_vorbis}) {
+            VorbisReader reader;
+            std::string error;
+            if (!reader.open(path, &error, kind)) {
+                ++refused;
+                EXPECT_EQ(error.find('\n'), std::string::npos);
+                continue;
+            }
+            ++accepted;
+            float** block = nullptr;
+            std::int64_t frames = 0;
+            while (const int n = reader.read_planar(&block)) {
+                frames += n;
+                ASSERT_LT(frames, 44100 * 60) << "decoding does not end";
+            }
+            decoded += frames > 0;
         }
-        ++accepted;
-        float** block = nullptr;
-        std::int64_t frames = 0;
-        while (const int n = reader.read_planar(&block)) {
-            frames += n;
-            ASSERT_LT(frames, 44100 * 60) << "decoding does not end";
-        }
-        decoded += frames > 0;
     }
     std::printf("  mutated headers: %d refused, %d accepted (%d gave samples)\n", refused, accepted, decoded);
     // Both halves must run: a guard that refused everything would leave the
