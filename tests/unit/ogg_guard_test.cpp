@@ -55,6 +55,28 @@ Bytes short_track(const OggParts& parts) { return assemble(parts, 30); }
 
 } // namespace
 
+// The table-sliced CRC against its definition, one bit at a time, for
+// every length and alignment around the 8-byte steps, chained or not.
+TEST(OggGuard, CrcIsTheOggPolynomialBitByBit) {
+    auto bitwise = [](std::uint32_t crc, const std::uint8_t* p, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            crc ^= std::uint32_t(p[i]) << 24;
+            for (int k = 0; k < 8; ++k) crc = (crc << 1) ^ ((crc & 0x80000000u) ? 0x04c11db7u : 0u);
+        }
+        return crc;
+    };
+    Rng rng(7);
+    std::vector<std::uint8_t> bytes(80);
+    for (auto& b : bytes) b = std::uint8_t(rng.below(256));
+    for (std::size_t at = 0; at < 8; ++at)
+        for (std::size_t n = 0; at + n <= bytes.size(); ++n) {
+            ASSERT_EQ(ogg_crc(0, bytes.data() + at, n), bitwise(0, bytes.data() + at, n)) << at << " " << n;
+            ASSERT_EQ(ogg_crc(0x1234567u, bytes.data() + at, n), bitwise(0x1234567u, bytes.data() + at, n));
+        }
+    const std::uint8_t ogg[4] = {'O', 'g', 'g', 'S'};
+    EXPECT_EQ(ogg_crc(0, ogg, 4), bitwise(0, ogg, 4));
+}
+
 TEST(OggGuard, AcceptsTheDefaultTrack) {
     OggFileInfo info;
     std::string error;
