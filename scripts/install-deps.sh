@@ -7,7 +7,7 @@ packages=(build-essential cmake pkg-config libimgui-dev
           libglfw3-dev libglew-dev libglm-dev libbullet-dev libopenal-dev libstb-dev libosmesa6-dev libgtest-dev
           libegl-dev libegl-mesa0  # --headless=egl: the EGL loader and Mesa's EGL driver
           libvorbis-dev   # libvorbisenc: the music generator and benchmark (tools/)
-          libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev)  # --record FILE.mp4
+          libavformat-dev libavcodec-dev libswscale-dev libswresample-dev libavutil-dev)  # --record FILE.mp4; libavcodec decodes the music
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev
              ffmpeg  # ffprobe and framemd5: the recording tests read the videos back

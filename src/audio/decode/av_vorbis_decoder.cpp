@@ -43,6 +43,7 @@ public:
         : file_(file), packets_(file, info, path), path_(path), channels_(info.stream.channels),
           last_frame_(info.last_granule) {}
     ~AvVorbisDecoder() override {
+        av_packet_free(&packet_);
         av_frame_free(&frame_);
         avcodec_free_context(&codec_);
         std::fclose(file_);
@@ -68,6 +69,7 @@ private:
     std::int64_t frames_ = 0; // frames given out
     AVCodecContext* codec_ = nullptr;
     AVFrame* frame_ = nullptr;
+    AVPacket* packet_ = nullptr; // points into the packet reader's bytes
     std::vector<float*> planes_;
     bool drained_ = false;
 };
@@ -89,7 +91,8 @@ bool AvVorbisDecoder::open(std::string* error) {
     const AVCodec* vorbis = avcodec_find_decoder(AV_CODEC_ID_VORBIS);
     codec_ = vorbis ? avcodec_alloc_context3(vorbis) : nullptr;
     frame_ = av_frame_alloc();
-    if (!codec_ || !frame_) {
+    packet_ = av_packet_alloc();
+    if (!codec_ || !frame_ || !packet_) {
         *error = path_ + ": FFmpeg has no Vorbis decoder";
         return false;
     }
@@ -128,18 +131,17 @@ int AvVorbisDecoder::next_block(float*** channels) {
         if (drained_) return 0;
         const std::uint8_t* data = nullptr;
         std::size_t size = 0;
-        AVPacket packet{};
         if (packets_.next(&data, &size)) {
             if (size == 0) continue; // an empty packet holds no audio (and would mean the end to FFmpeg)
-            packet.data = const_cast<std::uint8_t*>(data); // copied, padded, by avcodec_send_packet
-            packet.size = int(size);
+            packet_->data = const_cast<std::uint8_t*>(data); // not owned: copied, padded, by avcodec_send_packet
+            packet_->size = int(size);
         } else if (!packets_.error().empty()) {
             error_ = packets_.error();
             return 0;
         } else {
             drained_ = true;
         }
-        const int sent = avcodec_send_packet(codec_, drained_ ? nullptr : &packet);
+        const int sent = avcodec_send_packet(codec_, drained_ ? nullptr : packet_);
         if (sent < 0 && sent != AVERROR_EOF) return damaged(sent);
     }
 }
