@@ -1,6 +1,6 @@
 // Decoding on a second thread while this one analyses: the reader's blocks
-// are copied into a few fixed chunks (kChunks x kChunkFrames x channels
-// floats: ~256 KiB for stereo, whatever the track's length) that the
+// are copied into a ring of fixed chunks (8 x 8192 frames: 512 KiB for
+// stereo, whatever the track's length) that the
 // calling thread hands to `sink` in order. The sink sees exactly the
 // samples, in exactly the blocks' order, that reading the reader here
 // would give (chunk edges are not block edges: the sink must not care).

@@ -182,3 +182,24 @@ TEST(VorbisReader, AFileCutShortWhileDecodedIsAnErrorNotACrash) {
         EXPECT_NE(error.find("truncated"), std::string::npos) << error;
     }
 }
+
+// A byte changed in place after the guard passed the file: libavcodec's
+// packet reader checks every page again and stops there (stb_vorbis, which
+// checks no page CRC, would decode the changed bytes).
+TEST(VorbisReader, APageChangedAfterTheGuardIsAnError) {
+    const Bytes whole = read_bytes(kTrack);
+    const std::string path = temp_path("changed_while_read.ogg");
+    ASSERT_TRUE(write_bytes(path, whole));
+    VorbisReader reader;
+    std::string error;
+    ASSERT_TRUE(reader.open(path, &error)) << error;
+    if (std::string(reader.decoder_name()) != "libavcodec") GTEST_SKIP() << "built without FFmpeg";
+    Bytes changed = whole;
+    changed[changed.size() / 2] ^= 0x40;
+    ASSERT_TRUE(write_bytes(path, changed)); // same size, same inode: rewritten in place
+    float** block = nullptr;
+    std::int64_t frames = 0;
+    while (const int n = reader.read_planar(&block)) frames += n;
+    EXPECT_LT(frames, reader.info().last_granule * 3 / 4);
+    EXPECT_NE(reader.error().find("changed while being read: bad page checksum"), std::string::npos) << reader.error();
+}
