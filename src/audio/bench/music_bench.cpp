@@ -3,6 +3,8 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <ctime>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -25,6 +27,12 @@ namespace {
 using Clock = std::chrono::steady_clock;
 
 double seconds_since(Clock::time_point t) { return std::chrono::duration<double>(Clock::now() - t).count(); }
+
+double process_cpu_seconds() {
+    timespec t{};
+    ::clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
+}
 
 // Renders a track into memory (the synthesis is not what is timed).
 std::vector<float> render(synth::TrackSynth& s) {
@@ -173,13 +181,16 @@ MusicBenchResult run_music_bench(const MusicBenchDesc& desc) {
         std::int64_t frames = 0;
         while (const int n = reader.read_planar(&block)) frames += n;
         f.decode_s = seconds_since(start);
+        f.decoder = reader.decoder_name();
         f.audio_s = double(frames) / reader.sample_rate();
         f.whole_mib = double(frames) * reader.channels() * sizeof(float) / (1024.0 * 1024.0);
         BeatTrack track;
         AnalysisReport report;
         start = Clock::now();
+        const double cpu_start = process_cpu_seconds();
         if (analyze_file(path, &track, &report, &error)) {
             f.total_s = seconds_since(start);
+            f.total_cpu_s = process_cpu_seconds() - cpu_start;
             f.beats = int(track.beats.size());
             f.bpm = track.bpm;
         }
@@ -212,6 +223,8 @@ void write_music_bench_json(JsonWriter& j, const MusicBenchResult& r) {
         j.value("decode_ms_per_minute", 1000.0 * f.decode_s / (f.audio_s / 60.0));
         j.value("total_ms_per_minute", 1000.0 * f.total_s / (f.audio_s / 60.0));
         j.value("times_real_time", f.total_s > 0 ? f.audio_s / f.total_s : 0.0);
+        j.value("decoder", f.decoder).value("total_cpu_ms_per_minute", 1000.0 * f.total_cpu_s / (f.audio_s / 60.0));
+        j.value("times_real_time_cpu", f.total_cpu_s > 0 ? f.audio_s / f.total_cpu_s : 0.0);
         j.value("peak_analysis_mib", f.peak_mib).value("decoded_whole_mib", f.whole_mib);
         j.end_object();
     }
@@ -220,7 +233,7 @@ void write_music_bench_json(JsonWriter& j, const MusicBenchResult& r) {
 
 std::string music_bench_table(const MusicBenchResult& r) {
     std::ostringstream o;
-    char line[256];
+    char line[512];
     std::snprintf(line, sizeof line, "%-20s %8s %8s %6s %6s %6s %9s%s\n", "track", "true BPM", "found", "F", "P", "R",
                   "ms/min", r.aubio_mean_f >= 0 ? "  aubio F" : "");
     o << line;
@@ -249,11 +262,12 @@ std::string music_bench_table(const MusicBenchResult& r) {
     }
     for (const BenchFile& f : r.files) {
         std::snprintf(line, sizeof line,
-                      "%s: %.0f s, %d beats at %.1f BPM; decode %.0f ms/min, decode+analysis %.0f ms/min (%.0fx real "
-                      "time); peak memory of analysis %.1f MiB (decoded whole: %.0f MiB)\n",
-                      f.path.c_str(), f.audio_s, f.beats, f.bpm, 1000.0 * f.decode_s / (f.audio_s / 60.0),
-                      1000.0 * f.total_s / (f.audio_s / 60.0), f.total_s > 0 ? f.audio_s / f.total_s : 0.0, f.peak_mib,
-                      f.whole_mib);
+                      "%s: %.0f s, %d beats at %.1f BPM; decode (%s) %.0f ms/min, decode+analysis %.0f ms/min (%.0fx real "
+                      "time; CPU %.0f ms/min, %.0fx); peak memory of analysis %.1f MiB (decoded whole: %.0f MiB)\n",
+                      f.path.c_str(), f.audio_s, f.beats, f.bpm, f.decoder.c_str(), 1000.0 * f.decode_s / (f.audio_s / 60.0),
+                      1000.0 * f.total_s / (f.audio_s / 60.0), f.total_s > 0 ? f.audio_s / f.total_s : 0.0,
+                      1000.0 * f.total_cpu_s / (f.audio_s / 60.0), f.total_cpu_s > 0 ? f.audio_s / f.total_cpu_s : 0.0,
+                      f.peak_mib, f.whole_mib);
         o << line;
     }
     return o.str();

@@ -31,6 +31,8 @@ struct BenchTrack {
 struct BenchFile {
     std::string path;
     double audio_s = 0, decode_s = 0, total_s = 0; // decode only; decode + analysis
+    double total_cpu_s = 0;                         // CPU time of decode + analysis, all threads: load does not inflate it
+    std::string decoder;                            // libavcodec or stb_vorbis
     double peak_mib = -1;                           // analysis high-water RSS above the start; -1: not measured
     double whole_mib = 0;                           // what decoding it whole as float would take
     int beats = 0;
