@@ -30,11 +30,8 @@ bool analyze_reader(VorbisReader& reader, const std::string& cache_dir, BeatTrac
     }
     const std::string& path = reader.path();
     BeatAnalyzer analyzer(reader.sample_rate(), reader.channels());
-    decode_ahead(reader, [&](const float* const* block, int n) { analyzer.push_planar(block, n); });
-    if (!reader.error().empty()) {
-        *error = reader.error();
+    if (!decode_ahead(reader, [&](const float* const* block, int n) { analyzer.push_planar(block, n); }, error))
         return false;
-    }
     if (analyzer.frames() == 0) {
         *error = path + ": holds no audio";
         return false;

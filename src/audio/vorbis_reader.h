@@ -41,8 +41,14 @@ public:
     // channels are mixed down or up, decode/pcm_s16.h). Returns frames
     // written. Not to be mixed with read_planar between rewinds.
     int read_s16(std::int16_t* out, int out_channels, int max_frames);
-    // Back to the first sample (for looping).
+    // Back to the first sample (for looping), and no longer by segments.
     bool rewind();
+    // Decoding by segments (decode/vorbis_decoder.h): false where the
+    // decoder cannot.
+    bool decode_segments(int index, int count, int packets) {
+        return decoder_ && decoder_->decode_segments(index, count, packets);
+    }
+    int segment() const { return decoder_ ? decoder_->segment() : 0; }
 
     // Non-empty after the decoder reported damage (not at a clean end).
     const std::string& error() const;

@@ -42,15 +42,17 @@ struct Samples {
     }
 };
 
-Samples decode_with(VorbisDecoderKind kind, bool ahead, std::string* decoder = nullptr) {
+// threads 0: decoded here; 1 or 2: ahead on that many threads.
+Samples decode_with(VorbisDecoderKind kind, int threads, int segment_packets = kSegmentPackets,
+                    std::string* decoder = nullptr) {
     VorbisReader reader;
     std::string error;
     EXPECT_TRUE(reader.open(kTrack, &error, kind)) << error;
     if (decoder) *decoder = reader.decoder_name();
     Samples s;
     const PlanarSink sink = [&](const float* const* ch, int n) { s.add(ch, n, reader.channels()); };
-    ahead ? decode_ahead(reader, sink) : decode_here(reader, sink);
-    EXPECT_EQ(reader.error(), "");
+    const bool ok = threads == 0 ? decode_here(reader, sink, &error) : decode_ahead(reader, sink, &error, threads, segment_packets);
+    EXPECT_TRUE(ok) << error;
     EXPECT_EQ(s.frames, reader.info().last_granule) << "every frame up to the end page's granule";
     return s;
 }
@@ -59,8 +61,8 @@ Samples decode_with(VorbisDecoderKind kind, bool ahead, std::string* decoder = n
 
 TEST(VorbisDecoders, GiveTheSameFramesAndSamples) {
     std::string fast_name, stb_name;
-    const Samples fast = decode_with(VorbisDecoderKind::fastest, false, &fast_name);
-    const Samples stb = decode_with(VorbisDecoderKind::stb_vorbis, false, &stb_name);
+    const Samples fast = decode_with(VorbisDecoderKind::fastest, 0, kSegmentPackets, &fast_name);
+    const Samples stb = decode_with(VorbisDecoderKind::stb_vorbis, 0, kSegmentPackets, &stb_name);
     EXPECT_EQ(stb_name, "stb_vorbis");
     ASSERT_EQ(fast.interleaved.size(), stb.interleaved.size());
     double max_diff = 0, sum2 = 0;
@@ -74,11 +76,21 @@ TEST(VorbisDecoders, GiveTheSameFramesAndSamples) {
     EXPECT_GT(sum2, 0.0);
 }
 
+// One decoding thread, or two taking every other segment, each begun one
+// packet early: the seams are exact (segments of 3 packets: ~1400 seams).
 TEST(DecodeAhead, GivesExactlyTheSamplesDecodedHere) {
-    const Samples here = decode_with(VorbisDecoderKind::fastest, false);
-    const Samples ahead = decode_with(VorbisDecoderKind::fastest, true);
-    ASSERT_EQ(here.frames, ahead.frames);
-    EXPECT_TRUE(here.interleaved == ahead.interleaved) << "bit for bit, in the same order";
+    for (VorbisDecoderKind kind : {VorbisDecoderKind::fastest, VorbisDecoderKind::stb_vorbis}) {
+        const Samples here = decode_with(kind, 0);
+        const bool segments = kind == VorbisDecoderKind::fastest; // stb_vorbis decodes on one thread
+        for (int threads : {1, 2})
+            for (int segment_packets : {kSegmentPackets, 3, 1}) {
+                if (!segments && segment_packets != kSegmentPackets) continue;
+                const Samples ahead = decode_with(kind, threads, segment_packets);
+                ASSERT_EQ(here.frames, ahead.frames) << threads << " threads, segments of " << segment_packets;
+                EXPECT_TRUE(here.interleaved == ahead.interleaved)
+                    << "bit for bit, in the same order: " << threads << " threads, segments of " << segment_packets;
+            }
+    }
 }
 
 TEST(DecodeAhead, TheAnalysisFindsTheBeatsOfDecodingHere) {
@@ -86,7 +98,7 @@ TEST(DecodeAhead, TheAnalysisFindsTheBeatsOfDecodingHere) {
     std::string error;
     ASSERT_TRUE(reader.open(kTrack, &error)) << error;
     BeatAnalyzer analyzer(reader.sample_rate(), reader.channels());
-    decode_here(reader, [&](const float* const* ch, int n) { analyzer.push_planar(ch, n); });
+    ASSERT_TRUE(decode_here(reader, [&](const float* const* ch, int n) { analyzer.push_planar(ch, n); }, &error));
     const BeatTrack here = analyzer.finish();
     BeatTrack ahead;
     AnalysisReport report;

@@ -52,10 +52,13 @@ public:
     bool open(std::string* error);
     int next_block(float*** channels) override;
     bool restart() override;
+    bool decode_segments(int index, int count, int packets) override;
+    int segment() const override { return segment_; }
     const char* name() const override { return "libavcodec"; }
 
 private:
     bool skip_headers();
+    int take(std::int64_t index, const std::uint8_t* data, std::size_t size);
     int damaged(int code) { // 0 for next_block
         if (error_.empty()) error_ = path_ + ": damaged audio data (libavcodec: " + av_message(code) + ")";
         return 0;
@@ -72,6 +75,12 @@ private:
     AVPacket* packet_ = nullptr; // points into the packet reader's bytes
     std::vector<float*> planes_;
     bool drained_ = false;
+    // By segments (segment_packets_ > 0): which, the audio packets read so
+    // far, the segment of the packets sent, the last packet skipped.
+    int share_index_ = 0, share_count_ = 1, segment_packets_ = 0;
+    std::int64_t audio_packets_ = 0;
+    int segment_ = 0;
+    std::vector<std::uint8_t> skipped_;
 };
 
 bool AvVorbisDecoder::open(std::string* error) {
@@ -119,7 +128,7 @@ int AvVorbisDecoder::next_block(float*** channels) {
         if (got == 0) {
             // The last block stops at the end page's granule position.
             std::int64_t n = frame_->nb_samples;
-            if (last_frame_ >= 0) n = std::min(n, last_frame_ - frames_);
+            if (last_frame_ >= 0 && segment_packets_ == 0) n = std::min(n, last_frame_ - frames_);
             if (n <= 0) continue;
             for (int c = 0; c < channels_; ++c) planes_[std::size_t(c)] = reinterpret_cast<float*>(frame_->extended_data[c]);
             *channels = planes_.data();
@@ -132,7 +141,13 @@ int AvVorbisDecoder::next_block(float*** channels) {
         const std::uint8_t* data = nullptr;
         std::size_t size = 0;
         if (packets_.next(&data, &size)) {
+            const std::int64_t index = audio_packets_++;
             if (size == 0) continue; // an empty packet holds no audio (and would mean the end to FFmpeg)
+            if (segment_packets_ > 0) {
+                const int taken = take(index, data, size);
+                if (taken < 0) return 0;
+                if (taken == 0) continue;
+            }
             packet_->data = const_cast<std::uint8_t*>(data); // not owned: copied, padded, by avcodec_send_packet
             packet_->size = int(size);
         } else if (!packets_.error().empty()) {
@@ -144,6 +159,42 @@ int AvVorbisDecoder::next_block(float*** channels) {
         const int sent = avcodec_send_packet(codec_, drained_ ? nullptr : packet_);
         if (sent < 0 && sent != AVERROR_EOF) return damaged(sent);
     }
+}
+
+// By segments: 1 to send the packet, 0 to skip it, -1 on an error. The
+// first packet of each of our segments after others' is preceded by the
+// last packet skipped, decoded after a flush only for its overlap (FFmpeg
+// gives no samples for the first packet after a flush; any are dropped).
+int AvVorbisDecoder::take(std::int64_t index, const std::uint8_t* data, std::size_t size) {
+    const int segment = int(index / segment_packets_);
+    if (segment % share_count_ != share_index_) {
+        skipped_.assign(data, data + size);
+        return 0;
+    }
+    if (segment != segment_ && !skipped_.empty()) {
+        avcodec_flush_buffers(codec_);
+        packet_->data = skipped_.data();
+        packet_->size = int(skipped_.size());
+        const int sent = avcodec_send_packet(codec_, packet_);
+        if (sent < 0) {
+            damaged(sent);
+            return -1;
+        }
+        while (avcodec_receive_frame(codec_, frame_) == 0) {
+        }
+        skipped_.clear();
+    }
+    segment_ = segment;
+    return 1;
+}
+
+bool AvVorbisDecoder::decode_segments(int index, int count, int packets) {
+    if (count < 1 || index < 0 || index >= count || packets < 1) return false;
+    share_index_ = index;
+    share_count_ = count;
+    segment_packets_ = packets;
+    segment_ = -1; // none yet
+    return true;
 }
 
 bool AvVorbisDecoder::skip_headers() {
@@ -158,6 +209,11 @@ bool AvVorbisDecoder::restart() {
     avcodec_flush_buffers(codec_);
     frames_ = 0;
     drained_ = false;
+    segment_packets_ = 0;
+    share_index_ = segment_ = 0;
+    share_count_ = 1;
+    audio_packets_ = 0;
+    skipped_.clear();
     error_.clear();
     return packets_.rewind() && skip_headers();
 }

@@ -28,8 +28,18 @@ public:
     // count, valid until the next call. 0 at the end of the track or on an
     // error (error() then says which, in one line).
     virtual int next_block(float*** channels) = 0;
-    // Back to the first sample.
+    // Back to the first sample (and no longer by segments).
     virtual bool restart() = 0;
+    // From here on decode only the segments s (of `packets` audio packets
+    // each, counted from the first) with s % count == index, each begun one
+    // packet early: that packet is decoded only for the overlap the
+    // segment's first one needs, so each segment's samples are exactly
+    // those of decoding the whole track. The last block of the track is not
+    // cut at the end page's granule: the caller counts. False where the
+    // decoder cannot (stb_vorbis).
+    virtual bool decode_segments(int /*index*/, int /*count*/, int /*packets*/) { return false; }
+    // The segment of the block last given: 0 when not by segments.
+    virtual int segment() const { return 0; }
     virtual const char* name() const = 0;
     const std::string& error() const { return error_; }
 
