@@ -293,8 +293,8 @@ bool App::finish(std::string* error) {
 
 } // namespace
 
-int run_demo(const Options& options, const Settings& settings, const DataPaths& paths) {
-    App app{options, settings, paths};
+int run_demo(const Options& options, const Settings& start_settings, const DataPaths& paths) {
+    App app{options, start_settings, paths}; // the loop reads app.settings: auto and the panel change it
     std::string error;
     if (!app.init(&error)) {
         std::fprintf(stderr, "tribbles: %s\n", error.c_str());
@@ -323,7 +323,8 @@ int run_demo(const Options& options, const Settings& settings, const DataPaths& 
             continue;
         }
         RenderCounters counters;
-        app.renderer.set_shadow(settings.values().shadow); // shadow.* may change while running
+        // The app's own copy: auto's levels and the panel change shadow.* while running.
+        app.renderer.set_shadow(app.settings.values().shadow);
         app.renderer.set_pass_timing(app.panel.times_passes());
         app.auto_quality.draw(app.renderer, app.view, &counters);
         app.panel.draw(); // after the scene, before outputs: F12 shows it

@@ -167,13 +167,14 @@ repeat_test(follow_repeats_every_frame --camera follow --size 160x90 --fps 10 --
 # --headless --quality auto follows a deterministic rule (a frame costs its
 # fragments at auto.headless_fill; the virtual clock times the holds): at a
 # target no frame here holds it steps down to low at a reduced scale, and two
-# runs agree frame by frame, scaled frames included.
+# runs agree frame by frame, scaled frames included. The renderer then draws
+# with the level's shadow knobs (low's size; below half scale a small map).
 set(AUTO_ARGS --quality auto --set auto.fps=240 --size 160x90 --fps 10 --frames 40)
 repeat_test(auto_repeats_every_frame ${AUTO_ARGS})
 list(JOIN AUTO_ARGS ";" auto_args)
 add_test(NAME golden.auto_headless_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   "-DARGS=${auto_args}" -DOUT=${GOLDEN_OUT}/auto.json
-  "-DEXPECT=quality=^auto$;auto.cost=^fragments$;auto.downs>0;auto.scale<1;auto.preset=^low$;gl_errors=^0$"
+  "-DEXPECT=quality=^auto$;auto.cost=^fragments$;auto.downs>0;auto.scale<1;auto.preset=^low$;shadow.size=^1024$;shadow.map_size<200;gl_errors=^0$"
   -P ${GOLDEN_DIR}/check_stats.cmake)
 set_tests_properties(golden.auto_headless_stats PROPERTIES LABELS golden)
 
