@@ -40,7 +40,8 @@ add_executable(tribbles_unit_tests
   unit/shadow_map_rules_test.cpp
   unit/sine_relief_test.cpp
   unit/tweak_panel_test.cpp
-  unit/auto_quality_test.cpp)
+  unit/auto_quality_test.cpp
+  unit/auto_host_test.cpp)
 target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tribbles_material tribbles_bench tribbles_synth GTest::gtest_main PkgConfig::STB
   tribbles::imgui)
 target_include_directories(tribbles_unit_tests PRIVATE tools)

@@ -342,7 +342,7 @@ int run_demo(const Options& options, const Settings& start_settings, const DataP
         app.stats.add_frame(frame_seconds * 1000.0, counters);
         app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
-        if (app.auto_quality.add_frame(frame_seconds * 1000.0, dt, gpu)) app.rebuild_renderer(); // auto moved the preset
+        if (app.auto_quality.add_frame(frame_seconds * 1000.0, dt, gpu)) app.rebuild_renderer(); // auto moved a build knob
         ++app.frame;
     }
     if (!failed && !app.finish(&error)) failed = true;

@@ -22,20 +22,31 @@ bool AutoHost::set_on(bool on) {
 
 float AutoHost::scale() const { return settings_->values().auto_quality.scale; }
 
+// Puts `level_value` (0: the preset's) into a knob not pinned by --set or
+// the panel. True when the value changed.
+static bool set_level_knob(Settings* settings, const Settings::Entry& e, float level_value, Quality preset) {
+    if (e.explicitly_set) return false;
+    const double before = settings->value(e);
+    settings->override_value(e, level_value > 0 ? double(level_value) : e.desc.by_quality[int(preset)]);
+    return settings->value(e) != before;
+}
+
 bool AutoHost::apply_level() {
     const AutoLevel& l = controller_->current();
     const bool preset_changed = l.preset != settings_->quality();
     // apply_quality keeps what --set pinned and puts every other knob at the
-    // preset, render.scale included: the level's scale goes in after it.
+    // preset, render.scale included: the level's own knobs go in after it.
     if (preset_changed) settings_->apply_quality(l.preset);
+    Tunables& t = settings_->values();
     // --set or the panel may pin the scale (then auto moves only the preset).
-    const Settings::Entry& scale = *settings_->entry_of(&settings_->values().auto_quality.scale);
+    const Settings::Entry& scale = *settings_->entry_of(&t.auto_quality.scale);
     if (!scale.explicitly_set) settings_->override_value(scale, l.scale);
-    const Settings::Entry& texels = *settings_->entry_of(&settings_->values().shadow.texels_per_pixel); // per frame
-    if (!texels.explicitly_set)
-        settings_->override_value(texels, l.shadow_texels_per_pixel > 0 ? double(l.shadow_texels_per_pixel)
-                                                                         : texels.desc.by_quality[int(l.preset)]);
-    return preset_changed;
+    set_level_knob(settings_, *settings_->entry_of(&t.shadow.texels_per_pixel), l.shadow_texels_per_pixel,
+                   l.preset); // read per frame
+    // The fur's meshes are chosen at the renderer's build: a change rebuilds it.
+    const bool fur_changed =
+        set_level_knob(settings_, *settings_->entry_of(&t.fur.mesh_error_px), l.fur_mesh_error_px, l.preset);
+    return preset_changed || fur_changed;
 }
 
 void AutoHost::draw(Renderer& renderer, FrameView& view, RenderCounters* counters) {

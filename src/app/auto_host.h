@@ -32,7 +32,8 @@ public:
 
     // Draws the frame's scene (and overlay) at the current scale.
     void draw(Renderer& renderer, FrameView& view, RenderCounters* counters);
-    // After the frame: true when the preset changed (rebuild the renderer).
+    // After the frame: true when a knob read at the renderer's build changed
+    // (the preset, or the fur's meshes below half scale): rebuild it.
     bool add_frame(double frame_ms, double dt_s, const gl::GpuFrameResult& gpu);
     // What the overlay (and the panel) show.
     void fill_overlay(OverlayView* overlay) const;

@@ -27,7 +27,10 @@ std::vector<AutoLevel> auto_ladder(float min_scale, std::optional<float> pinned_
         ladder.push_back({presets[p], scales[std::size_t(s)]});
     }
     for (AutoLevel& l : ladder)
-        if (l.scale < 0.5f - 1e-3f) l.shadow_texels_per_pixel = kLowShadowTexelsPerPixel;
+        if (l.scale < 0.5f - 1e-3f) {
+            l.shadow_texels_per_pixel = kLowShadowTexelsPerPixel;
+            l.fur_mesh_error_px = kLowFurMeshErrorPx;
+        }
     return ladder;
 }
 

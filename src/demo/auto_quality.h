@@ -24,14 +24,20 @@ namespace tribbles {
 struct AutoLevel {
     Quality preset;
     float scale; // of the window, 0..1
-    // shadow.texels_per_pixel at this level; 0: the preset's. Below half
-    // scale the map follows the pixels more tightly (kLowShadowTexelsPerPixel).
+    // shadow.texels_per_pixel and fur.mesh_error_px at this level; 0: the
+    // preset's. Below half scale the map follows the pixels more tightly
+    // and the fur's shell meshes are coarser (the constants below).
     float shadow_texels_per_pixel = 0;
+    float fur_mesh_error_px = 0;
 };
 
 // Auto's levels below half scale: about one map texel per pixel of the
-// scene's longer side (a 448 px scene gets a 512 map, not low's 1024).
+// scene's longer side (a 448 px scene gets a 512 map, not low's 1024), and
+// shell meshes whose silhouettes may be 2 of the scene's pixels off (low: 1).
+// At 448x252 the fur there is bound by its vertices, not its fragments:
+// one thread, 32 -> 22 ms, fur-region SSIM against reference 0.955 -> 0.944.
 constexpr float kLowShadowTexelsPerPixel = 1.1f;
+constexpr float kLowFurMeshErrorPx = 2.0f;
 
 // The levels from the most detailed down: high at full scale, then the
 // render scale and the preset stepped in turn (each step ~30% fewer

@@ -190,13 +190,18 @@ TEST(AutoQuality, BacksOffWhenAStepUpIsUndoneAtOnce) {
 // The default ladder (auto.min_scale's default) goes below low at half
 // scale, where a 720p window on llvmpipe still misses 30 fps: those rungs are
 // reached when low at 0.5 is too slow, held on a noisy load that fits them,
-// and left when the load eases. They draw a tighter shadow map.
+// and left when the load eases. They draw a tighter shadow map and coarser
+// fur meshes.
 TEST(AutoQuality, ReachesAndLeavesTheRungsBelowLowAtHalfScale) {
     const std::vector<AutoLevel> ladder = auto_ladder(AutoTunables{}.min_scale);
     ASSERT_EQ(ladder.back().preset, Quality::Low);
     ASSERT_LT(ladder.back().scale, 0.5f);
     EXPECT_FLOAT_EQ(ladder.back().shadow_texels_per_pixel, kLowShadowTexelsPerPixel);
-    for (const AutoLevel& l : ladder) EXPECT_EQ(l.shadow_texels_per_pixel > 0, l.scale < 0.5f - 1e-3f);
+    for (const AutoLevel& l : ladder) {
+        EXPECT_EQ(l.shadow_texels_per_pixel > 0, l.scale < 0.5f - 1e-3f);
+        EXPECT_EQ(l.fur_mesh_error_px > 0, l.scale < 0.5f - 1e-3f);
+    }
+    EXPECT_FLOAT_EQ(ladder.back().fur_mesh_error_px, kLowFurMeshErrorPx);
     const int half = int(std::find_if(ladder.begin(), ladder.end(), [](const AutoLevel& l) {
                              return l.preset == Quality::Low && l.scale == 0.5f;
                          }) - ladder.begin());
