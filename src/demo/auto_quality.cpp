@@ -66,7 +66,7 @@ bool AutoQuality::add_frame(double frame_ms, double dt_s) {
         if (last_was_up_) up_hold_s_ = std::min(up_hold_s_ * 2, rule_.max_up_hold_s);
         last_was_up_ = false;
         ++report_.downs;
-        change_to(std::min(last, level_ + (smoothed_ > budget_ms_ * rule_.far_ratio ? 2 : 1)));
+        change_to(std::min(last, level_ + steps_down()));
         return true;
     }
     if (smoothed_ < budget_ms_ * rule_.up_ratio && level_ > 0 && level_s_ >= up_hold_s_ &&
@@ -79,6 +79,16 @@ bool AutoQuality::add_frame(double frame_ms, double dt_s) {
         return true;
     }
     return false;
+}
+
+// Far over budget, as many steps as it takes to come down to it at
+// rule_.step_cost each (at least 2): a 400 ms frame at a 33 ms budget goes
+// 7 levels at once instead of paying a hold at each. The steps at the bottom
+// save less than that (costs that do not scale), so this stops short.
+int AutoQuality::steps_down() const {
+    const double over = smoothed_ / budget_ms_;
+    if (over <= rule_.far_ratio) return 1;
+    return std::max(2, int(std::lround(std::log(over) / std::log(std::max(rule_.step_cost, 1.01)))));
 }
 
 double AutoQuality::step_cost(int above) const {

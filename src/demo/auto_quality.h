@@ -5,8 +5,8 @@
 // The rule (docs/auto.md): frame times are smoothed (an exponential mean;
 // the first frame after a change is skipped: it pays the renderer rebuild);
 // after a hold (frames and seconds at the level) it steps down when the
-// smoothed time is above budget x down_ratio (two steps when above
-// budget x far_ratio), and up when below budget x up_ratio and the level
+// smoothed time is above budget x down_ratio (above budget x far_ratio, as
+// many steps as the overshoot is step_cost's power, at least two), and up when below budget x up_ratio and the level
 // above is predicted to fit the budget (this level's time x the cost ratio
 // of the two, measured on the last single step between them; 1.45 until
 // then). A step up that
@@ -46,7 +46,7 @@ std::vector<AutoLevel> auto_ladder(float min_scale, std::optional<float> pinned_
 
 struct AutoRule {
     double down_ratio = 1.1;  // smoothed > budget x this: step down
-    double far_ratio = 2.0;   // smoothed > budget x this: two steps down
+    double far_ratio = 2.0;   // smoothed > budget x this: several steps down (steps_down)
     double up_ratio = 0.7;    // smoothed < budget x this: step up (a step costs ~1.4x)...
     double fit_ratio = 1.0;   // ...if the level above is predicted below budget x this
     double step_cost = 1.45;  // the cost ratio of two levels until both were measured
@@ -82,6 +82,7 @@ public:
 
 private:
     void change_to(int level);
+    int steps_down() const;            // how many levels the next step down goes
     double step_cost(int above) const; // level `above`'s time over the one below it
 
     std::vector<AutoLevel> ladder_;

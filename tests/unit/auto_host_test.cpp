@@ -46,7 +46,8 @@ TEST(AutoHost, AsksForARebuildWhenTheFurMeshesChangeNotForTheScaleAlone) {
     float scale = s.values().auto_quality.scale, mesh = s.values().fur.mesh_error_px;
     int fur_only_rebuilds = 0;
     for (int i = 0; i < 400 && s.values().auto_quality.scale > 0.36f; ++i) {
-        const bool rebuild = host.add_frame(0, 1.0, frame_of(50e6));
+        // 50 ms frames (1.5x the budget): one level at a time, every rung visited.
+        const bool rebuild = host.add_frame(0, 1.0, frame_of(2.5e6));
         const bool preset_moved = s.quality() != preset, mesh_moved = s.values().fur.mesh_error_px != mesh;
         EXPECT_EQ(rebuild, preset_moved || mesh_moved) << "frame " << i << " at scale " << s.values().auto_quality.scale;
         fur_only_rebuilds += rebuild && !preset_moved;

@@ -103,6 +103,31 @@ TEST(AutoQuality, ReachesTheBottomWithinSecondsOfSlowFrames) {
     EXPECT_LT(run.end_s[std::size_t(bottom)], 15.0);
 }
 
+// Far over budget the first step down goes as far as the frame time says
+// (each level ~1.45x cheaper), never past the first level that holds the
+// rate: from 390 ms a frame the bottom in one change, not three.
+TEST(AutoQuality, JumpsAsFarAsTheFrameTimeSaysAndNoFurther) {
+    const std::vector<AutoLevel> ladder = auto_ladder(0.5f);
+    const int last = int(ladder.size()) - 1;
+    for (double high_ms : {390.0, 200.0, 120.0}) {
+        const auto ms_of = [&](const AutoLevel& l) { return model_ms(l, high_ms); };
+        int fits = 0; // the first level within the budget (or the last)
+        while (fits < last && ms_of(ladder[std::size_t(fits)]) > 1000.0 / 30) ++fits;
+        AutoQuality a(ladder, 30);
+        const Trace run = simulate(a, 10, ms_of);
+        std::size_t first = 0;
+        while (first < run.levels.size() && run.levels[first] == 0) ++first;
+        ASSERT_LT(first, run.levels.size()) << high_ms;
+        EXPECT_GE(run.levels[first], 2) << high_ms;
+        EXPECT_LE(run.levels[first], fits) << high_ms;
+        EXPECT_GE(run.levels[first], fits - 1) << high_ms; // within a step of it
+    }
+    AutoQuality a(ladder, 30);
+    simulate(a, 10, [](const AutoLevel& l) { return model_ms(l, 390); });
+    EXPECT_EQ(a.level(), last);
+    EXPECT_EQ(a.report().changes, 1);
+}
+
 TEST(AutoQuality, StepsBackUpWhenFramesAreFast) {
     AutoQuality a(auto_ladder(0.5f), 30);
     Trace run = simulate(a, 30, [](const AutoLevel& l) { return model_ms(l, 390); });
@@ -146,7 +171,8 @@ TEST(AutoQuality, SkipsTheFrameAfterAChangeAndHoldsBeforeTheNext) {
     AutoQuality a(auto_ladder(0.5f), 30);
     std::vector<int> changed_at;
     for (int i = 0; i < 12; ++i)
-        if (a.add_frame(i == 0 || i == 4 ? 1.0 : 1000.0, 1.0)) changed_at.push_back(i); // cheap skipped frames
+        if (a.add_frame(i == 0 || i == 4 ? 1.0 : 50.0, 1.0)) changed_at.push_back(i); // cheap skipped frames
+    // (50 ms: 1.5x the budget, one level at a time)
     // Frame 0 is skipped, frames 1..3 are the hold; frame 4 is skipped again.
     ASSERT_GE(changed_at.size(), 2u);
     EXPECT_EQ(changed_at[0], 3);
