@@ -6,10 +6,10 @@
 // the first frame after a change is skipped: it pays the renderer rebuild);
 // after a hold (frames and seconds at the level) it steps down when the
 // smoothed time is above budget x down_ratio (above budget x far_ratio, as
-// many steps as the overshoot is step_cost's power, at least two), and up when below budget x up_ratio and the level
-// above is predicted to fit the budget (this level's time x the cost ratio
-// of the two, measured on the last single step between them; 1.45 until
-// then). A step up that
+// many steps as the overshoot is step_cost's power, at least two), and up
+// when below budget x up_ratio and the level above is predicted to fit the
+// budget (this level's time x the cost ratio of the two, measured on the
+// last single step between them; 1.45 until then). A step up that
 // the next change undoes still doubles the wait before the next one, so a
 // load that sits between two levels settles instead of swinging.
 #pragma once
