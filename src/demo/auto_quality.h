@@ -5,11 +5,11 @@
 // The rule (docs/auto.md): frame times are smoothed (an exponential mean;
 // the first frame after a change is skipped: it pays the renderer rebuild);
 // after a hold (frames and seconds at the level) it steps down when the
-// smoothed time is above budget x down_ratio (two steps when above
-// budget x far_ratio), and up when below budget x up_ratio and the level
-// above is predicted to fit the budget (this level's time x the cost ratio
-// of the two, measured on the last single step between them; 1.45 until
-// then). A step up that
+// smoothed time is above budget x down_ratio (above budget x far_ratio, as
+// many steps as the overshoot is step_cost's power, at least two), and up
+// when below budget x up_ratio and the level above is predicted to fit the
+// budget (this level's time x the cost ratio of the two, measured on the
+// last single step between them; 1.45 until then). A step up that
 // the next change undoes still doubles the wait before the next one, so a
 // load that sits between two levels settles instead of swinging.
 #pragma once
@@ -24,14 +24,20 @@ namespace tribbles {
 struct AutoLevel {
     Quality preset;
     float scale; // of the window, 0..1
-    // shadow.texels_per_pixel at this level; 0: the preset's. Below half
-    // scale the map follows the pixels more tightly (kLowShadowTexelsPerPixel).
+    // shadow.texels_per_pixel and fur.mesh_error_px at this level; 0: the
+    // preset's. Below half scale the map follows the pixels more tightly
+    // and the fur's shell meshes are coarser (the constants below).
     float shadow_texels_per_pixel = 0;
+    float fur_mesh_error_px = 0;
 };
 
 // Auto's levels below half scale: about one map texel per pixel of the
-// scene's longer side (a 448 px scene gets a 512 map, not low's 1024).
+// scene's longer side (a 448 px scene gets a 512 map, not low's 1024), and
+// shell meshes whose silhouettes may be 2 of the scene's pixels off (low: 1).
+// At 448x252 the fur there is bound by its vertices, not its fragments:
+// one thread, 32 -> 22 ms, fur-region SSIM against reference 0.955 -> 0.944.
 constexpr float kLowShadowTexelsPerPixel = 1.1f;
+constexpr float kLowFurMeshErrorPx = 2.0f;
 
 // The levels from the most detailed down: high at full scale, then the
 // render scale and the preset stepped in turn (each step ~30% fewer
@@ -40,7 +46,7 @@ std::vector<AutoLevel> auto_ladder(float min_scale, std::optional<float> pinned_
 
 struct AutoRule {
     double down_ratio = 1.1;  // smoothed > budget x this: step down
-    double far_ratio = 2.0;   // smoothed > budget x this: two steps down
+    double far_ratio = 2.0;   // smoothed > budget x this: several steps down (steps_down)
     double up_ratio = 0.7;    // smoothed < budget x this: step up (a step costs ~1.4x)...
     double fit_ratio = 1.0;   // ...if the level above is predicted below budget x this
     double step_cost = 1.45;  // the cost ratio of two levels until both were measured
@@ -76,6 +82,7 @@ public:
 
 private:
     void change_to(int level);
+    int steps_down() const;            // how many levels the next step down goes
     double step_cost(int above) const; // level `above`'s time over the one below it
 
     std::vector<AutoLevel> ladder_;
