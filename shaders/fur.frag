@@ -27,6 +27,10 @@ in float v_fade;
 in float v_exponent;
 in float v_slab;
 in float v_shadow;       // from the shell vertices (fur.vert)
+#ifdef FUR_VERTEX_LIGHT
+in vec4 v_sky;           // fur_light() at the shell vertices (fur.vert)
+in vec4 v_light;
+#endif
 #ifdef FUR_FIN // fins (fur_fin.vert): the hair seen from the side
 uniform sampler2DArray u_fins;
 in vec3 v_fin_uvw;
@@ -72,8 +76,13 @@ void main() {
     float a = hair_alpha(hair, h, v_exponent, v_fade);
 #endif
     if (a < 1.0 / 255.0) discard;
+#ifdef FUR_VERTEX_LIGHT
+    vec3 color = fur_shade_lit(FurLight(v_sky.rgb, v_light.x, v_light.y, v_light.z, v_light.w), v_color, hair, h,
+                               fur_self_shadow_at(v_hair_uvw, hair, h, v_sky.a));
+#else
     vec3 color = fur_shade(v_color, hair, v_hair_uvw, h, normalize(v_normal), normalize(v_strand), v_world, v_shadow);
-    o_color = vec4(encode_display(color), a);
+#endif
+    o_color = vec4(encode_display_fast(color), a);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
     o_color = vec4(vec3(v_shadow), a);
 #endif

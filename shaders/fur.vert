@@ -11,6 +11,10 @@
 // taps) would otherwise run on every fragment of every shell, and a soft
 // fuzzy surface loses nothing by interpolating it.
 #include "shadow.glsl"
+#ifdef FUR_VERTEX_LIGHT // fur.vertex_light: the light smooth across a shell, here
+#include "lighting.glsl"
+#include "fur_light.glsl"
+#endif
 #endif
 
 layout(location = 0) in vec3 a_position;     // unit sphere point = its normal
@@ -39,6 +43,10 @@ out float v_fade;
 out float v_exponent;
 out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
+#ifdef FUR_VERTEX_LIGHT
+out vec4 v_sky;          // fur_light() here: sky, and the light's cosine to the surface;
+out vec4 v_light;        // diffuse, specular, sine2, rim
+#endif
 
 void main() {
     vec3 n = a_position;
@@ -70,6 +78,11 @@ void main() {
     float above = radius * u_depth * (1.25 - h);
     vec3 lifted = v_world + u_light_direction.xyz * (above / max(dot(v_normal, u_light_direction.xyz), 0.3));
     v_shadow = light_visibility(lifted, v_normal);
+#ifdef FUR_VERTEX_LIGHT
+    FurLight light = fur_light(v_normal, v_strand, v_world, h, v_shadow);
+    v_sky = vec4(light.sky, dot(v_normal, u_light_direction.xyz));
+    v_light = vec4(light.diffuse, light.specular, light.sine2, light.rim);
+#endif
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif
 }

@@ -2,19 +2,19 @@
 // by strand direction, the coat shadowing itself along the light, and light
 // through the tips. Each term is compiled in by a define (render/fur_pass.cpp)
 // and the fur shades as before without it; fur_shade() at the end puts them
-// together with Kajiya-Kay. Needs fur_hair.glsl (the marched self-shadow
-// samples the coverage) and lighting.glsl.
+// together with Kajiya-Kay. The terms smooth across a shell are fur_light.glsl's
+// (fur.vert may evaluate them per vertex: fur_shade_lit() is the rest). Needs
+// fur_hair.glsl (the marched self-shadow samples the coverage) and lighting.glsl.
+#include "fur_light.glsl"
 
 uniform float u_hair_hue;        // largest hue turn of one hair, radians
 uniform float u_hair_saturation; // largest saturation change of one hair
-uniform float u_rim;             // strength of the light through the tips
 uniform float u_core;            // core radius / radius (also fur.vert's)
 uniform float u_depth;           // fur depth / radius (also fur.vert's)
 uniform float u_optical_depth[9]; // the coat's optical depth above heights 0, 1/8 .. 1 (fur/fur_self_shadow.h)
 uniform float u_extinction;      // optical depth per unit of height and of -ln(1 - coverage) (the same medium)
 
 const float kLowestCosine = 0.35; // light slanting further runs through no more fur than this
-const float kRootShade = 0.12;    // light reaching the roots, relative to the tips
 
 // A hair's colour from its coat colour: its seeded shade (hair.b, which
 // also sets how pale it is) and its seeded hue turn (hair.a, the tremble
@@ -29,22 +29,15 @@ vec3 hair_albedo(vec3 coat, vec4 hair, float h) {
     vec3 grey = vec3((c.r + c.g + c.b) / 3.0);
     vec3 chroma = c - grey;
     float angle = (hair.a - 0.5) * 2.0 * u_hair_hue;
-    vec3 turned = chroma * cos(angle) + 0.57735 * vec3(chroma.b - chroma.g, chroma.r - chroma.b, chroma.g - chroma.r) * sin(angle);
+    // cos and sin by their series to the fifth power: |angle| <= 45 degrees
+    // (fur.hair_hue's most), where they are within 4e-4.
+    float a2 = angle * angle;
+    float cosine = 1.0 + a2 * (-0.5 + a2 * (1.0 / 24.0));
+    float sine = angle * (1.0 + a2 * (-1.0 / 6.0 + a2 * (1.0 / 120.0)));
+    vec3 turned = chroma * cosine + 0.57735 * vec3(chroma.b - chroma.g, chroma.r - chroma.b, chroma.g - chroma.r) * sine;
     c = max(grey + turned * (1.0 - (hair.b - 0.5) * 2.0 * u_hair_saturation), 0.0);
 #endif
     return c * (1.0 + variation) * mix(1.0, 1.25, h);
-}
-
-// Sky and floor light on the hair by its direction (between the strand and
-// the surface normal), dimmed by the fur above it: the shell occlusion, once
-// more for the sky, whose light crosses the coat at every slant, than for
-// light from straight above.
-vec3 fur_sky(vec3 n, vec3 t, float occlusion) {
-#ifdef FUR_SKY
-    return sky_light(normalize(n + t)) * (occlusion * occlusion);
-#else
-    return u_ambient.rgb * occlusion;
-#endif
 }
 
 #ifdef FUR_SELF_SHADOW
@@ -86,6 +79,17 @@ float fur_self_shadow_marched(vec3 uvw, float h, vec3 n, vec3 l, float own_phase
     return exp(log_t * u_extinction * dh / cosine);
 }
 #endif
+
+// The analytic self-shadow: the table of the coat's optical depth, at the
+// light's cosine to the surface. The coat stretched by s (a beat) holds at h
+// what it held at h / s, over s times the height: the march sees its hairs
+// stretch too.
+float fur_coat_shadow(vec4 hair, float h, float cosine) {
+    float s = hair_stretch(hair);
+    float x = clamp(h / s, 0.0, 1.0) * 8.0;
+    int i = min(int(x), 7);
+    return fur_transmittance(s * mix(u_optical_depth[i], u_optical_depth[i + 1], x - float(i)), cosine);
+}
 #endif
 
 // How much of the light reaching this shell gets down to its hair: without
@@ -97,26 +101,33 @@ float fur_self_shadow(vec3 uvw, vec4 hair, float h, vec3 n, vec3 l, float occlus
 #elif FUR_SELF_SHADOW > 1
     return fur_self_shadow_marched(uvw, h, n, l, hair.a);
 #else
-    // The coat stretched by s (a beat) holds at h what it held at h / s,
-    // over s times the height: the march sees its hairs stretch too.
-    float s = hair_stretch(hair);
-    float x = clamp(h / s, 0.0, 1.0) * 8.0;
-    int i = min(int(x), 7);
-    return fur_transmittance(s * mix(u_optical_depth[i], u_optical_depth[i + 1], x - float(i)), dot(n, l));
+    return fur_coat_shadow(hair, h, dot(n, l));
 #endif
 }
 
-// Light through the tips: with the sun behind a tribble, thin hair at its
-// rim scatters light forward to the eye (Marschner's TT lobe, cheaply),
-// tinted by the hair twice over.
-vec3 fur_rim(vec3 albedo, vec3 n, vec3 v, vec3 l, float h) {
-#ifdef FUR_RIM
-    float behind = pow(max(-dot(v, l), 0.0), 6.0);
-    float edge = 1.0 - abs(dot(n, v));
-    return albedo * albedo * (u_rim * behind * edge * edge * h * h);
+// The same for a caller that has the light's cosine to the surface from the
+// shell's vertices (fur.vert's per-vertex light); the marched reference reads
+// the normal itself (v_normal).
+float fur_self_shadow_at(vec3 uvw, vec4 hair, float h, float cosine) {
+#ifndef FUR_SELF_SHADOW
+    return fur_occlusion(h);
+#elif FUR_SELF_SHADOW > 1
+    return fur_self_shadow_marched(uvw, h, normalize(v_normal), u_light_direction.xyz, hair.a);
 #else
-    return vec3(0.0);
+    return fur_coat_shadow(hair, h, cosine);
 #endif
+}
+
+// The light leaving the hair at height h (linear colour) under `light`
+// (fur_light()), for coat colour `coat`, its texel `hair` and the coat's
+// self-shadow there (fur_self_shadow()).
+vec3 fur_shade_lit(FurLight light, vec3 coat, vec4 hair, float h, float self_shadow) {
+    // Each hair its own colour (seeded), a little brighter toward the tip
+    // where more light gets in.
+    vec3 albedo = hair_albedo(coat, hair, h);
+    vec3 sun = u_light_color.rgb;
+    float specular = light.specular * kk_specular(light.sine2);
+    return albedo * (light.sky + sun * (light.diffuse * self_shadow + albedo * light.rim)) + sun * (specular * self_shadow);
 }
 
 // The light leaving the hair at height h (linear colour): coat colour `coat`,
@@ -124,25 +135,6 @@ vec3 fur_rim(vec3 albedo, vec3 n, vec3 v, vec3 l, float h) {
 // strand direction t (unit), at world point `world`, with `shadow` of the
 // light reaching it past other casters.
 vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
-    vec3 l = u_light_direction.xyz;
-    vec3 v = normalize(u_eye.xyz - world);
-    vec3 hv = normalize(l + v);
-
-    // Each hair its own colour (seeded), darker at the root, a little brighter
-    // toward the tip where more light gets in.
-    float occlusion = mix(kRootShade, 1.0, h);
-    vec3 albedo = hair_albedo(coat, hair, h);
-
-    // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
-    // to the light, not on a surface normal.
-    float tl = dot(t, l), th = dot(t, hv);
-    // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
-    // ball under a high sun); real fur scatters some light there anyway.
-    float diffuse = mix(sqrt(max(1.0 - tl * tl, 0.0)), 1.0, 0.4);
-    float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
-    // Hair on the side of the ball away from the light is in the ball's shade.
-    float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
-    float lit = shadow * facing * fur_self_shadow(uvw, hair, h, n, l, occlusion);
-    return albedo * fur_sky(n, t, occlusion) + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
-           + fur_rim(albedo, n, v, l, h) * u_light_color.rgb * shadow;
+    FurLight light = fur_light(n, t, world, h, shadow);
+    return fur_shade_lit(light, coat, hair, h, fur_self_shadow(uvw, hair, h, n, u_light_direction.xyz, fur_occlusion(h)));
 }

@@ -16,10 +16,21 @@ vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, floa
     return direct + ambient;
 }
 
-vec3 encode_display(vec3 linear_rgb) {
-    // Reinhard-style shoulder above 0.8 so bright highlights roll off instead of clipping.
+// Reinhard-style shoulder above 0.8 so bright highlights roll off instead of
+// clipping: [0, inf) to [0, 1).
+vec3 display_shoulder(vec3 linear_rgb) {
     vec3 c = max(linear_rgb, vec3(0.0));
     vec3 over = max(c - 0.8, vec3(0.0));
-    c = min(c, vec3(0.8)) + over / (1.0 + over * 5.0);
-    return pow(c, vec3(1.0 / 2.2));
+    return min(c, vec3(0.8)) + over / (1.0 + over * 5.0);
+}
+
+vec3 encode_display(vec3 linear_rgb) { return pow(display_shoulder(linear_rgb), vec3(1.0 / 2.2)); }
+
+// encode_display() within 0.15/255 without pow, for the fur's many
+// fragments: x^(1/2.2) on [0, 1] fitted (minimax) with x^(1/2), x^(1/4), x,
+// x^(3/2) and x^2.
+vec3 encode_display_fast(vec3 linear_rgb) {
+    vec3 c = display_shoulder(linear_rgb);
+    vec3 s = sqrt(c), q = sqrt(s);
+    return s * (1.1367646 + 0.40395006 * c) + 0.041620203 * q + c * (-0.42538274 - 0.15749016 * c);
 }

@@ -58,6 +58,9 @@ Texture make_texture(GLenum target, const char* label);
 // For the bound texture of `target`, whose level 0 is uploaded: its mipmaps,
 // trilinear filtering and `wrap` on both axes; then unbinds it.
 void finish_mipmapped_texture(GLenum target, GLint wrap);
+// The same for a texture whose levels are all uploaded already (no mipmaps
+// generated), blending two levels (trilinear) or reading the nearest one.
+void finish_texture_sampling(GLenum target, GLint wrap, bool blend_levels = true);
 Framebuffer make_framebuffer(const char* label);
 Query make_query(); // queries can only be labelled once begun
 void label_object(GLenum identifier, GLuint name, const char* label);
