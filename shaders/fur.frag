@@ -29,7 +29,7 @@ in float v_slab;
 in float v_shadow;       // from the shell vertices (fur.vert)
 #ifdef FUR_VERTEX_LIGHT
 in vec4 v_sky;           // fur_light() at the shell vertices (fur.vert)
-in vec4 v_light;
+in vec3 v_light;
 #endif
 #ifdef FUR_FIN // fins (fur_fin.vert): the hair seen from the side
 uniform sampler2DArray u_fins;
@@ -77,8 +77,8 @@ void main() {
 #endif
     if (a < 1.0 / 255.0) discard;
 #ifdef FUR_VERTEX_LIGHT
-    vec3 color = fur_shade_lit(FurLight(v_sky.rgb, v_light.x, v_light.y, v_light.z, v_light.w), v_color, hair, h,
-                               fur_self_shadow_at(v_hair_uvw, hair, h, v_sky.a));
+    FurLight light = FurLight(v_sky.rgb, v_shadow, v_sky.a, v_light.x, v_light.y, v_light.z);
+    vec3 color = fur_shade_lit(light, v_color, hair, h, fur_self_shadow_at(v_hair_uvw, hair, h, light.cosine));
 #else
     vec3 color = fur_shade(v_color, hair, v_hair_uvw, h, normalize(v_normal), normalize(v_strand), v_world, v_shadow);
 #endif

@@ -44,8 +44,8 @@ out float v_exponent;
 out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
 #ifdef FUR_VERTEX_LIGHT
-out vec4 v_sky;          // fur_light() here: sky, and the light's cosine to the surface;
-out vec4 v_light;        // diffuse, specular, sine2, rim
+out vec4 v_sky;          // fur_light() here (and v_shadow): sky, cosine;
+out vec3 v_light;        // tl, th, rim
 #endif
 
 void main() {
@@ -80,8 +80,8 @@ void main() {
     v_shadow = light_visibility(lifted, v_normal);
 #ifdef FUR_VERTEX_LIGHT
     FurLight light = fur_light(v_normal, v_strand, v_world, h, v_shadow);
-    v_sky = vec4(light.sky, dot(v_normal, u_light_direction.xyz));
-    v_light = vec4(light.diffuse, light.specular, light.sine2, light.rim);
+    v_sky = vec4(light.sky, light.cosine);
+    v_light = vec3(light.tl, light.th, light.rim);
 #endif
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif

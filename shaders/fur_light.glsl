@@ -2,8 +2,9 @@
 // normal n, the strand t, the eye and the light, not on the hair texel
 // (Kajiya-Kay, the ball's own shade, sky and floor light, light through the
 // tips). fur_shade() (fur_shading.glsl) evaluates it per fragment; with
-// FUR_VERTEX_LIGHT (fur.vertex_light) fur.vert evaluates it per shell vertex
-// and the fragment only multiplies in the hair's colour and its self-shadow.
+// FUR_VERTEX_LIGHT (fur.vertex_light) fur.vert evaluates it per shell vertex,
+// and the fragment finishes it (fur_direct) and multiplies in the hair's
+// colour and its self-shadow.
 // Needs frame.glsl and lighting.glsl (sky_light).
 #ifndef FUR_LIGHT_GLSL
 #define FUR_LIGHT_GLSL
@@ -12,23 +13,34 @@ uniform float u_rim; // strength of the light through the tips
 
 const float kRootShade = 0.12; // light reaching the roots, relative to the tips
 
-// The light on a shell point, each term to be multiplied by the hair's
-// albedo a, the coat's self-shadow s and the light colour L as
-//   a * sky + (a * diffuse + specular * kk_specular(sine2)) * L * s + a * a * rim * L.
-// The specular lobe itself is left to the fragment: its argument varies
-// slowly across a shell, the narrow lobe does not.
+// The light on a shell point: the dot products and terms that vary slowly
+// across a shell. What bends sharply in them (the specular lobe, the square
+// roots and clamps) is left to fur_direct(), per fragment: interpolated,
+// the lobe would lose its peak between vertices 9 degrees apart.
 struct FurLight {
-    vec3 sky;       // sky and floor light (already shell-occluded)
-    float diffuse;  // Kajiya-Kay diffuse, times the ball's shade and the casters' shadow
-    float specular; // the specular's strength, times the same
-    float sine2;    // sin^2 of the strand's angle to the half vector: the lobe's argument
-    float rim;      // light through the tips, times the casters' shadow
+    vec3 sky;     // sky and floor light (already shell-occluded)
+    float shadow; // light reaching the point past other casters
+    float cosine; // of the light to the surface normal
+    float tl, th; // cosines of the strand to the light and to the half vector
+    float rim;    // light through the tips, times the casters' shadow
 };
 
-// Kajiya-Kay's specular lobe sin(t, hv)^60 from sin^2: (sin^2)^30 by squaring.
-float kk_specular(float sine2) {
-    float x2 = sine2 * sine2, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
+// Kajiya-Kay's specular lobe sin(t, hv)^60 from its cosine: (1 - th^2)^30 by squaring.
+float kk_specular(float th) {
+    float x = max(1.0 - th * th, 0.0);
+    float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4, x16 = x8 * x8;
     return x16 * x8 * x4 * x2;
+}
+
+// The direct light's diffuse (x) and specular (y) strengths, to be
+// multiplied by the coat's self-shadow and the light colour.
+vec2 fur_direct(FurLight light) {
+    // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
+    // ball under a high sun); real fur scatters some light there anyway.
+    float diffuse = mix(sqrt(max(1.0 - light.tl * light.tl, 0.0)), 1.0, 0.4);
+    // Hair on the side of the ball away from the light is in the ball's shade.
+    float lit = light.shadow * clamp(light.cosine * 0.7 + 0.3, 0.0, 1.0);
+    return vec2(diffuse * 0.75, kk_specular(light.th) * 0.12) * lit;
 }
 
 // Shell occlusion: roots darker than tips.
@@ -65,16 +77,9 @@ float fur_rim(vec3 n, vec3 v, vec3 l, float h) {
 FurLight fur_light(vec3 n, vec3 t, vec3 world, float h, float shadow) {
     vec3 l = u_light_direction.xyz;
     vec3 v = normalize(u_eye.xyz - world);
-    vec3 hv = normalize(l + v);
     // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
     // to the light, not on a surface normal.
-    float tl = dot(t, l), th = dot(t, hv);
-    // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
-    // ball under a high sun); real fur scatters some light there anyway.
-    float diffuse = mix(sqrt(max(1.0 - tl * tl, 0.0)), 1.0, 0.4);
-    // Hair on the side of the ball away from the light is in the ball's shade.
-    float lit = shadow * clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
-    return FurLight(fur_sky(n, t, fur_occlusion(h)), diffuse * 0.75 * lit, 0.12 * lit, max(1.0 - th * th, 0.0),
+    return FurLight(fur_sky(n, t, fur_occlusion(h)), shadow, dot(n, l), dot(t, l), dot(t, normalize(l + v)),
                     fur_rim(n, v, l, h) * shadow);
 }
 

@@ -126,8 +126,8 @@ vec3 fur_shade_lit(FurLight light, vec3 coat, vec4 hair, float h, float self_sha
     // where more light gets in.
     vec3 albedo = hair_albedo(coat, hair, h);
     vec3 sun = u_light_color.rgb;
-    float specular = light.specular * kk_specular(light.sine2);
-    return albedo * (light.sky + sun * (light.diffuse * self_shadow + albedo * light.rim)) + sun * (specular * self_shadow);
+    vec2 direct = fur_direct(light) * self_shadow;
+    return albedo * (light.sky + sun * (direct.x + albedo * light.rim)) + sun * direct.y;
 }
 
 // The light leaving the hair at height h (linear colour): coat colour `coat`,

@@ -62,7 +62,7 @@ TunableTable<FurTunables> fur_tunable_table() {
         {&T::hair_bits,            "fur.hair_bits",          8,   16,  {8,    8,    16},
          "hair texture's bits a channel (set at start-up): 8, mean and spread per mip level, or 16, the moments mipmapped"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
-         "with fur.hair_bits=8: the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4) (set at start-up)"},
+         "the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4) (set at start-up)"},
         // Kajiya-Kay, the ball's shade, sky and rim per shell vertex
         // (shaders/fur_light.glsl): the fragment keeps only what its hair
         // texel decides. The reference lights every fragment.

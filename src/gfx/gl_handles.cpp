@@ -32,9 +32,9 @@ Texture make_texture(GLenum target, const char* label) {
     return Texture(n);
 }
 
-void finish_mipmapped_texture(GLenum target, GLint wrap) {
+void finish_mipmapped_texture(GLenum target, GLint wrap, bool blend_levels) {
     glGenerateMipmap(target);
-    finish_texture_sampling(target, wrap);
+    finish_texture_sampling(target, wrap, blend_levels);
 }
 
 void finish_texture_sampling(GLenum target, GLint wrap, bool blend_levels) {

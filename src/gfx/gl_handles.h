@@ -56,8 +56,9 @@ Buffer make_buffer(GLenum target, const char* label);
 VertexArray make_vertex_array(const char* label);
 Texture make_texture(GLenum target, const char* label);
 // For the bound texture of `target`, whose level 0 is uploaded: its mipmaps,
-// trilinear filtering and `wrap` on both axes; then unbinds it.
-void finish_mipmapped_texture(GLenum target, GLint wrap);
+// trilinear filtering (blend_levels: else the nearest level's bilinear) and
+// `wrap` on both axes; then unbinds it.
+void finish_mipmapped_texture(GLenum target, GLint wrap, bool blend_levels = true);
 // The same for a texture whose levels are all uploaded already (no mipmaps
 // generated), blending two levels (trilinear) or reading the nearest one.
 void finish_texture_sampling(GLenum target, GLint wrap, bool blend_levels = true);

@@ -54,7 +54,7 @@ gl::Texture upload_hair(const HairLayout& layout, const FurTunables& tunables) {
     } else {
         glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16, layout.size, layout.size, 6, 0, GL_RGBA, GL_UNSIGNED_SHORT,
                      layout.texels.data());
-        gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE);
+        gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, tunables.hair_trilinear);
     }
     return t;
 }
