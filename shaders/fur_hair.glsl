@@ -5,7 +5,7 @@
 
 const float kBristle = 0.3;        // how much hairs stretch and shrink on a full beat
 const float kTipAlpha = 0.4;       // opacity at the tips relative to the roots
-const float kMinSpread = 0.02;     // spread of a single texel: a 0.02-high soft edge
+const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
 
 // sin(2 pi x) within 0.001: a parabola per half turn, refined (cheaper than
 // sin()'s range reduction and polynomial).
@@ -21,17 +21,6 @@ float hair_stretch(vec4 hair) {
     return 1.0 + kBristle * u_time_beat.y * sin_turns(hair.a + u_time_beat.x * (19.0 / 6.2831853));
 }
 
-// The standard deviation of the hair heights under a (filtered) texel: the
-// texture holds it (FUR_HAIR_SPREAD: the 8-bit layout, fur.hair_bits) or
-// their mean square (the 16-bit moments).
-float hair_spread(vec4 hair) {
-#ifdef FUR_HAIR_SPREAD
-    return max(hair.g, kMinSpread);
-#else
-    return sqrt(max(hair.g - hair.r * hair.r, kMinSpread * kMinSpread));
-#endif
-}
-
 // The share of hairs under this (filtered) texel that reach height h, from the
 // mean and spread of the hair heights below it: a logistic stand-in for the
 // normal distribution's tail. One texel of a near tribble is one hair with a
@@ -39,7 +28,7 @@ float hair_spread(vec4 hair) {
 float hair_coverage(vec4 hair, float h) {
     float stretch = hair_stretch(hair);
     float mean = hair.r * stretch;
-    float spread = hair_spread(hair) * stretch;
+    float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
     return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);
 }
 

@@ -22,7 +22,6 @@ add_executable(tribbles_unit_tests
   unit/fur_test.cpp
   unit/shell_mesh_lod_test.cpp
   unit/coat_color_test.cpp
-  unit/hair_mips_test.cpp
   unit/fin_test.cpp
   unit/ssim_test.cpp
   unit/plot_test.cpp

@@ -3,7 +3,6 @@
 # draws with it; tests check it directly.
 add_library(tribbles_fur STATIC
   hair_layout.cpp
-  hair_layout_mips.cpp
   fur_bend.cpp
   fur_lod.cpp
   shell_mesh_lod.cpp

@@ -35,15 +35,14 @@ struct CoatMedium {
     float reference_shells = 32;   // the slab one coverage value stands for
     float max_coverage = 0.999f;   // as the shader clamps it
     float light_loss = 0.1f;       // share of the light a hair takes out of the beam
-    float min_spread = 0.02f;      // a single texel's spread of heights (shaders/fur_hair.glsl kMinSpread)
+    float min_variance = 0.0004f;  // a single texel's spread of heights (shaders/fur_hair.glsl kMinVariance)
     int mip_level = 3;             // the hair texture's level the coat is averaged at
-    int hair_bits = 8;             // that texture's (fur.hair_bits): 8-bit levels or the 16-bit moments mipmapped
 };
 
-// A filtered texel's hair coverage at height h from the mean and standard
-// deviation of the hair heights under it, as shaders/fur_hair.glsl's
+// A filtered texel's hair coverage at height h from its moments (mean and
+// mean square of the hair heights under it), as shaders/fur_hair.glsl's
 // hair_coverage() computes it at rest.
-float filtered_hair_coverage(float mean, float spread, float h, const CoatMedium& medium);
+float filtered_hair_coverage(float mean, float square, float h, const CoatMedium& medium);
 
 std::array<float, kOpticalDepthSamples> coat_optical_depth(const HairLayout& layout, const CoatMedium& medium);
 

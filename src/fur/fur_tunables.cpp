@@ -56,11 +56,6 @@ TunableTable<FurTunables> fur_tunable_table() {
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
         {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0,    1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
-        // 8 bits: llvmpipe's fast path for 8-bit textures; the spread stored
-        // per level rather than the mean square (fur/hair_layout.h). The
-        // reference samples the exact moments.
-        {&T::hair_bits,            "fur.hair_bits",          8,   16,  {8,    8,    16},
-         "hair texture's bits a channel (set at start-up): 8, mean and spread per mip level, or 16, the moments mipmapped"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
          "the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4) (set at start-up)"},
         // Kajiya-Kay, the ball's shade, sky and rim per shell vertex

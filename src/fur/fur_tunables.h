@@ -26,7 +26,6 @@ struct FurTunables {
     int scale_min_height = 360;       // fur.scale_min_height: the reduced target is never shorter (pixels)
     int shadow_pcf = 0;               // fur.shadow_pcf: the shells' own shadow filter width (0: the scene's)
     float scale_sharpen = 1;          // fur.scale_sharpen: share of the finer hair mip kept at reduced resolution
-    int hair_bits = 8;                // fur.hair_bits: the hair texture's channels, 8 (mean, spread) or 16 bits (moments)
     bool hair_trilinear = true;       // fur.hair_trilinear: the hair texture blends two mip levels (0: the nearest)
     bool vertex_light = true;         // fur.vertex_light: the light smooth across a shell per vertex (0: per fragment)
 };

@@ -41,21 +41,4 @@ struct HairLayout {
 
 HairLayout generate_hair_layout(const HairLayoutDesc& desc);
 
-// The layout as the shells sample it at 8 bits a channel (fur.hair_bits = 8),
-// its mip chain built here rather than by the GL: at level L a texel stands
-// for the 2^L x 2^L full-resolution texels under it and holds, of those,
-//   r  the mean height S
-//   g  the standard deviation of S, exact for the block (S^2's mean less r^2
-//      would cancel to nothing in 8 bits: a single hair's spread is 0)
-//   b, a  the means of the colour variation and of the phase (as the GL's
-//      mipmaps average them)
-// Level 0 is the layout itself (spread 0). Between texels the sampler
-// interpolates the spread linearly, which leaves out the spread of the
-// neighbours' means: the price of the 8-bit texture (docs/fur.md).
-struct HairMip {
-    int size = 0;
-    std::vector<std::uint8_t> texels; // 6 layers * size * size * 4, layer-major
-};
-std::vector<HairMip> hair_layout_mips8(const HairLayout& layout);
-
 } // namespace tribbles

@@ -34,10 +34,6 @@ Texture make_texture(GLenum target, const char* label) {
 
 void finish_mipmapped_texture(GLenum target, GLint wrap, bool blend_levels) {
     glGenerateMipmap(target);
-    finish_texture_sampling(target, wrap, blend_levels);
-}
-
-void finish_texture_sampling(GLenum target, GLint wrap, bool blend_levels) {
     glTexParameteri(target, GL_TEXTURE_MIN_FILTER, blend_levels ? GL_LINEAR_MIPMAP_LINEAR : GL_LINEAR_MIPMAP_NEAREST);
     glTexParameteri(target, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(target, GL_TEXTURE_WRAP_S, wrap);

@@ -59,9 +59,6 @@ Texture make_texture(GLenum target, const char* label);
 // trilinear filtering (blend_levels: else the nearest level's bilinear) and
 // `wrap` on both axes; then unbinds it.
 void finish_mipmapped_texture(GLenum target, GLint wrap, bool blend_levels = true);
-// The same for a texture whose levels are all uploaded already (no mipmaps
-// generated), blending two levels (trilinear) or reading the nearest one.
-void finish_texture_sampling(GLenum target, GLint wrap, bool blend_levels = true);
 Framebuffer make_framebuffer(const char* label);
 Query make_query(); // queries can only be labelled once begun
 void label_object(GLenum identifier, GLuint name, const char* label);

@@ -33,32 +33,6 @@ std::vector<std::string> shading_defines(const FurTunables& t) {
     return d;
 }
 
-// The hair texture's encoding, which every fur program reads (fur_hair.glsl).
-std::vector<std::string> hair_defines(const FurTunables& t) {
-    if (t.hair_bits == 8) return {"FUR_HAIR_SPREAD 1"};
-    return {};
-}
-
-// The hair layout as a mipmapped texture array (one layer per cube face):
-// the 8-bit levels built on the CPU (fur/hair_layout.h), or the 16-bit
-// moments, mipmapped by the GL.
-gl::Texture upload_hair(const HairLayout& layout, const FurTunables& tunables) {
-    gl::Texture t = gl::make_texture(GL_TEXTURE_2D_ARRAY, "hair layout");
-    if (tunables.hair_bits == 8) {
-        const std::vector<HairMip> mips = hair_layout_mips8(layout);
-        for (std::size_t level = 0; level < mips.size(); ++level)
-            glTexImage3D(GL_TEXTURE_2D_ARRAY, GLint(level), GL_RGBA8, mips[level].size, mips[level].size, 6, 0, GL_RGBA,
-                         GL_UNSIGNED_BYTE, mips[level].texels.data());
-        glTexParameteri(GL_TEXTURE_2D_ARRAY, GL_TEXTURE_MAX_LEVEL, GLint(mips.size()) - 1);
-        gl::finish_texture_sampling(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, tunables.hair_trilinear);
-    } else {
-        glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16, layout.size, layout.size, 6, 0, GL_RGBA, GL_UNSIGNED_SHORT,
-                     layout.texels.data());
-        gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, tunables.hair_trilinear);
-    }
-    return t;
-}
-
 } // namespace
 
 bool FurPass::init(const FurPassDesc& desc, std::string* error) {
@@ -75,13 +49,11 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         if (desc.tunables.shadow_pcf > 0 && d.rfind("SHADOW_PCF ", 0) == 0 && d != "SHADOW_PCF 0")
             d = "SHADOW_PCF " + std::to_string(desc.tunables.shadow_pcf);
     for (const std::string& d : shading_defines(desc.tunables)) lit_defines.push_back(d);
-    std::vector<std::string> depth_defines = {"FUR_DEPTH_ONLY 1"};
-    for (const std::string& d : hair_defines(desc.tunables)) lit_defines.push_back(d), depth_defines.push_back(d);
     std::vector<std::string> shell_defines = lit_defines; // the fins light every fragment
     if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
     program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
-    depth_program_ = gl::build_program({desc.shader_dir, "fur", depth_defines}, error);
+    depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
     if (!depth_program_) return false;
 
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
@@ -99,7 +71,10 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     // The hair layout: six layers, one per cube-sphere face, mipmapped and
     // linearly filtered (the seed's advice for softer fur).
     const HairLayout layout = generate_hair_layout({});
-    hair_ = upload_hair(layout, desc.tunables);
+    hair_ = gl::make_texture(GL_TEXTURE_2D_ARRAY, "hair layout");
+    glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16, layout.size, layout.size, 6, 0, GL_RGBA, GL_UNSIGNED_SHORT,
+                 layout.texels.data());
+    gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, desc.tunables.hair_trilinear);
     if (desc.tunables.fins > 0 && !fins_.init({desc.shader_dir, lit_defines, &layout, desc.tunables.fins}, error))
         return false;
 
@@ -132,7 +107,6 @@ void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout&
     glUniform1f(gl::uniform(program, "u_hair_lod_bias"), t.scale < 1 ? t.scale_sharpen * std::log2(t.scale) : 0.0f);
     CoatMedium medium;
     medium.reference_shells = desc_.reference_shells;
-    medium.hair_bits = t.hair_bits;
     glUniform1f(gl::uniform(program, "u_extinction"), medium.light_loss * medium.reference_shells);
     if (t.self_shadow == 1) {
         const auto depth = coat_optical_depth(layout, medium);
