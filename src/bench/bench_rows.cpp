@@ -117,6 +117,10 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "what shadows cost and give"},
         {"high, no fur", RowGroup::Saving, Q::High, [](T& t) { t.fur.enabled = false; },
          "bare cores: what the fur costs and gives"},
+        {"high, fur lit per fragment", RowGroup::Saving, Q::High, [](T& t) { t.fur.vertex_light = false; },
+         "the shells' smooth light (Kajiya-Kay, sky, rim) at every fragment, as the reference lights them"},
+        {"high, nearest hair mip", RowGroup::Saving, Q::High, [](T& t) { t.fur.hair_trilinear = false; },
+         "the hair texture read from its nearest mip level (4 texels a fetch, not 8)"},
     };
     rows.insert(rows.end(), savings.begin(), savings.end());
     append_frame_cost_rows(&rows);
