@@ -26,15 +26,15 @@ float hair_stretch(vec4 hair) {
 // normal distribution's tail. One texel of a near tribble is one hair with a
 // crisp edge; a far, mipmapped texel is a soft haze of many.
 float hair_coverage(vec4 hair, float h) {
-    float stretch = hair_stretch(hair);
-    float mean = hair.r * stretch;
-    float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
-    return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);
+    // (h - mean) / spread with both stretched by s: (h / s - r) / sqrt(variance);
+    // the logistic's 1.702 and exp's log2(e) folded into one factor.
+    float z = (h / hair_stretch(hair) - hair.r) * inversesqrt(max(hair.g - hair.r * hair.r, kMinVariance));
+    return mix(1.0, kTipAlpha, h) / (1.0 + exp2(2.4554670 * z));
 }
 
 // A shell's opacity: the coverage matched to the reference shell count
 // (exponent: reference shells / shells), times its fade-in when partial.
 float hair_alpha(vec4 hair, float h, float exponent, float fade) {
     float a = hair_coverage(hair, h);
-    return (1.0 - pow(1.0 - min(a, 0.999), exponent)) * fade;
+    return (1.0 - exp2(exponent * log2(1.0 - min(a, 0.999)))) * fade;
 }
