@@ -7,7 +7,7 @@ const float kBristle = 0.3;        // how much hairs stretch and shrink on a ful
 const float kTipAlpha = 0.4;       // opacity at the tips relative to the roots
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
 
-// sin(2 pi x) within 0.001: a parabola per half turn, refined (cheaper than
+// sin(2 pi x) within 0.0011: a parabola per half turn, refined (cheaper than
 // sin()'s range reduction and polynomial).
 float sin_turns(float x) {
     float y = 2.0 * (fract(x + 0.5) - 0.5); // -1..1: half turns
