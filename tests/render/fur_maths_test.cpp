@@ -17,6 +17,7 @@
 #include "gfx/gl_handles.h"
 #include "gfx/shader.h"
 #include "platform/platform.h"
+#include "transform_feedback.h"
 
 using namespace tribbles;
 
@@ -48,33 +49,6 @@ std::string probe_shader_dir() {
     return dir.string();
 }
 
-// The probe's v_out at each input.
-std::vector<float> run_probe(const gl::Program& program, const std::vector<float>& xs) {
-    glUseProgram(program.get());
-    GLuint vao = 0, buffers[2] = {0, 0};
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(2, buffers);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(xs.size() * sizeof(float)), xs.data(), GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 1, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, buffers[1]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(xs.size() * 4 * sizeof(float)), nullptr, GL_STATIC_READ);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffers[1]);
-    glEnable(GL_RASTERIZER_DISCARD);
-    glBeginTransformFeedback(GL_POINTS);
-    glDrawArrays(GL_POINTS, 0, GLsizei(xs.size()));
-    glEndTransformFeedback();
-    glDisable(GL_RASTERIZER_DISCARD);
-    std::vector<float> out(xs.size() * 4);
-    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(out.size() * sizeof(float)), out.data());
-    glBindVertexArray(0);
-    glDeleteBuffers(2, buffers);
-    glDeleteVertexArrays(1, &vao);
-    return out;
-}
-
 } // namespace
 
 TEST(FurMaths, CheapPowAndSineStayWithinTheirBounds) {
@@ -89,7 +63,8 @@ TEST(FurMaths, CheapPowAndSineStayWithinTheirBounds) {
     std::vector<float> xs;
     for (int i = 0; i <= 30000; ++i) xs.push_back(3.0f * float(i) / 30000);
     for (int i = 0; i <= 30000; ++i) xs.push_back(-3.0f + 6.0f * float(i) / 30000);
-    const std::vector<float> out = run_probe(program, xs);
+    glUseProgram(program.get());
+    const std::vector<float> out = test::capture_points(xs, 1, {{0, 1, 0}}, 4);
     ASSERT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     double encode = 0, sine = 0;
     for (std::size_t i = 0; i < xs.size(); ++i) {

@@ -16,6 +16,7 @@
 #include "gfx/shader.h"
 #include "platform/platform.h"
 #include "render/frame_uniforms.h"
+#include "transform_feedback.h"
 
 using namespace tribbles;
 
@@ -99,33 +100,10 @@ std::vector<glm::vec3> FurShader::run_shader(const std::vector<Point>& points, f
     glUniformMatrix4fv(gl::uniform(program, "u_caster_view_projection"), 1, GL_FALSE, &identity[0][0]);
 
     const std::vector<float> data = vertex_data(points);
-    GLuint vao = 0, buffers[2] = {0, 0};
-    glGenVertexArrays(1, &vao);
-    glGenBuffers(2, buffers);
-    glBindVertexArray(vao);
-    glBindBuffer(GL_ARRAY_BUFFER, buffers[0]);
-    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-    const GLsizei stride = 25 * sizeof(float);
-    const struct { GLuint location; int size, offset; } attributes[] = {
-        {0, 3, 0}, {3, 2, 3}, {4, 4, 5}, {5, 4, 9}, {6, 4, 13}, {7, 4, 17}, {8, 4, 21}};
-    for (const auto& a : attributes) {
-        glEnableVertexAttribArray(a.location);
-        glVertexAttribPointer(a.location, a.size, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(std::size_t(a.offset) * sizeof(float)));
-    }
-    glBindBuffer(GL_TRANSFORM_FEEDBACK_BUFFER, buffers[1]);
-    glBufferData(GL_TRANSFORM_FEEDBACK_BUFFER, GLsizeiptr(points.size() * 3 * sizeof(float)), nullptr, GL_STATIC_READ);
-    glBindBufferBase(GL_TRANSFORM_FEEDBACK_BUFFER, 0, buffers[1]);
-    glEnable(GL_RASTERIZER_DISCARD);
-    glBeginTransformFeedback(GL_POINTS);
-    glDrawArrays(GL_POINTS, 0, GLsizei(points.size()));
-    glEndTransformFeedback();
-    glDisable(GL_RASTERIZER_DISCARD);
+    const std::vector<float> captured = test::capture_points(
+        data, 25, {{0, 3, 0}, {3, 2, 3}, {4, 4, 5}, {5, 4, 9}, {6, 4, 13}, {7, 4, 17}, {8, 4, 21}}, 3);
     std::vector<glm::vec3> out(points.size());
-    glGetBufferSubData(GL_TRANSFORM_FEEDBACK_BUFFER, 0, GLsizeiptr(out.size() * sizeof(glm::vec3)), out.data());
-    glBindVertexArray(0);
-    glDeleteBuffers(2, buffers);
-    glDeleteVertexArrays(1, &vao);
+    for (std::size_t i = 0; i < out.size(); ++i) out[i] = glm::vec3(captured[i * 3], captured[i * 3 + 1], captured[i * 3 + 2]);
     return out;
 }
 
