@@ -57,7 +57,7 @@ TunableTable<FurTunables> fur_tunable_table() {
         {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0,    1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
-         "the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4) (set at start-up)"},
+         "the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4)"},
         // Kajiya-Kay, the ball's shade, sky and rim per shell vertex
         // (shaders/fur_light.glsl): the fragment keeps only what its hair
         // texel decides. The reference lights every fragment.
