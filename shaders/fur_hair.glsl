@@ -7,10 +7,18 @@ const float kBristle = 0.3;        // how much hairs stretch and shrink on a ful
 const float kTipAlpha = 0.4;       // opacity at the tips relative to the roots
 const float kMinVariance = 0.0004; // spread of a single texel: a 0.02-high soft edge
 
+// sin(2 pi x) within 0.0011: a parabola per half turn, refined (cheaper than
+// sin()'s range reduction and polynomial).
+float sin_turns(float x) {
+    float y = 2.0 * (fract(x + 0.5) - 0.5); // -1..1: half turns
+    float p = 4.0 * y * (1.0 - abs(y));
+    return p * (0.775 + 0.225 * abs(p));
+}
+
 // Per-hair tremble: on a beat each hair stretches in its own phase (a far,
 // filtered texel's phases average out: the whole coat stretches together).
 float hair_stretch(vec4 hair) {
-    return 1.0 + kBristle * u_time_beat.y * sin(6.2831853 * hair.a + u_time_beat.x * 19.0);
+    return 1.0 + kBristle * u_time_beat.y * sin_turns(hair.a + u_time_beat.x * (19.0 / 6.2831853));
 }
 
 // The share of hairs under this (filtered) texel that reach height h, from the
@@ -18,15 +26,15 @@ float hair_stretch(vec4 hair) {
 // normal distribution's tail. One texel of a near tribble is one hair with a
 // crisp edge; a far, mipmapped texel is a soft haze of many.
 float hair_coverage(vec4 hair, float h) {
-    float stretch = hair_stretch(hair);
-    float mean = hair.r * stretch;
-    float spread = sqrt(max(hair.g - hair.r * hair.r, kMinVariance)) * stretch;
-    return 1.0 / (1.0 + exp(1.702 * (h - mean) / spread)) * mix(1.0, kTipAlpha, h);
+    // (h - mean) / spread with both stretched by s: (h / s - r) / sqrt(variance);
+    // the logistic's 1.702 and exp's log2(e) folded into one factor.
+    float z = (h / hair_stretch(hair) - hair.r) * inversesqrt(max(hair.g - hair.r * hair.r, kMinVariance));
+    return mix(1.0, kTipAlpha, h) / (1.0 + exp2(2.4554670 * z));
 }
 
 // A shell's opacity: the coverage matched to the reference shell count
 // (exponent: reference shells / shells), times its fade-in when partial.
 float hair_alpha(vec4 hair, float h, float exponent, float fade) {
     float a = hair_coverage(hair, h);
-    return (1.0 - pow(1.0 - min(a, 0.999), exponent)) * fade;
+    return (1.0 - exp2(exponent * log2(1.0 - min(a, 0.999)))) * fade;
 }

@@ -49,7 +49,9 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         if (desc.tunables.shadow_pcf > 0 && d.rfind("SHADOW_PCF ", 0) == 0 && d != "SHADOW_PCF 0")
             d = "SHADOW_PCF " + std::to_string(desc.tunables.shadow_pcf);
     for (const std::string& d : shading_defines(desc.tunables)) lit_defines.push_back(d);
-    program_ = gl::build_program({desc.shader_dir, "fur", lit_defines}, error);
+    std::vector<std::string> shell_defines = lit_defines; // the fins light every fragment
+    if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
+    program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
     depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
     if (!depth_program_) return false;
@@ -72,7 +74,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     hair_ = gl::make_texture(GL_TEXTURE_2D_ARRAY, "hair layout");
     glTexImage3D(GL_TEXTURE_2D_ARRAY, 0, GL_RGBA16, layout.size, layout.size, 6, 0, GL_RGBA, GL_UNSIGNED_SHORT,
                  layout.texels.data());
-    gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE);
+    gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, desc.tunables.hair_trilinear);
     if (desc.tunables.fins > 0 && !fins_.init({desc.shader_dir, lit_defines, &layout, desc.tunables.fins}, error))
         return false;
 
