@@ -1,6 +1,6 @@
 // The MIR beat metrics (beat_eval.h) on beat lists whose scores are known by
-// construction, and the tempo-varying grid (tempo_path.h) following a tempo
-// change that a single period cannot.
+// construction, the tempo-varying grid (tempo_path.h) following a tempo
+// change that a single period cannot, and where the beats are placed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -117,6 +117,24 @@ TEST(TempoPath, BeatsFollowWhatIsOnEveryBeatNotAFewLoudHits) {
     for (std::size_t k = 0; k < beats.size(); ++k) {
         onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
         if (k % 4 == 0 && k + 1 < beats.size()) onsets[std::size_t(std::lround((beats[k] + 0.25) * rate))] = 10.0f;
+    }
+    std::vector<double> found;
+    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    EXPECT_GE(score_beats(found, beats).f, 0.97);
+}
+
+TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
+    // 120 BPM: an onset of 2 on every beat, one of 1.5 a sixteenth before
+    // it, and there a loud hit of 20 before every third beat. The path sums
+    // what it meets, compressed (3 x 1.4 on the beats < 4.5 + 2 x 1.2 a
+    // sixteenth early) and sits a quarter beat early; most beats are
+    // stronger on the beat, so the median moves it back (quarter_phase).
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
+        onsets[std::size_t(std::lround((beats[k] - 0.125) * rate))] = k % 3 == 0 ? 20.0f : 1.5f;
     }
     std::vector<double> found;
     for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);

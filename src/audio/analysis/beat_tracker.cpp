@@ -187,6 +187,30 @@ float peak_at(const std::vector<float>& x, double beat) {
     return peak;
 }
 
+// The median of the envelope's peaks at the beats: the typical beat's onset.
+double median_peak(const std::vector<float>& x, const std::vector<double>& beats) {
+    std::vector<float> v;
+    for (double b : beats) v.push_back(peak_at(x, b));
+    if (v.empty()) return 0;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// The quarter of a beat (0, 1/4 or 3/4) by which moving the path puts its
+// typical beat on the strongest onsets (compressed: `scored`). The path sums
+// the onsets it meets, so a few loud syncopations a sixteenth before or
+// after the beat can hold it there though most beats are weaker there: the
+// median says where most beats are. Half a beat is not tried here: on and
+// off the beat both carry the eighth-note pulse, and the backbeat decides.
+double quarter_phase(const std::vector<float>& scored, const std::vector<double>& path, double period) {
+    double best = 0, best_median = median_peak(scored, path);
+    for (double fraction : {0.25, 0.75}) {
+        const double m = median_peak(scored, shift_beats(path, period, fraction));
+        if (m > best_median) best = fraction, best_median = m;
+    }
+    return best;
+}
+
 // Backbeat of one bar (4 beats from `first`): how far the weaker of the two
 // snare beats stands above the stronger of the two others, in units of the
 // snare envelope's RMS; 0 unless that is a clear share of the snare beats.
@@ -301,6 +325,7 @@ struct Level {
 std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::pair<double, double>>& peaks,
                                    double lo, double hi, const std::vector<double>& r) {
     const std::vector<float>& o = *env.all;
+    const std::vector<float> scored = compressed(o);
     std::vector<Level> levels;
     const double first = peaks.front().second;
     std::vector<double> candidates;
@@ -319,7 +344,8 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
         if (seen) continue;
         tried.push_back(period);
         if (periodicity_score(r, period) < kLevelScoreShare * best_periodicity) continue;
-        const std::vector<double> path = dp_path(o, period);
+        const std::vector<double> raw = dp_path(o, period);
+        const std::vector<double> path = shift_beats(raw, period, quarter_phase(scored, raw, period));
         // The path may sit on the off-beat when off-beat parts outweigh the
         // beats: try both. (Quarter-beat shifts found "backbeats" in real
         // music's syncopations and put the beats between the rows.)
@@ -375,9 +401,11 @@ Meter estimate_meter(const OnsetSet& env) {
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
     const std::vector<float> scored = compressed(o);
-    std::vector<double> beats = shift_beats(dp_path(o, period, periods, &scored), period, phase);
+    const std::vector<double> path = dp_path(o, period, periods, &scored);
+    const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
+    std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
-    snap_to_peaks(o, beats, phase != 0 ? 2 : 1);
+    snap_to_peaks(o, beats, fraction != 0 ? 2 : 1);
     return beats;
 }
 
