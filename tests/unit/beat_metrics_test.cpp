@@ -20,6 +20,13 @@ std::vector<double> grid(double start, double period, int count) {
     return v;
 }
 
+// The beats track_beats places on `onsets` (no phase shift), as seconds.
+std::vector<double> tracked_seconds(const std::vector<float>& onsets, double period, double rate) {
+    std::vector<double> seconds;
+    for (double f : track_beats(onsets, period, 0, rate)) seconds.push_back(f / rate);
+    return seconds;
+}
+
 std::vector<double> shifted(std::vector<double> t, double by) {
     for (double& x : t) x += by;
     return t;
@@ -101,8 +108,7 @@ TEST(TempoPath, FollowsATempoChange) {
     EXPECT_NEAR(periods[std::size_t(10 * rate)], 0.5 * rate, 0.02 * 0.5 * rate);
     EXPECT_NEAR(periods[std::size_t(50 * rate)], 60.0 / 150 * rate, 0.03 * 0.5 * rate); // the grid is 1.4% a step
     // The beats follow it: F over the whole minute, as frames turned into seconds.
-    std::vector<double> found;
-    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
@@ -118,8 +124,7 @@ TEST(TempoPath, BeatsFollowWhatIsOnEveryBeatNotAFewLoudHits) {
         onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
         if (k % 4 == 0 && k + 1 < beats.size()) onsets[std::size_t(std::lround((beats[k] + 0.25) * rate))] = 10.0f;
     }
-    std::vector<double> found;
-    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
@@ -136,8 +141,7 @@ TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
         onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
         onsets[std::size_t(std::lround((beats[k] - 0.125) * rate))] = k % 3 == 0 ? 20.0f : 1.5f;
     }
-    std::vector<double> found;
-    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
