@@ -7,11 +7,14 @@
 // frames, < 0.4 ms). A beat is a row whose index in its pattern is a multiple
 // of the rows per beat: the IT/MPTM row highlight where the module has one,
 // else 4, unless the manifest states the level (see tests/audio/music_corpus.txt).
+// A listener taps no beats in silence: rows before the render's first audible
+// block and after its last (peak below kSilence) are not annotated.
 //
 // Usage: tribbles-music-corpus MANIFEST OUT_DIR
 // Writes OUT_DIR/<name>.ogg, OUT_DIR/<name>.beats.txt and OUT_DIR/corpus.tsv
 // (one line a track: name, file, package, module, format, rows per beat,
-// BPM, seconds, tempo changes, where the level came from).
+// BPM, seconds, tempo changes, where the level came from, beat rows dropped
+// in leading and trailing silence).
 #include <sys/stat.h>
 
 #include <libopenmpt/libopenmpt.h>
@@ -35,6 +38,7 @@ namespace {
 constexpr float kQuality = 0.4f;  // ~128 kbit/s stereo at 44.1 kHz, as the default track
 constexpr int kBlock = 16;        // frames per render call: the resolution of the row times
 constexpr double kMaxSeconds = 60; // the song's end or its first loop, at most this
+constexpr float kSilence = 0.001f; // -60 dBFS: a block whose peak is below this is silent
 
 // The three formats the corpus comes in, one after the other by track.
 struct Format {
@@ -51,9 +55,28 @@ struct Entry {
 struct Rendered {
     std::vector<double> beats;
     double seconds = 0, bpm = 0;
-    int tempo_changes = 0, rows_per_beat = 4;
+    int tempo_changes = 0, rows_per_beat = 4, silent_beats = 0;
     std::string level_from;
 };
+
+// The largest magnitude among the block's samples.
+float block_peak(const std::vector<float>& left, const std::vector<float>& right, std::size_t n, int channels) {
+    float peak = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+        peak = std::max(peak, std::fabs(left[i]));
+        if (channels == 2) peak = std::max(peak, std::fabs(right[i]));
+    }
+    return peak;
+}
+
+// Drops the beats before `first` and after `last` (seconds): the render is
+// silent there.
+void drop_silent_beats(double first, double last, Rendered* r) {
+    const std::size_t before = r->beats.size();
+    r->beats.erase(std::remove_if(r->beats.begin(), r->beats.end(), [&](double t) { return t < first || t > last; }),
+                   r->beats.end());
+    r->silent_beats = int(before - r->beats.size());
+}
 
 std::vector<Entry> read_manifest(const std::string& path, std::string* error) {
     std::vector<Entry> out;
@@ -101,12 +124,17 @@ bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::Og
     const auto max_frames = std::int64_t(kMaxSeconds * fmt.rate);
     std::int64_t frame = 0;
     int last_row = -1, last_order = -1, last_speed = -1, last_tempo = -1;
+    double first_sound = -1, last_sound = -1; // the first audible block's start, the last one's end (seconds)
     bool ok = true;
     while (frame < max_frames) {
         const std::size_t n = fmt.channels == 2
                                   ? openmpt_module_read_float_stereo(mod, fmt.rate, kBlock, left.data(), right.data())
                                   : openmpt_module_read_float_mono(mod, fmt.rate, kBlock, left.data());
         if (n == 0) break; // the song's end (libopenmpt stops at the first loop back)
+        if (block_peak(left, right, n, fmt.channels) >= kSilence) {
+            if (first_sound < 0) first_sound = double(frame) / fmt.rate;
+            last_sound = double(frame + std::int64_t(n)) / fmt.rate;
+        }
         // The row the player is on after this block started inside it: its
         // time is the block's middle (the error is below half a block).
         const int row = openmpt_module_get_current_row(mod), order = openmpt_module_get_current_order(mod);
@@ -123,6 +151,7 @@ bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::Og
         frame += std::int64_t(n);
     }
     r->seconds = double(frame) / fmt.rate;
+    drop_silent_beats(first_sound, last_sound, r);
     std::vector<double> d;
     for (std::size_t i = 1; i < r->beats.size(); ++i) d.push_back(r->beats[i] - r->beats[i - 1]);
     if (!d.empty()) {
@@ -182,7 +211,7 @@ int main(int argc, char** argv) {
     }
     ::mkdir(out_dir.c_str(), 0755);
     std::ostringstream table;
-    table << "# name\tfile\tpackage\tmodule\tformat\trows_per_beat\tbpm\tseconds\ttempo_changes\tlevel_from\n";
+    table << "# name\tfile\tpackage\tmodule\tformat\trows_per_beat\tbpm\tseconds\ttempo_changes\tlevel_from\tsilent_beats\n";
     for (std::size_t i = 0; i < entries.size(); ++i) {
         const Entry& e = entries[i];
         const Format& fmt = kFormats[i % 3];
@@ -193,9 +222,9 @@ int main(int argc, char** argv) {
             return 1;
         }
         char line[512];
-        std::snprintf(line, sizeof line, "%s\t%s.ogg\t%s\t%s\t%s\t%d\t%.2f\t%.1f\t%d\t%s\n", name.c_str(), name.c_str(),
+        std::snprintf(line, sizeof line, "%s\t%s.ogg\t%s\t%s\t%s\t%d\t%.2f\t%.1f\t%d\t%s\t%d\n", name.c_str(), name.c_str(),
                       e.package.c_str(), e.module.c_str(), fmt.name, r.rows_per_beat, r.bpm, r.seconds, r.tempo_changes,
-                      r.level_from.c_str());
+                      r.level_from.c_str(), r.silent_beats);
         table << line;
         std::fprintf(stderr, "%s", line);
     }
