@@ -6,7 +6,10 @@
 // player puts them, so the beats are exact to the rendering block (16
 // frames, < 0.4 ms). A beat is a row whose index in its pattern is a multiple
 // of the rows per beat: the IT/MPTM row highlight where the module has one,
-// else 4, unless the manifest states the level (see tests/audio/music_corpus.txt).
+// else 4, unless the manifest states the level (see tests/audio/music_corpus.txt);
+// where a section's beat at that level is faster than 200 BPM (a tempo change
+// to double speed), the level there is the first of 8, 16 rows that is not,
+// as the manifest's rule does for a whole track.
 // A listener taps no beats in silence: rows before the render's first audible
 // block and after its last (peak below kSilence) are not annotated.
 //
@@ -39,6 +42,8 @@ constexpr float kQuality = 0.4f;  // ~128 kbit/s stereo at 44.1 kHz, as the defa
 constexpr int kBlock = 16;        // frames per render call: the resolution of the row times
 constexpr double kMaxSeconds = 60; // the song's end or its first loop, at most this
 constexpr float kSilence = 0.001f; // -60 dBFS: a block whose peak is below this is silent
+constexpr double kFastestBeat = 60.0 / 200; // seconds: listeners do not tap faster than 200 BPM
+constexpr int kMaxRowsPerBeat = 16;
 
 // The three formats the corpus comes in, one after the other by track.
 struct Format {
@@ -50,6 +55,12 @@ constexpr Format kFormats[] = {{44100, 2, "44.1k stereo"}, {48000, 2, "48k stere
 struct Entry {
     std::string package, module;
     int rows_per_beat = 0; // 0: the module's highlight, else 4
+};
+
+// A row as the player reached it.
+struct Row {
+    double time;
+    int index; // in its pattern
 };
 
 struct Rendered {
@@ -67,6 +78,27 @@ float block_peak(const std::vector<float>& left, const std::vector<float>& right
         if (channels == 2) peak = std::max(peak, std::fabs(right[i]));
     }
     return peak;
+}
+
+// The beat interval (seconds) at `level` rows a beat from row i on (the last
+// rows: up to them).
+double beat_seconds(const std::vector<Row>& rows, std::size_t i, int level) {
+    const std::size_t a = i + std::size_t(level) < rows.size() ? i : i - std::min<std::size_t>(i, std::size_t(level));
+    const std::size_t b = std::min(rows.size() - 1, a + std::size_t(level));
+    return b > a ? (rows[b].time - rows[a].time) * level / double(b - a) : 1.0;
+}
+
+// The beat rows: multiples of rows_per_beat, or of the first of its doublings
+// whose beat is not faster than kFastestBeat where the music plays that fast.
+std::vector<double> beat_rows(const std::vector<Row>& rows, int rows_per_beat) {
+    std::vector<double> beats;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+        if (rows[i].index % rows_per_beat != 0) continue;
+        int level = rows_per_beat;
+        while (level < kMaxRowsPerBeat && beat_seconds(rows, i, level) < kFastestBeat) level *= 2;
+        if (rows[i].index % level == 0) beats.push_back(rows[i].time);
+    }
+    return beats;
 }
 
 // Drops the beats before `first` and after `last` (seconds): the render is
@@ -125,6 +157,7 @@ bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::Og
     std::int64_t frame = 0;
     int last_row = -1, last_order = -1, last_speed = -1, last_tempo = -1;
     double first_sound = -1, last_sound = -1; // the first audible block's start, the last one's end (seconds)
+    std::vector<Row> rows;
     bool ok = true;
     while (frame < max_frames) {
         const std::size_t n = fmt.channels == 2
@@ -139,7 +172,7 @@ bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::Og
         // time is the block's middle (the error is below half a block).
         const int row = openmpt_module_get_current_row(mod), order = openmpt_module_get_current_order(mod);
         if (row != last_row || order != last_order) {
-            if (row % rows_per_beat == 0) r->beats.push_back((double(frame) + 0.5 * double(n)) / fmt.rate);
+            rows.push_back({(double(frame) + 0.5 * double(n)) / fmt.rate, row});
             last_row = row;
             last_order = order;
             const int speed = openmpt_module_get_current_speed(mod), tempo = openmpt_module_get_current_tempo(mod);
@@ -151,6 +184,7 @@ bool render(openmpt_module* mod, const Format& fmt, int rows_per_beat, tools::Og
         frame += std::int64_t(n);
     }
     r->seconds = double(frame) / fmt.rate;
+    r->beats = beat_rows(rows, rows_per_beat);
     drop_silent_beats(first_sound, last_sound, r);
     std::vector<double> d;
     for (std::size_t i = 1; i < r->beats.size(); ++i) d.push_back(r->beats[i] - r->beats[i - 1]);
