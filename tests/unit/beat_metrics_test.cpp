@@ -145,6 +145,23 @@ TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
+TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
+    // 120 BPM: an onset of 2 on every beat, 1 on the off-beat and one a
+    // sixteenth late, of 1 for 30 s, then 2.5 (a bass line on the second
+    // row of each beat). The looser path slides onto it (F 0.49); the
+    // stiffer one, kept from where both agree (splice_paths), stays.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    for (double t : beats) {
+        onsets[std::size_t(std::lround(t * rate))] = 2.0f;
+        onsets[std::size_t(std::lround((t + 0.25) * rate))] = 1.0f;
+        onsets[std::size_t(std::lround((t + 0.125) * rate))] = t > 30 ? 2.5f : 1.0f;
+    }
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
+    EXPECT_GE(score_beats(found, beats).f, 0.97);
+}
+
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
     // Equal clicks at 375 BPM for a minute: two of them (187.5) or four
     // (93.75) make a beat; three (125, nearest the tempo prior) do not.

@@ -17,6 +17,13 @@ namespace {
 // sliding onto them (300 let it slide: real-music corpus F* 0.849 -> 0.864,
 // random grooves 5 -> 3 below F 0.9).
 constexpr double kTightness = 1000;
+// The final path is also found held twice as hard, and from where the two
+// paths agree for kAgreeBeats beats on, the stiffer one is kept: a bass line
+// a quarter beat off the rows let the looser path slide there after 40 s
+// (freedroid-dreamfish-green_beret), while near the start, coming onto the
+// rows from an off-beat intro, the looser path gets there sooner.
+constexpr double kFinalTightness = 2000;
+constexpr std::size_t kAgreeBeats = 16;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
@@ -125,8 +132,8 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
 // minus the spacing cost, from the first to the last clear onset of `o`. The
 // spacing is held to the period at each frame (`periods`, tempo_path.h), or
 // to `period` throughout where it is empty.
-std::vector<double> dp_path(const std::vector<float>& o, double period, const std::vector<float>& periods = {},
-                            const std::vector<float>* scored = nullptr) {
+std::vector<double> dp_path(const std::vector<float>& o, double period, double tightness = kTightness,
+                            const std::vector<float>& periods = {}, const std::vector<float>* scored = nullptr) {
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
@@ -152,7 +159,7 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, const st
         int arg = -1;
         for (int d = lo; d <= hi && i - d >= start; ++d) {
             const double x = log_d[std::size_t(d)] - log_p;
-            const double v = score[std::size_t(i - d)] - kTightness * x * x;
+            const double v = score[std::size_t(i - d)] - tightness * x * x;
             if (v > best) best = v, arg = i - d;
         }
         score[std::size_t(i)] = (scored ? *scored : o)[std::size_t(i)] + best;
@@ -165,6 +172,28 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, const st
     for (int i = end; i >= 0; i = back[std::size_t(i)]) beats.push_back(i);
     std::reverse(beats.begin(), beats.end());
     return beats;
+}
+
+// Where two paths share a beat (within a frame) from loose[i] on: the index
+// into `stiff`, or stiff.size().
+std::size_t shared_beat(const std::vector<double>& loose, std::size_t i, const std::vector<double>& stiff) {
+    const auto j = std::size_t(std::lower_bound(stiff.begin(), stiff.end(), loose[i] - 1.0) - stiff.begin());
+    return j < stiff.size() && std::fabs(stiff[j] - loose[i]) <= 1.0 ? j : stiff.size();
+}
+
+// The loose path up to the first beat from which both paths agree for
+// kAgreeBeats beats, the stiff one from there; the loose one where they never do.
+std::vector<double> splice_paths(const std::vector<double>& loose, const std::vector<double>& stiff) {
+    for (std::size_t i = 0; i + kAgreeBeats <= loose.size(); ++i) {
+        const std::size_t j = shared_beat(loose, i, stiff);
+        std::size_t k = 0;
+        while (k < kAgreeBeats && j + k < stiff.size() && std::fabs(stiff[j + k] - loose[i + k]) <= 1.0) ++k;
+        if (k < kAgreeBeats) continue;
+        std::vector<double> out(loose.begin(), loose.begin() + std::ptrdiff_t(i));
+        out.insert(out.end(), stiff.begin() + std::ptrdiff_t(j), stiff.end());
+        return out;
+    }
+    return loose;
 }
 
 // The beats moved later by `fraction` of each beat interval (one more,
@@ -401,7 +430,8 @@ Meter estimate_meter(const OnsetSet& env) {
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
     const std::vector<float> scored = compressed(o);
-    const std::vector<double> path = dp_path(o, period, periods, &scored);
+    const std::vector<double> path = splice_paths(dp_path(o, period, kTightness, periods, &scored),
+                                                  dp_path(o, period, kFinalTightness, periods, &scored));
     const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
     std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
