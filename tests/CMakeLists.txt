@@ -204,8 +204,12 @@ set_tests_properties(${music_tests} PROPERTIES LABELS music)
 # The real-music corpus (tests/audio/music_corpus.txt: tracker modules of
 # Debian packages, scripts/install-deps.sh --test) rendered with their true
 # beats, then scored: the floors hold what the tracker reaches (README, Music);
-# ironseed-aard (the manifest's first track) is the one the quarter-beat
-# check (beat_tracker.cpp, quarter_phase) brought onto the rows.
+# some tracks are checked on their own: ironseed-aard (0) is the one the
+# quarter-beat check (beat_tracker.cpp, quarter_phase) brought onto the rows,
+# freedroid-dreamfish-green_beret (18) the one the stiffer final path holds
+# there (splice_paths), ironseed-combat (3) and pekka-kana-2-intro (7) the
+# corpus's own conventions (tools/music_corpus: the 200 BPM rule per section,
+# no beats in silence).
 # Label realmusic, not music: the sanitizer build (label music) does not
 # build the corpus tools, and the analysis code is under it through --beats.
 if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
@@ -214,7 +218,7 @@ if(TARGET tribbles-music-corpus AND TARGET tribbles-music-bench)
     ${CMAKE_CURRENT_SOURCE_DIR}/audio/music_corpus.txt ${REAL_CORPUS})
   set_tests_properties(realmusic.corpus.setup PROPERTIES FIXTURES_SETUP real_corpus TIMEOUT 600 LABELS realmusic)
   add_test(NAME realmusic.corpus_beats COMMAND sh -c
-    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.875;music.corpus.ours.mean_f_allowed>0.93;music.corpus.ours.mean_amlt>0.925;music.corpus.tracks.0.name=ironseed-aard;music.corpus.tracks.0.ours.f>0.9;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
+    "'$<TARGET_FILE:tribbles-music-bench>' --corpus '${REAL_CORPUS}' --corpus-only --no-aubio --out '${REAL_CORPUS}/bench' && '${CMAKE_COMMAND}' -DOUT='${REAL_CORPUS}/bench/music_bench.json' '-DEXPECT=music.corpus.tracks_count>29;music.corpus.packages>4;music.corpus.ours.mean_f>0.888;music.corpus.ours.mean_f_allowed>0.942;music.corpus.ours.mean_amlt>0.944;music.corpus.tracks.0.name=ironseed-aard;music.corpus.tracks.0.ours.f>0.9;music.corpus.tracks.3.name=ironseed-combat;music.corpus.tracks.3.ours.f>0.95;music.corpus.tracks.7.name=pekka-kana-2-intro;music.corpus.tracks.7.ours.f>0.95;music.corpus.tracks.18.name=freedroid-dreamfish-green_beret;music.corpus.tracks.18.ours.f>0.95;music.corpus.ours.tempo_acc1>0.9;music.corpus.ours.tempo_acc2>0.97' -P '${CMAKE_CURRENT_SOURCE_DIR}/golden/check_stats.cmake'")
   set_tests_properties(realmusic.corpus_beats PROPERTIES FIXTURES_REQUIRED real_corpus TIMEOUT 600 LABELS realmusic)
 endif()
 
