@@ -27,6 +27,15 @@ std::vector<double> tracked_seconds(const std::vector<float>& onsets, double per
     return seconds;
 }
 
+// A minute of silent onset frames at `rate`, and one onset of `value` at t seconds.
+std::vector<float> silent_minute(double rate) { return std::vector<float>(std::size_t(61 * rate), 0.0f); }
+void put(std::vector<float>& onsets, double t, double rate, float value) { onsets[std::size_t(std::lround(t * rate))] = value; }
+
+// F of the beats track_beats places on `onsets` (120 BPM) against `beats`.
+double tracked_f(const std::vector<float>& onsets, const std::vector<double>& beats, double rate) {
+    return score_beats(tracked_seconds(onsets, 0.5 * rate, rate), beats).f;
+}
+
 std::vector<double> shifted(std::vector<double> t, double by) {
     for (double& x : t) x += by;
     return t;
@@ -119,13 +128,12 @@ TEST(TempoPath, BeatsFollowWhatIsOnEveryBeatNotAFewLoudHits) {
     // part that is there every time.
     const double rate = 86.13;
     const std::vector<double> beats = grid(0.3, 0.5, 120);
-    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    std::vector<float> onsets = silent_minute(rate);
     for (std::size_t k = 0; k < beats.size(); ++k) {
-        onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
-        if (k % 4 == 0 && k + 1 < beats.size()) onsets[std::size_t(std::lround((beats[k] + 0.25) * rate))] = 10.0f;
+        put(onsets, beats[k], rate, 2.0f);
+        if (k % 4 == 0 && k + 1 < beats.size()) put(onsets, beats[k] + 0.25, rate, 10.0f);
     }
-    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
-    EXPECT_GE(score_beats(found, beats).f, 0.97);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
 TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
@@ -136,13 +144,12 @@ TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
     // stronger on the beat, so the median moves it back (quarter_phase).
     const double rate = 86.13;
     const std::vector<double> beats = grid(0.5, 0.5, 118);
-    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    std::vector<float> onsets = silent_minute(rate);
     for (std::size_t k = 0; k < beats.size(); ++k) {
-        onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
-        onsets[std::size_t(std::lround((beats[k] - 0.125) * rate))] = k % 3 == 0 ? 20.0f : 1.5f;
+        put(onsets, beats[k], rate, 2.0f);
+        put(onsets, beats[k] - 0.125, rate, k % 3 == 0 ? 20.0f : 1.5f);
     }
-    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
-    EXPECT_GE(score_beats(found, beats).f, 0.97);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
 TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
@@ -152,14 +159,13 @@ TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
     // stiffer one, kept from where both agree (splice_paths), stays.
     const double rate = 86.13;
     const std::vector<double> beats = grid(0.5, 0.5, 118);
-    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    std::vector<float> onsets = silent_minute(rate);
     for (double t : beats) {
-        onsets[std::size_t(std::lround(t * rate))] = 2.0f;
-        onsets[std::size_t(std::lround((t + 0.25) * rate))] = 1.0f;
-        onsets[std::size_t(std::lround((t + 0.125) * rate))] = t > 30 ? 2.5f : 1.0f;
+        put(onsets, t, rate, 2.0f);
+        put(onsets, t + 0.25, rate, 1.0f);
+        put(onsets, t + 0.125, rate, t > 30 ? 2.5f : 1.0f);
     }
-    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
-    EXPECT_GE(score_beats(found, beats).f, 0.97);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
