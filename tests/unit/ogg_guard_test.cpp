@@ -55,6 +55,28 @@ Bytes short_track(const OggParts& parts) { return assemble(parts, 30); }
 
 } // namespace
 
+// The table-sliced CRC against its definition, one bit at a time, for
+// every length and alignment around the 8-byte steps, chained or not.
+TEST(OggGuard, CrcIsTheOggPolynomialBitByBit) {
+    auto bitwise = [](std::uint32_t crc, const std::uint8_t* p, std::size_t n) {
+        for (std::size_t i = 0; i < n; ++i) {
+            crc ^= std::uint32_t(p[i]) << 24;
+            for (int k = 0; k < 8; ++k) crc = (crc << 1) ^ ((crc & 0x80000000u) ? 0x04c11db7u : 0u);
+        }
+        return crc;
+    };
+    Rng rng(7);
+    std::vector<std::uint8_t> bytes(80);
+    for (auto& b : bytes) b = std::uint8_t(rng.below(256));
+    for (std::size_t at = 0; at < 8; ++at)
+        for (std::size_t n = 0; at + n <= bytes.size(); ++n) {
+            ASSERT_EQ(ogg_crc(0, bytes.data() + at, n), bitwise(0, bytes.data() + at, n)) << at << " " << n;
+            ASSERT_EQ(ogg_crc(0x1234567u, bytes.data() + at, n), bitwise(0x1234567u, bytes.data() + at, n));
+        }
+    const std::uint8_t ogg[4] = {'O', 'g', 'g', 'S'};
+    EXPECT_EQ(ogg_crc(0, ogg, 4), bitwise(0, ogg, 4));
+}
+
 TEST(OggGuard, AcceptsTheDefaultTrack) {
     OggFileInfo info;
     std::string error;
@@ -280,7 +302,7 @@ TEST(VorbisHeaders, RefusesHugeCodebooks) {
     EXPECT_NE(error.find("over-specified"), std::string::npos) << error;
 }
 
-// Whatever the guard lets through, stb_vorbis decodes without crashing
+// Whatever the guard lets through, the decoders decode without crashing
 // (the fuzz half), and everything else is refused with one line.
 TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
     const OggParts base = split(original());
@@ -293,21 +315,24 @@ TEST(OggGuard, MutatedHeadersNeverCrashTheDecoder) {
         for (int e = 0; e < edits; ++e) (*packet)[7 + rng.below(std::uint32_t(packet->size() - 7))] ^= std::uint8_t(1u << rng.below(8));
         const std::string path = temp_path("mutated.ogg");
         ASSERT_TRUE(write_bytes(path, assemble(parts, 20)));
-        VorbisReader reader;
-        std::string error;
-        if (!reader.open(path, &error)) {
-            ++refused;
-            EXPECT_EQ(error.find('\n'), std::string::npos);
-            continue;
+        // Both decoders: libavcodec (where the build has FFmpeg) and stb_vorbis.
+        for (VorbisDecoderKind kind : {VorbisDecoderKind::fastest, VorbisDecoderKind::stb_vorbis}) {
+            VorbisReader reader;
+            std::string error;
+            if (!reader.open(path, &error, kind)) {
+                ++refused;
+                EXPECT_EQ(error.find('\n'), std::string::npos);
+                continue;
+            }
+            ++accepted;
+            float** block = nullptr;
+            std::int64_t frames = 0;
+            while (const int n = reader.read_planar(&block)) {
+                frames += n;
+                ASSERT_LT(frames, 44100 * 60) << "decoding does not end";
+            }
+            decoded += frames > 0;
         }
-        ++accepted;
-        float** block = nullptr;
-        std::int64_t frames = 0;
-        while (const int n = reader.read_planar(&block)) {
-            frames += n;
-            ASSERT_LT(frames, 44100 * 60) << "decoding does not end";
-        }
-        decoded += frames > 0;
     }
     std::printf("  mutated headers: %d refused, %d accepted (%d gave samples)\n", refused, accepted, decoded);
     // Both halves must run: a guard that refused everything would leave the
