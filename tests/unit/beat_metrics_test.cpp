@@ -1,6 +1,6 @@
 // The MIR beat metrics (beat_eval.h) on beat lists whose scores are known by
-// construction, and the tempo-varying grid (tempo_path.h) following a tempo
-// change that a single period cannot.
+// construction, the tempo-varying grid (tempo_path.h) following a tempo
+// change that a single period cannot, and where the beats are placed.
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -18,6 +18,22 @@ std::vector<double> grid(double start, double period, int count) {
     std::vector<double> v;
     for (int i = 0; i < count; ++i) v.push_back(start + i * period);
     return v;
+}
+
+// The beats track_beats places on `onsets` (no phase shift), as seconds.
+std::vector<double> tracked_seconds(const std::vector<float>& onsets, double period, double rate) {
+    std::vector<double> seconds;
+    for (double f : track_beats(onsets, period, 0, rate)) seconds.push_back(f / rate);
+    return seconds;
+}
+
+// A minute of silent onset frames at `rate`, and one onset of `value` at t seconds.
+std::vector<float> silent_minute(double rate) { return std::vector<float>(std::size_t(61 * rate), 0.0f); }
+void put(std::vector<float>& onsets, double t, double rate, float value) { onsets[std::size_t(std::lround(t * rate))] = value; }
+
+// F of the beats track_beats places on `onsets` (120 BPM) against `beats`.
+double tracked_f(const std::vector<float>& onsets, const std::vector<double>& beats, double rate) {
+    return score_beats(tracked_seconds(onsets, 0.5 * rate, rate), beats).f;
 }
 
 std::vector<double> shifted(std::vector<double> t, double by) {
@@ -101,8 +117,7 @@ TEST(TempoPath, FollowsATempoChange) {
     EXPECT_NEAR(periods[std::size_t(10 * rate)], 0.5 * rate, 0.02 * 0.5 * rate);
     EXPECT_NEAR(periods[std::size_t(50 * rate)], 60.0 / 150 * rate, 0.03 * 0.5 * rate); // the grid is 1.4% a step
     // The beats follow it: F over the whole minute, as frames turned into seconds.
-    std::vector<double> found;
-    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
     EXPECT_GE(score_beats(found, beats).f, 0.97);
 }
 
@@ -113,14 +128,44 @@ TEST(TempoPath, BeatsFollowWhatIsOnEveryBeatNotAFewLoudHits) {
     // part that is there every time.
     const double rate = 86.13;
     const std::vector<double> beats = grid(0.3, 0.5, 120);
-    std::vector<float> onsets(std::size_t(61 * rate), 0.0f);
+    std::vector<float> onsets = silent_minute(rate);
     for (std::size_t k = 0; k < beats.size(); ++k) {
-        onsets[std::size_t(std::lround(beats[k] * rate))] = 2.0f;
-        if (k % 4 == 0 && k + 1 < beats.size()) onsets[std::size_t(std::lround((beats[k] + 0.25) * rate))] = 10.0f;
+        put(onsets, beats[k], rate, 2.0f);
+        if (k % 4 == 0 && k + 1 < beats.size()) put(onsets, beats[k] + 0.25, rate, 10.0f);
     }
-    std::vector<double> found;
-    for (double f : track_beats(onsets, 0.5 * rate, 0, rate)) found.push_back(f / rate);
-    EXPECT_GE(score_beats(found, beats).f, 0.97);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
+TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
+    // 120 BPM: an onset of 2 on every beat, one of 1.5 a sixteenth before
+    // it, and there a loud hit of 20 before every third beat. The path sums
+    // what it meets, compressed (3 x 1.4 on the beats < 4.5 + 2 x 1.2 a
+    // sixteenth early) and sits a quarter beat early; most beats are
+    // stronger on the beat, so the median moves it back (quarter_phase).
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> onsets = silent_minute(rate);
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        put(onsets, beats[k], rate, 2.0f);
+        put(onsets, beats[k] - 0.125, rate, k % 3 == 0 ? 20.0f : 1.5f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
+TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
+    // 120 BPM: an onset of 2 on every beat, 1 on the off-beat and one a
+    // sixteenth late, of 1 for 30 s, then 2.5 (a bass line on the second
+    // row of each beat). The looser path slides onto it (F 0.49); the
+    // stiffer one, kept from where both agree (splice_paths), stays.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> onsets = silent_minute(rate);
+    for (double t : beats) {
+        put(onsets, t, rate, 2.0f);
+        put(onsets, t + 0.25, rate, 1.0f);
+        put(onsets, t + 0.125, rate, t > 30 ? 2.5f : 1.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {

@@ -17,6 +17,13 @@ namespace {
 // sliding onto them (300 let it slide: real-music corpus F* 0.849 -> 0.864,
 // random grooves 5 -> 3 below F 0.9).
 constexpr double kTightness = 1000;
+// The final path is also found held twice as hard, and from where the two
+// paths agree for kAgreeBeats beats on, the stiffer one is kept: a bass line
+// a quarter beat off the rows let the looser path slide there after 40 s
+// (freedroid-dreamfish-green_beret), while near the start, coming onto the
+// rows from an off-beat intro, the looser path gets there sooner.
+constexpr double kFinalTightness = 2000;
+constexpr std::size_t kAgreeBeats = 16;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
@@ -125,8 +132,8 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
 // minus the spacing cost, from the first to the last clear onset of `o`. The
 // spacing is held to the period at each frame (`periods`, tempo_path.h), or
 // to `period` throughout where it is empty.
-std::vector<double> dp_path(const std::vector<float>& o, double period, const std::vector<float>& periods = {},
-                            const std::vector<float>* scored = nullptr) {
+std::vector<double> dp_path(const std::vector<float>& o, double period, double tightness = kTightness,
+                            const std::vector<float>& periods = {}, const std::vector<float>* scored = nullptr) {
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
@@ -152,7 +159,7 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, const st
         int arg = -1;
         for (int d = lo; d <= hi && i - d >= start; ++d) {
             const double x = log_d[std::size_t(d)] - log_p;
-            const double v = score[std::size_t(i - d)] - kTightness * x * x;
+            const double v = score[std::size_t(i - d)] - tightness * x * x;
             if (v > best) best = v, arg = i - d;
         }
         score[std::size_t(i)] = (scored ? *scored : o)[std::size_t(i)] + best;
@@ -165,6 +172,28 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, const st
     for (int i = end; i >= 0; i = back[std::size_t(i)]) beats.push_back(i);
     std::reverse(beats.begin(), beats.end());
     return beats;
+}
+
+// Where two paths share a beat (within a frame) from loose[i] on: the index
+// into `stiff`, or stiff.size().
+std::size_t shared_beat(const std::vector<double>& loose, std::size_t i, const std::vector<double>& stiff) {
+    const auto j = std::size_t(std::lower_bound(stiff.begin(), stiff.end(), loose[i] - 1.0) - stiff.begin());
+    return j < stiff.size() && std::fabs(stiff[j] - loose[i]) <= 1.0 ? j : stiff.size();
+}
+
+// The loose path up to the first beat from which both paths agree for
+// kAgreeBeats beats, the stiff one from there; the loose one where they never do.
+std::vector<double> splice_paths(const std::vector<double>& loose, const std::vector<double>& stiff) {
+    for (std::size_t i = 0; i + kAgreeBeats <= loose.size(); ++i) {
+        const std::size_t j = shared_beat(loose, i, stiff);
+        std::size_t k = 0;
+        while (k < kAgreeBeats && j + k < stiff.size() && std::fabs(stiff[j + k] - loose[i + k]) <= 1.0) ++k;
+        if (k < kAgreeBeats) continue;
+        std::vector<double> out(loose.begin(), loose.begin() + std::ptrdiff_t(i));
+        out.insert(out.end(), stiff.begin() + std::ptrdiff_t(j), stiff.end());
+        return out;
+    }
+    return loose;
 }
 
 // The beats moved later by `fraction` of each beat interval (one more,
@@ -185,6 +214,30 @@ float peak_at(const std::vector<float>& x, double beat) {
     for (int d = -1; d <= 1; ++d)
         if (i + d >= 0 && i + d < int(x.size())) peak = std::max(peak, x[std::size_t(i + d)]);
     return peak;
+}
+
+// The median of the envelope's peaks at the beats: the typical beat's onset.
+double median_peak(const std::vector<float>& x, const std::vector<double>& beats) {
+    std::vector<float> v;
+    for (double b : beats) v.push_back(peak_at(x, b));
+    if (v.empty()) return 0;
+    std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
+    return v[v.size() / 2];
+}
+
+// The quarter of a beat (0, 1/4 or 3/4) by which moving the path puts its
+// typical beat on the strongest onsets (compressed: `scored`). The path sums
+// the onsets it meets, so a few loud syncopations a sixteenth before or
+// after the beat can hold it there though most beats are weaker there: the
+// median says where most beats are. Half a beat is not tried here: on and
+// off the beat both carry the eighth-note pulse, and the backbeat decides.
+double quarter_phase(const std::vector<float>& scored, const std::vector<double>& path, double period) {
+    double best = 0, best_median = median_peak(scored, path);
+    for (double fraction : {0.25, 0.75}) {
+        const double m = median_peak(scored, shift_beats(path, period, fraction));
+        if (m > best_median) best = fraction, best_median = m;
+    }
+    return best;
 }
 
 // Backbeat of one bar (4 beats from `first`): how far the weaker of the two
@@ -301,6 +354,7 @@ struct Level {
 std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::pair<double, double>>& peaks,
                                    double lo, double hi, const std::vector<double>& r) {
     const std::vector<float>& o = *env.all;
+    const std::vector<float> scored = compressed(o);
     std::vector<Level> levels;
     const double first = peaks.front().second;
     std::vector<double> candidates;
@@ -319,7 +373,8 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
         if (seen) continue;
         tried.push_back(period);
         if (periodicity_score(r, period) < kLevelScoreShare * best_periodicity) continue;
-        const std::vector<double> path = dp_path(o, period);
+        const std::vector<double> raw = dp_path(o, period);
+        const std::vector<double> path = shift_beats(raw, period, quarter_phase(scored, raw, period));
         // The path may sit on the off-beat when off-beat parts outweigh the
         // beats: try both. (Quarter-beat shifts found "backbeats" in real
         // music's syncopations and put the beats between the rows.)
@@ -375,9 +430,12 @@ Meter estimate_meter(const OnsetSet& env) {
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
     const std::vector<float> scored = compressed(o);
-    std::vector<double> beats = shift_beats(dp_path(o, period, periods, &scored), period, phase);
+    const std::vector<double> path = splice_paths(dp_path(o, period, kTightness, periods, &scored),
+                                                  dp_path(o, period, kFinalTightness, periods, &scored));
+    const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
+    std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
-    snap_to_peaks(o, beats, phase != 0 ? 2 : 1);
+    snap_to_peaks(o, beats, fraction != 0 ? 2 : 1);
     return beats;
 }
 
