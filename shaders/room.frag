@@ -7,9 +7,12 @@
 #include "shadow.glsl"
 
 in vec3 v_world;
-in vec3 v_normal;
-in vec4 v_tangent;
 in vec2 v_uv;
+in vec3 v_shadow;
+flat in vec3 v_normal;
+flat in vec3 v_tangent;
+flat in vec3 v_bitangent;
+flat in vec4 v_face; // room.vert
 out vec4 o_color;
 
 uniform sampler2D u_relief;  // rgb: tangent-space normal, a: height / max height; mipmapped
@@ -22,8 +25,8 @@ const float kBrickDepth = 0.6;
 float hash(vec2 cell) { return fract(sin(dot(cell, vec2(127.1, 311.7))) * 43758.5453); }
 
 void main() {
-    vec3 n_geo = normalize(v_normal);
-    bool floor_face = n_geo.y > 0.5 && v_world.y < 0.01;
+    vec3 n_geo = v_normal;
+    bool floor_face = v_face.x > 0.5;
 
     // Relief coordinates: metres on the floor, staggered bricks on the walls.
     // Derivatives come from the unstaggered coordinates, so the half-brick
@@ -41,9 +44,7 @@ void main() {
     float filtered_length = length(t_map); // < 1 where the mip level averaged bumps away
     float depth = floor_face ? 1.0 : kBrickDepth;
     vec3 n_ts = normalize(vec3(t_map.xy * scale * depth, max(t_map.z, 1e-3)));
-    vec3 t = normalize(v_tangent.xyz - n_geo * dot(v_tangent.xyz, n_geo));
-    vec3 b = cross(n_geo, t) * v_tangent.w;
-    vec3 n = normalize(t * n_ts.x + b * n_ts.y + n_geo * n_ts.z);
+    vec3 n = normalize(v_tangent * n_ts.x + v_bitangent * n_ts.y + n_geo * n_ts.z);
 
     // Materials: warm stone tiles with grout in the grooves; pale bricks.
     float height = relief.a;
@@ -67,13 +68,13 @@ void main() {
     specular *= (1.0 + toksvig * shininess) / (1.0 + shininess);
     shininess *= toksvig;
 
-    // Surfaces turned away from the light get none, whatever their bumps say;
-    // grooves get less sky (the relief's height as a cavity term).
-    float facing = clamp(dot(n_geo, u_light_direction.xyz) * 20.0, 0.0, 1.0);
-    float lit = facing > 0.0 ? light_visibility(v_world, n_geo) * facing : 0.0;
+    // Light only on faces toward it (room.vert); grooves get less sky (the
+    // relief's height as a cavity term).
+    float facing = v_face.y;
+    float lit = facing > 0.0 ? shadow_visibility(v_shadow, v_face.zw) * facing : 0.0;
     vec3 color = shade_blinn_phong(albedo * mix(0.7, 1.0, height), n, v_world, specular, shininess, lit);
     o_color = vec4(encode_display(color), 1.0);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
-    o_color = vec4(vec3(facing > 0.0 ? light_visibility(v_world, n_geo) : 1.0), 1.0);
+    o_color = vec4(vec3(facing > 0.0 ? shadow_visibility(v_shadow, v_face.zw) : 1.0), 1.0);
 #endif
 }

@@ -22,6 +22,9 @@
 #endif
 
 #if SHADOW_PCF == 0
+vec3 shadow_coord(vec3 world_position, vec3 world_normal) { return vec3(0.0); }
+vec2 shadow_slope(vec3 world_normal) { return vec2(0.0); }
+float shadow_visibility(vec3 s, vec2 slope) { return 1.0; }
 float light_visibility(vec3 world_position, vec3 world_normal) { return 1.0; }
 #else
 layout(std140) uniform Shadow {
@@ -45,25 +48,41 @@ vec2 shadow_texel_weight(int n, int k, vec2 f) {
     return vec2(n < k ? 1.0 : 0.0);
 }
 
-float light_visibility(vec3 world_position, vec3 world_normal) {
-    if (u_shadow_map_info.x < 0.5) return 1.0;
+// Where a receiver looks the map up: its light-space point (xy: map uv, z:
+// depth), moved off the surface by the normal offset. Affine in the position
+// for a fixed normal, so a flat receiver may compute it per vertex and
+// interpolate it (room.vert): the same value, no per-pixel matrix.
+vec3 shadow_coord(vec3 world_position, vec3 world_normal) {
     vec3 n = normalize(world_normal);
     float n_dot_l = clamp(dot(n, u_light_direction.xyz), 0.0, 1.0);
     // Normal offset: look the depth up a little off the surface, more where
     // the light grazes it (sin of the angle), none where it shines straight
     // down the normal, so flat floors keep exact contact shadows.
     vec3 p = world_position + n * (u_shadow_bias.x * sqrt(1.0 - n_dot_l * n_dot_l));
-    vec3 s = (u_light_view_projection * vec4(p, 1.0)).xyz * 0.5 + 0.5;
+    return (u_light_view_projection * vec4(p, 1.0)).xyz * 0.5 + 0.5;
+}
+
+// Receiver-plane depth bias: the receiver's tangent plane, known from its
+// normal, says how its depth changes across the map, so every tap of a wide
+// kernel compares against the depth the receiver has under that tap rather
+// than at the centre (no self-shadowing on sloped floors and walls). Exact
+// for planes, first order on curved surfaces; no derivatives, so it may be
+// called from any control flow (and per face: constant on a plane).
+vec2 shadow_slope(vec3 world_normal) {
+    vec3 n = normalize(world_normal);
+    float n_dot_l = clamp(dot(n, u_light_direction.xyz), 0.0, 1.0);
+    return vec2(dot(n, u_shadow_slope_u.xyz), dot(n, u_shadow_slope_v.xyz)) / max(n_dot_l, kShadowMinCosine);
+}
+
+// The filtered lookup at light-space point s with depth slope `slope`.
+float shadow_visibility(vec3 s, vec2 slope) {
+    if (u_shadow_map_info.x < 0.5) return 1.0;
     float depth = min(s.z, 1.0); // beyond the far plane: compare as the far plane
-
-    // Receiver-plane depth bias: the receiver's tangent plane, known from its
-    // normal, says how its depth changes across the map, so every tap of a
-    // wide kernel compares against the depth the receiver has under that tap
-    // rather than at the centre (no self-shadowing on sloped floors and
-    // walls). Exact for planes, first order on curved surfaces; no
-    // derivatives, so it may be called from any control flow.
-    vec2 slope = vec2(dot(n, u_shadow_slope_u.xyz), dot(n, u_shadow_slope_v.xyz)) / max(n_dot_l, kShadowMinCosine);
-
+#if SHADOW_PCF == 1
+    // One bilinear tap at the point itself: the box's two texels per axis
+    // weigh exactly as bilinear filtering does, and the slope adds nothing.
+    return texture(u_shadow_map, vec3(s.xy, depth));
+#else
     const int k = kShadowWidth;
     float size = u_shadow_map_info.y, inv_size = u_shadow_map_info.z;
     vec2 lo = s.xy * size - 0.5 * float(k); // box start, texel units (texel i spans [i, i+1])
@@ -87,5 +106,11 @@ float light_visibility(vec3 world_position, vec3 world_normal) {
             lit += weight[i].x * weight[j].y * texture(u_shadow_map, vec3(uv, depth + dot(slope, uv - s.xy)));
         }
     return lit / float(k * k);
+#endif
+}
+
+float light_visibility(vec3 world_position, vec3 world_normal) {
+    if (u_shadow_map_info.x < 0.5) return 1.0;
+    return shadow_visibility(shadow_coord(world_position, world_normal), shadow_slope(world_normal));
 }
 #endif
