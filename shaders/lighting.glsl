@@ -21,5 +21,9 @@ vec3 encode_display(vec3 linear_rgb) {
     vec3 c = max(linear_rgb, vec3(0.0));
     vec3 over = max(c - 0.8, vec3(0.0));
     c = min(c, vec3(0.8)) + over / (1.0 + over * 5.0);
-    return pow(c, vec3(1.0 / 2.2));
+    // c^(1/2.2) on [0, 1] as a cubic in q = c^(1/4), two square roots:
+    // within 0.32/255 of pow() (fitted minimax), a third of its cost on
+    // llvmpipe, whose pow is a polynomial log2 and exp2 per channel.
+    vec3 q = sqrt(sqrt(c));
+    return q * (0.0549243 + q * (1.0979582 - 0.1541352 * q));
 }
