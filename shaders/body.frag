@@ -7,12 +7,14 @@
 in vec3 v_world;
 in vec3 v_normal;
 in vec3 v_color;
+in vec3 v_shadow; // body.vert
+in vec2 v_slope;
 out vec4 o_color;
 
 void main() {
     vec3 n = normalize(v_normal);
     // The side turned away gets no direct light: no need to ask the shadow map.
-    float lit = dot(n, u_light_direction.xyz) > 0.0 ? light_visibility(v_world, n) : 0.0;
+    float lit = dot(n, u_light_direction.xyz) > 0.0 ? shadow_visibility(v_shadow, v_slope) : 0.0;
     vec3 color = shade_blinn_phong(v_color, n, v_world, 0.35, 30.0, lit);
     o_color = vec4(encode_display(color), 1.0);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
