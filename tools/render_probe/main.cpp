@@ -3,7 +3,9 @@
 // flight frames in turn, each pass timed (glFinish between passes), plus the
 // whole frame's CPU time on this thread, pass by pass (run with LP_NUM_THREADS=0 so
 // llvmpipe rasterises here: immune to other processes' load), fragments,
-// and each row's PSNR against the first row ("--music PATH": the world moves
+// and each row's PSNR, fur-region and shadow-region SSIM (the benchmark's
+// regions) against the first row; a row with render.scale < 1 is
+// drawn that much smaller and upsampled, as in a window ("--music PATH": the world moves
 // to that track, as the benchmark's does, so frame f is the benchmark's frame
 // f; "--from F": draw from frame F on; "--per-frame": each frame's
 // fur-region SSIM; "--save DIR": every row's frames as DIR/row<k>_<f>.png). Not a benchmark of record:
@@ -24,6 +26,7 @@
 #include "demo/tunables.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
+#include "render/scaled_target.h"
 
 using namespace tribbles;
 
@@ -32,9 +35,17 @@ namespace {
 struct Row {
     std::string sets;
     Renderer renderer;
+    float scale = 1;     // render.scale: drawn at this share of the size, upsampled as the app does
+    ScaledTarget target; // for scale < 1
     Image image;
-    std::vector<double> cpu, shadow, opaque, fur, fragments, psnr, fur_ssim;
+    std::vector<double> cpu, shadow, opaque, fur, fragments, psnr, fur_ssim, shadow_ssim;
+    // The first row only: its shadow term (the benchmark's shadow region,
+    // pixels whose term is below kShadowTermBelow), on the first row's map.
+    std::unique_ptr<Renderer> shade;
+    Image shade_image;
 };
+
+constexpr int kShadowTermBelow = 250; // as the benchmark's (bench/render_bench.cpp)
 
 // A row from "--row" text: NAME=V settings on top of the preset, and
 // optionally "quality=Q" (that row's preset, e.g. the first row at
@@ -63,23 +74,47 @@ int add_row(const std::string& sets, const std::string& quality, const std::stri
     row.sets = sets;
     RendererDesc rd = renderer_desc(s.values(), dir, room);
     rd.wait_for_counters = true;
+    row.scale = s.values().auto_quality.scale;
     rd.mark_coverage = rows->size() == 1; // the first row marks the fur region
     if (!row.renderer.init(rd, error)) return 1;
     row.renderer.set_pass_timing(true);
+    if (rows->size() == 1) {
+        rd.mark_coverage = false;
+        rd.shadow_term = true;
+        row.shade = std::make_unique<Renderer>();
+        if (!row.shade->init(rd, error)) return 1;
+        row.shade->borrow_shadow_map(&row.renderer);
+    }
     return 0;
 }
 
 void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
-    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min", "fur_ssim_min/mean");
+    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min",
+                "fur_ssim_min/mean", "shadow_ssim_mean");
     for (auto& r : rows) {
-        double frag = 0, pmin = 1e9, fmin = 1, fmean = 0;
+        double frag = 0, pmin = 1e9, fmin = 1, fmean = 0, smean = 0;
+        for (double x : r->shadow_ssim) smean += x / r->shadow_ssim.size();
         for (double x : r->fur_ssim) fmin = std::min(fmin, x), fmean += x / r->fur_ssim.size();
         for (double x : r->fragments) frag += x / r->fragments.size();
         for (double x : r->psnr) pmin = std::min(pmin, x);
-        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
+        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f %.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
                     summarize(r->cpu).median, summarize(r->shadow).median, summarize(r->opaque).median,
-                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean);
+                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean, smean);
     }
+}
+
+// The row's frame, at its render.scale upsampled to the view's size (the
+// app's AutoHost::draw without the overlay).
+void draw_row(Row& r, const FrameView& view, RenderCounters* counters) {
+    int w = view.width, h = view.height;
+    scaled_size(view.width, view.height, r.scale, &w, &h);
+    if (w == view.width && h == view.height) return r.renderer.draw(view, counters);
+    FrameView scaled = view;
+    scaled.width = w;
+    scaled.height = h;
+    r.target.begin(w, h);
+    r.renderer.draw(scaled, counters);
+    r.target.resolve(view.width, view.height);
 }
 
 struct Args {
@@ -144,7 +179,7 @@ int main(int argc, char** argv) {
         if (f == first) // untimed: llvmpipe compiles shader variants at their first draw
             for (auto& r : rows) {
                 RenderCounters counters;
-                r->renderer.draw(view, &counters);
+                draw_row(*r, view, &counters);
                 glFinish();
                 r->renderer.collect_counters();
             }
@@ -152,7 +187,7 @@ int main(int argc, char** argv) {
             Row& r = *rows[(k + std::size_t(f)) % rows.size()];
             RenderCounters counters;
             const double t0 = thread_cpu_ms();
-            r.renderer.draw(view, &counters);
+            draw_row(r, view, &counters);
             glFinish();
             r.cpu.push_back(thread_cpu_ms() - t0);
             const PassTimes p = r.renderer.pass_cpu_times();
@@ -162,13 +197,18 @@ int main(int argc, char** argv) {
             const gl::GpuFrameResult g = r.renderer.collect_counters();
             if (g.valid) r.fragments.push_back(g.fragments);
             platform->read_pixels(&r.image);
-            if (&r == rows[0].get()) r.renderer.read_coverage(width, height, &covered.on);
+            if (&r != rows[0].get()) continue;
+            r.renderer.read_coverage(width, height, &covered.on);
+            RenderCounters untimed;
+            r.shade->draw(view, &untimed);
+            platform->read_pixels(&r.shade_image);
         }
-        const PixelMask fur = dilate(covered, 2), none{width, height, std::vector<std::uint8_t>(covered.on.size(), 0)};
+        const PixelMask fur = dilate(covered, 2), shadow = shadow_region(rows[0]->shade_image, kShadowTermBelow);
         for (auto& r : rows) {
-            const FrameError e = frame_error(rows[0]->image, r->image, fur, none);
+            const FrameError e = frame_error(rows[0]->image, r->image, fur, shadow);
             r->psnr.push_back(e.psnr);
             if (e.fur.pixels > 0) r->fur_ssim.push_back(e.fur.ssim);
+            if (e.shadow.pixels > 0) r->shadow_ssim.push_back(e.shadow.ssim);
             if (args.per_frame) std::printf("frame %d row %d fur_ssim %.4f\n", f, int(&r - &rows[0]), e.fur.ssim);
             if (!args.save_dir.empty())
                 write_png(args.save_dir + "/row" + std::to_string(&r - &rows[0]) + "_" + std::to_string(f) + ".png", r->image, &error);
