@@ -1,7 +1,5 @@
 #include "bench/bench_rows.h"
 
-#include "demo/auto_quality.h"
-
 namespace tribbles {
 
 const char* row_group_name(RowGroup g) {
@@ -126,9 +124,10 @@ std::vector<BenchRowSpec> bench_row_specs() {
     rows.push_back({"high, map 1.6 texels/px", RowGroup::Sweep, Q::High,
                     [](T& t) { t.shadow.texels_per_pixel = 1.6f; },
                     "the shadow map at 1.6 texels per pixel of the view's longer side (1024 at 640, 2048 at 1280)"});
-    rows.push_back({"low, map 1.1 texels/px", RowGroup::Sweep, Q::Low,
-                    [](T& t) { t.shadow.texels_per_pixel = kLowShadowTexelsPerPixel; },
-                    "low with --quality auto's map below half scale (512 for a scene up to 465 px wide)"});
+    // Low's map is 512 (auto's below half scale too): what that saves and
+    // costs against the 1024 it had.
+    rows.push_back({"low, map 1024", RowGroup::Saving, Q::Low, [](T& t) { t.shadow.size = 1024; },
+                    "low with the 1024 shadow map it had before 512"});
     return rows;
 }
 

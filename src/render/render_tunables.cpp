@@ -9,8 +9,11 @@ const TunableTable<ShadowTunables>& shadow_tunable_table() {
         {&T::enabled,       "shadow.enabled",       0,   1,    {1,    1,    1},
          "render the shadow map (set at start-up; off: the pass and the lookups cost nothing)"},
         // The knee (README, shadow sweep): 2048/3 is within 0.3 dB of 4096/3
-        // at two thirds of its cost; below 2048 the error grows fast.
-        {&T::size,          "shadow.size",          512, 4096, {1024, 2048, 4096},
+        // at two thirds of its cost; below 2048 the error grows fast. Low:
+        // 512 at 720p costs 6 ms of one thread instead of 17 for 1024, fur
+        // region 0.9047 against 0.9053, shadow region 0.863 against 0.875
+        // (docs/bench.md, where the frame's time goes).
+        {&T::size,          "shadow.size",          512, 4096, {512,  2048, 4096},
          "shadow map resolution in texels per side: sharper shadows, more memory and fill"},
         {&T::pcf,           "shadow.pcf",           1,   7,    {1,    1,    7},
          "shadow filter box width in texels (set at start-up): softer edges, (k/2+1)^2 lookups per pixel"},
