@@ -1,5 +1,6 @@
-// Draws the tribbles' opaque bodies: one instanced draw of a cube-sphere for
-// every visible body, skipping those outside the view frustum; and the same
+// Draws the tribbles' opaque bodies: instanced cube-spheres, one draw per
+// tessellation (finer for bodies larger on screen), skipping those outside
+// the view frustum; and the same
 // depth-only from the light into the shadow map, skipping those outside the
 // light's frustum.
 #pragma once
@@ -27,6 +28,8 @@ struct BodyPassDesc {
 
 class BodyPass {
 public:
+    static constexpr int kMeshLevels = 3; // body sphere tessellations, by screen size
+
     bool init(const BodyPassDesc& desc, std::string* error);
     // Main pass into `target` (Renderer: the frame's framebuffer, depth
     // tested and written, back faces culled), which it draws with as it is.
@@ -40,14 +43,19 @@ public:
 private:
     // Fills `staging_` with the bodies inside `frustum` (all when !use_frustum).
     int gather(const FrameView& view, const Frustum& frustum, bool use_frustum, int* culled);
-    void draw_instances(const gl::GpuMesh& mesh, int count, RenderCounters* counters);
+    // Orders `staging_` finest mesh first; counts[l]: bodies at level l.
+    void sort_by_mesh_level(const FrameView& view, int* counts);
+    void upload_instances(); // staging_ into instances_ (left bound to GL_ARRAY_BUFFER)
+    void draw_run(const gl::GpuMesh& mesh, int first, int count, RenderCounters* counters);
 
     BodyPassDesc desc_;
     gl::Program program_, depth_program_;
     GLint depth_matrix_ = -1;             // u_caster_view_projection in depth_program_
-    gl::GpuMesh sphere_, shadow_sphere_;  // full detail; coarse for the shadow map
+    gl::GpuMesh spheres_[kMeshLevels];    // finest first (body_pass.cpp: kCoreMeshLevels)
+    gl::GpuMesh shadow_sphere_;           // coarse, for the shadow map
     gl::Buffer instances_;                // per-instance records, refilled each frame
-    std::vector<BodyInstanceRecord> staging_; // reused host copy (no per-frame allocation)
+    std::vector<BodyInstanceRecord> staging_, sorted_; // reused host copies (no per-frame allocation)
+    std::vector<int> levels_;                           // reused: each staged body's mesh level
 };
 
 } // namespace tribbles
