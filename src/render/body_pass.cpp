@@ -10,24 +10,13 @@
 #include "render/frame_uniforms.h"
 
 namespace tribbles {
-namespace {
-
-// Quads per cube edge of the body spheres, finest first: 16 keeps close
-// silhouettes round (3072 triangles per body). A smaller core on screen gets
-// the coarsest whose flat triangles sag less than kCoreMeshErrorPx inside the
-// sphere (cube_sphere_sag's bound): a far core's cost on llvmpipe is its
-// vertices and triangle setup, not its few pixels, and fur covers it.
-constexpr int kCoreMeshLevels[BodyPass::kMeshLevels] = {16, 8, 4};
-constexpr float kCoreMeshErrorPx = 0.5f;
 
 int core_mesh_level(float radius_px) {
     int level = 0;
-    for (int i = 1; i < BodyPass::kMeshLevels; ++i)
+    for (int i = 1; i < kCoreMeshLevelCount; ++i)
         if (cube_sphere_sag(kCoreMeshLevels[i]) * radius_px <= kCoreMeshErrorPx) level = i;
     return level;
 }
-
-} // namespace
 // The sphere drawn into the shadow map: 6 (432 triangles) is within 0.9% of
 // the radius everywhere (3.4 mm on a 0.4 m body, under a shadow texel) and
 // lies inside the true sphere, so a body's lit side never meets its own
@@ -43,11 +32,11 @@ bool BodyPass::init(const BodyPassDesc& desc, std::string* error) {
     if (!depth_program_) return false;
     depth_matrix_ = gl::uniform(depth_program_, "u_caster_view_projection");
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "body instances");
-    for (int level = 0; level < kMeshLevels; ++level)
+    for (int level = 0; level < kCoreMeshLevelCount; ++level)
         spheres_[level] = gl::upload_mesh(make_cube_sphere(kCoreMeshLevels[level]), "body sphere");
     shadow_sphere_ = gl::upload_mesh(make_cube_sphere(kShadowSphereSubdivisions), "body shadow sphere");
-    for (int m = 0; m <= kMeshLevels; ++m) {
-        glBindVertexArray((m < kMeshLevels ? spheres_[m] : shadow_sphere_).vao.get());
+    for (int m = 0; m <= kCoreMeshLevelCount; ++m) {
+        glBindVertexArray((m < kCoreMeshLevelCount ? spheres_[m] : shadow_sphere_).vao.get());
         glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
         gl::enable_instance_attributes(instance_layout::kBodyLayout);
     }
@@ -95,15 +84,15 @@ void BodyPass::sort_by_mesh_level(const FrameView& view, int* counts) {
         if (v->capacity() < view.bodies.size()) v->reserve(view.bodies.size());
     if (levels_.capacity() < view.bodies.size()) levels_.reserve(view.bodies.size());
     levels_.clear();
-    std::fill(counts, counts + kMeshLevels, 0);
+    std::fill(counts, counts + kCoreMeshLevelCount, 0);
     for (const BodyInstanceRecord& r : staging_) {
         const float radius = r.position_radius.w;
         const float distance = std::max(glm::distance(glm::vec3(r.position_radius), view.eye) - radius, 1e-3f);
         levels_.push_back(core_mesh_level(radius * focal / distance));
         ++counts[levels_.back()];
     }
-    int next[kMeshLevels];
-    for (int l = 0, sum = 0; l < kMeshLevels; sum += counts[l++]) next[l] = sum;
+    int next[kCoreMeshLevelCount];
+    for (int l = 0, sum = 0; l < kCoreMeshLevelCount; sum += counts[l++]) next[l] = sum;
     sorted_.resize(staging_.size());
     for (std::size_t i = 0; i < staging_.size(); ++i) sorted_[std::size_t(next[levels_[i]]++)] = staging_[i];
     std::swap(staging_, sorted_);
@@ -114,12 +103,12 @@ void BodyPass::draw(const FrameView& view, const gl::PassState& target, RenderCo
         gather(view, Frustum::from_matrix(view.projection * view.view), desc_.cull, &counters->bodies_culled);
     counters->bodies_drawn += drawn;
     if (drawn == 0) return;
-    int counts[kMeshLevels];
+    int counts[kCoreMeshLevelCount];
     sort_by_mesh_level(view, counts);
     gl::apply(target);
     glUseProgram(program_.get());
     upload_instances();
-    for (int level = 0, first = 0; level < kMeshLevels; first += counts[level++])
+    for (int level = 0, first = 0; level < kCoreMeshLevelCount; first += counts[level++])
         if (counts[level] > 0) draw_run(spheres_[level], first, counts[level], counters);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }

@@ -19,6 +19,19 @@ namespace tribbles {
 
 struct Frustum;
 
+// Quads per cube edge of the body spheres, finest first: 16 keeps close
+// silhouettes round (3072 triangles per body). A smaller core on screen gets
+// the coarsest whose flat triangles sag less than kCoreMeshErrorPx inside the
+// sphere (fur/shell_mesh_lod.h's cube_sphere_sag): a far core's cost on
+// llvmpipe is its vertices and triangle setup, not its few pixels, and fur
+// covers it.
+constexpr int kCoreMeshLevels[] = {16, 8, 4};
+constexpr int kCoreMeshLevelCount = int(sizeof(kCoreMeshLevels) / sizeof(kCoreMeshLevels[0]));
+constexpr float kCoreMeshErrorPx = 0.5f;
+
+// The level (index into kCoreMeshLevels) for a core of `radius_px` pixels.
+int core_mesh_level(float radius_px);
+
 struct BodyPassDesc {
     std::string shader_dir;
     bool cull = true;                          // cull.enabled
@@ -28,7 +41,6 @@ struct BodyPassDesc {
 
 class BodyPass {
 public:
-    static constexpr int kMeshLevels = 3; // body sphere tessellations, by screen size
 
     bool init(const BodyPassDesc& desc, std::string* error);
     // Main pass into `target` (Renderer: the frame's framebuffer, depth
@@ -51,7 +63,7 @@ private:
     BodyPassDesc desc_;
     gl::Program program_, depth_program_;
     GLint depth_matrix_ = -1;             // u_caster_view_projection in depth_program_
-    gl::GpuMesh spheres_[kMeshLevels];    // finest first (body_pass.cpp: kCoreMeshLevels)
+    gl::GpuMesh spheres_[kCoreMeshLevelCount];    // kCoreMeshLevels, finest first
     gl::GpuMesh shadow_sphere_;           // coarse, for the shadow map
     gl::Buffer instances_;                // per-instance records, refilled each frame
     std::vector<BodyInstanceRecord> staging_, sorted_; // reused host copies (no per-frame allocation)
