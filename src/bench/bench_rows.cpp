@@ -128,6 +128,14 @@ std::vector<BenchRowSpec> bench_row_specs() {
     // costs against the 1024 it had.
     rows.push_back({"low, map 1024", RowGroup::Saving, Q::Low, [](T& t) { t.shadow.size = 1024; },
                     "low with the 1024 shadow map it had before 512"});
+    // A candidate for high at 720p (docs/bench.md, after issue 15): at 1024
+    // texels one tap blurs about as wide as the reference's 7 at 4096.
+    rows.push_back({"high, map 1024 pcf 1", RowGroup::Sweep, Q::High,
+                    [](T& t) {
+                        t.shadow.size = 1024;
+                        t.shadow.pcf = 1;
+                    },
+                    "high with a 1024 shadow map and one bilinear tap"});
     return rows;
 }
 
