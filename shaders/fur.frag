@@ -82,7 +82,7 @@ void main() {
 #else
     vec3 color = fur_shade(v_color, hair, v_hair_uvw, h, normalize(v_normal), normalize(v_strand), v_world, v_shadow);
 #endif
-    o_color = vec4(encode_display_fast(color), a);
+    o_color = vec4(encode_display(color), a);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
     o_color = vec4(vec3(v_shadow), a);
 #endif

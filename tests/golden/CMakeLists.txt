@@ -174,7 +174,7 @@ repeat_test(auto_repeats_every_frame ${AUTO_ARGS})
 list(JOIN AUTO_ARGS ";" auto_args)
 add_test(NAME golden.auto_headless_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   "-DARGS=${auto_args}" -DOUT=${GOLDEN_OUT}/auto.json
-  "-DEXPECT=quality=^auto$;auto.cost=^fragments$;auto.downs>0;auto.scale<1;auto.preset=^low$;shadow.size=^1024$;shadow.map_size<200;gl_errors=^0$"
+  "-DEXPECT=quality=^auto$;auto.cost=^fragments$;auto.downs>0;auto.scale<1;auto.preset=^low$;shadow.size=^512$;shadow.map_size<200;gl_errors=^0$"
   -P ${GOLDEN_DIR}/check_stats.cmake)
 set_tests_properties(golden.auto_headless_stats PROPERTIES LABELS golden)
 

@@ -1,6 +1,6 @@
-// The fur shaders' cheaper forms of pow and sin, run on the GL (transform
+// The shaders' cheaper forms of pow and sin, run on the GL (transform
 // feedback, no rasterising) against the functions they stand for:
-// encode_display_fast() (lighting.glsl) against encode_display() over every
+// encode_display() (lighting.glsl) against encode_display_exact() over every
 // linear value the shoulder folds into [0, 1), and sin_turns()
 // (fur_hair.glsl) against sin over several turns. A probe vertex shader
 // beside copies of the shaders it includes evaluates both at each input.
@@ -28,10 +28,10 @@ constexpr const char* kProbeVert = R"(#version 330 core
 #include "lighting.glsl"
 #include "fur_hair.glsl"
 layout(location = 0) in float a_x;
-out vec4 v_out; // xyz: encode_display_fast - encode_display at (x, x/2, 4x); w: sin_turns(x) - sin(2 pi x)
+out vec4 v_out; // xyz: encode_display - encode_display_exact at (x, x/2, 4x); w: sin_turns(x) - sin(2 pi x)
 void main() {
     vec3 c = vec3(a_x, 0.5 * a_x, 4.0 * a_x);
-    v_out = vec4(encode_display_fast(c) - encode_display(c), sin_turns(a_x) - sin(6.2831853 * a_x));
+    v_out = vec4(encode_display(c) - encode_display_exact(c), sin_turns(a_x) - sin(6.2831853 * a_x));
     gl_Position = vec4(0.0);
 }
 )";
@@ -72,7 +72,7 @@ TEST(FurMaths, CheapPowAndSineStayWithinTheirBounds) {
             for (int c = 0; c < 3; ++c) encode = std::max(encode, double(std::fabs(out[i * 4 + std::size_t(c)])));
         sine = std::max(sine, double(std::fabs(out[i * 4 + 3])));
     }
-    std::printf("encode_display_fast: within %.3f/255; sin_turns: within %.5f\n", encode * 255, sine);
+    std::printf("encode_display: within %.3f/255; sin_turns: within %.5f\n", encode * 255, sine);
     EXPECT_LT(encode, 0.16 / 255);
     EXPECT_LT(sine, 0.0012);
 }
