@@ -9,3 +9,6 @@ layout(std140) uniform Frame {
     vec4 u_ambient;         // rgb: sky fill (linear)
     vec4 u_time_beat;       // x: demo time in seconds (wraps hourly), y: beat 0..1
 };
+
+// Distance along the view axis of a window depth (perspective projection).
+float view_distance(float depth) { return u_projection[3][2] / (2.0 * depth - 1.0 + u_projection[2][2]); }

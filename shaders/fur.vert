@@ -25,6 +25,9 @@ uniform float u_depth;         // fur depth / radius
 uniform float u_max_bend;      // cap on |bend|
 uniform float u_tremble;       // tip tremble at beat 1, in fur depths
 uniform float u_max_inward;    // largest inward radial bend (shells stay nested)
+#ifndef FUR_DEPTH_ONLY
+#include "fur_light_lift.glsl"
+#endif
 #ifdef FUR_DEPTH_ONLY
 uniform mat4 u_caster_view_projection; // the light's, for the shadow map
 #endif
@@ -61,15 +64,7 @@ void main() {
     gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
     v_shadow = 1.0;
 #else
-    // Fur does not shadow itself through the map: a shell's own hairs above
-    // it would, and how densely depends on how many shells the shadow pass
-    // drew (fur.shadow_shells), so 3 shells would darken the whole coat and
-    // 128 hardly at all. The lookup is lifted toward the light past the fur
-    // above this shell; self-shadowing is the analytic root occlusion
-    // (fur.frag), and the core and other tribbles still shadow it.
-    float above = radius * u_depth * (1.25 - h);
-    vec3 lifted = v_world + u_light_direction.xyz * (above / max(dot(v_normal, u_light_direction.xyz), 0.3));
-    v_shadow = light_visibility(lifted, v_normal);
+    v_shadow = fur_light_visibility(v_world, v_normal, h, radius);
     gl_Position = u_view_projection * vec4(v_world, 1.0);
 #endif
 }

@@ -22,6 +22,7 @@ uniform int u_face_vertices;      // vertices per cube face: face = gl_VertexID 
 uniform int u_subdivisions;       // grid lines per face - 1 (fur/fin_mesh.h)
 uniform float u_core;             // core radius / radius
 uniform float u_depth;            // fur depth / radius
+#include "fur_light_lift.glsl"
 uniform float u_tremble;          // tip tremble at beat 1, in fur depths
 uniform float u_max_inward;       // largest inward radial bend
 uniform float u_fin_strength;     // fur.fins
@@ -68,8 +69,6 @@ void main() {
     float facing = abs(dot(rotate(i_orientation, a_normal), eye));
     v_fade = u_fin_strength * facing * (1.0 - smoothstep(0.0, u_silhouette_cosine, silhouette));
 
-    float above = radius * u_depth * (1.25 - h);
-    vec3 lifted = v_world + u_light_direction.xyz * (above / max(dot(v_normal, u_light_direction.xyz), 0.3));
-    v_shadow = light_visibility(lifted, v_normal);
+    v_shadow = fur_light_visibility(v_world, v_normal, h, radius);
     gl_Position = silhouette < u_silhouette_cosine ? u_view_projection * vec4(v_world, 1.0) : vec4(2.0, 2.0, 2.0, 1.0);
 }

@@ -28,8 +28,6 @@ out vec4 o_color;
 // through two pixels); fur behind a core lies a fur depth or more behind it.
 const float kSameSurface = 0.02;
 
-// Distance along the view axis of a window depth (perspective projection).
-float view_distance(float depth) { return u_projection[3][2] / (2.0 * depth - 1.0 + u_projection[2][2]); }
 
 void main() {
     ivec2 size = textureSize(u_fur, 0);

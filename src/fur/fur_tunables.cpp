@@ -56,6 +56,8 @@ TunableTable<FurTunables> fur_tunable_table() {
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
         {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0,    1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
+        {&T::march,                "fur.march",              0,   2,   {0,    0,    0},
+         "the coat as shells (0), or ray-marched through the same shells in one draw per tribble (1), lit per sample (2: exact, slow)"},
     };
 }
 

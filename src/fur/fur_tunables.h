@@ -26,6 +26,7 @@ struct FurTunables {
     int scale_min_height = 360;       // fur.scale_min_height: the reduced target is never shorter (pixels)
     int shadow_pcf = 0;               // fur.shadow_pcf: the shells' own shadow filter width (0: the scene's)
     float scale_sharpen = 1;          // fur.scale_sharpen: share of the finer hair mip kept at reduced resolution
+    int march = 0;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

@@ -11,6 +11,7 @@ add_library(tribbles_render STATIC
   fur_pass.cpp
   fin_pass.cpp
   fur_target.cpp
+  fur_march.cpp
   overlay_layout.cpp
   overlay_pass.cpp
   scaled_target.cpp

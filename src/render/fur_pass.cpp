@@ -75,9 +75,12 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE);
     if (desc.tunables.fins > 0 && !fins_.init({desc.shader_dir, lit_defines, &layout, desc.tunables.fins}, error))
         return false;
+    if (desc.tunables.march > 0 && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error))
+        return false;
 
     std::vector<const gl::Program*> programs = {&program_, &depth_program_};
     if (fins_) programs.push_back(&fins_.program());
+    if (march_) programs.push_back(&march_.program());
     for (const gl::Program* p : programs) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
@@ -92,6 +95,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
+    if (march_) set_shading_uniforms(march_.program(), layout);
     glUseProgram(0);
     return reduced_.init(desc.shader_dir, error); // also when fur.scale is 1: a panel may lower it
 }
@@ -113,7 +117,7 @@ void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout&
 }
 
 void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, float pixel_scale,
-                             InstanceList* out) {
+                             bool per_tribble, InstanceList* out) {
     const bool shadow = light_vp != nullptr;
     const Frustum frustum = Frustum::from_matrix(shadow ? *light_vp : view.projection * view.view);
     const float focal = view.projection[1][1] * 0.5f * float(view.height) * pixel_scale;
@@ -146,13 +150,15 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
 
     out->data.clear();
     out->count = 0;
+    out->shells = 0;
     if (out->runs.capacity() < view.bodies.size()) out->runs.reserve(view.bodies.size()); // at most one a tribble
     out->runs.clear();
     for (const Visible& v : visible_) {
         const BodyInstance& b = view.bodies[std::size_t(v.body)];
         const glm::vec3 bend = fur_bend(view.gravity, b.velocity_mean, b.orientation, bend_);
         const float exponent = desc_.reference_shells / v.shells;
-        const int n = shell_instances(v.shells);
+        out->shells += shell_instances(v.shells);
+        const int n = per_tribble ? 1 : shell_instances(v.shells);
         // Consecutive tribbles of one tessellation are one draw.
         if (out->runs.empty() || out->runs.back().level != v.level) out->runs.push_back({v.level, out->count, 0});
         out->runs.back().count += n;
@@ -163,9 +169,10 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
         // is shaded (the nearest depth is the same in any order).
         for (int k = 0; k < n; ++k) {
             const int s = shadow ? n - 1 - k : k;
-            out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w),
-                                 glm::vec4(bend, shell_height(s, v.shells)), glm::vec4(color, shell_fade(s, v.shells)),
-                                 glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
+            const float height = per_tribble ? v.shells : shell_height(s, v.shells);
+            const float fade = per_tribble ? 1.0f : shell_fade(s, v.shells);
+            out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w), glm::vec4(bend, height),
+                                 glm::vec4(color, fade), glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
         }
         out->count += n;
     }
@@ -209,11 +216,19 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     const float scale = fur_target_scale(target.viewport[3], desc_.tunables.scale, desc_.tunables.scale_min_height);
     const bool reduced = scale < 1 && desc_.tunables.enabled && reduced_.begin(target, scale, &s);
     const float pixel_scale = reduced ? float(reduced_.height()) / float(target.viewport[3]) : 1.0f;
-    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, &main_);
-    counters->shells_drawn += main_.count;
+    // The march tests against a copy of the depth (in the reduced target
+    // its own); where the frame's cannot be copied the shells draw instead.
+    const bool march = march_ && desc_.tunables.enabled && (reduced || reduced_.copy_scene_depth(target));
+    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, march, &main_);
+    counters->shells_drawn += main_.shells;
     if (main_.count > 0) {
         s.depth_test = gl::DepthTest::LessEqual;
         s.depth_write = false; // shells blend; they never hide each other by depth
+        if (march) {
+            draw_march(s, reduced, counters);
+            if (reduced) reduced_.composite(target);
+            return;
+        }
         gl::apply(s);
         // Fins first: the shells' semi-transparent hair above a fin's root lies
         // in front of it at a silhouette, and neither writes depth.
@@ -224,12 +239,20 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     if (reduced) reduced_.composite(target);
 }
 
+void FurPass::draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters) {
+    // Reduced: its nearest depth, read while drawing its colour alone. Full
+    // resolution: the depth test against a proxy's nearest point only
+    // rejects a hidden quad early; each sample is tested against the copy.
+    if (reduced) march_.draw(main_.data, reduced_.color_only(shells), hair_.get(), reduced_.reduced_depth(), counters);
+    else march_.draw(main_.data, shells, hair_.get(), reduced_.scene_depth(), counters);
+}
+
 void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
                          RenderCounters* counters) {
     // Tribbles outside the light's frustum cast nothing onto what is seen;
     // the shell count is the main pass's, capped at the shadow budget.
     if (!desc_.tunables.enabled) return;
-    fill_instances(view, &light_view_projection, target.viewport[2], 1.0f, &shadow_);
+    fill_instances(view, &light_view_projection, target.viewport[2], 1.0f, false, &shadow_);
     if (shadow_.count > 0) {
         // Back faces culled (the caster state): only the side facing the
         // light; the far side of a closed shell lies in the core's own

@@ -17,6 +17,7 @@
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/fin_pass.h"
+#include "render/fur_march.h"
 #include "render/frame_view.h"
 #include "render/fur_target.h"
 #include "render/instance_records.h"
@@ -70,18 +71,24 @@ private:
         gl::GpuMesh mesh;
         int face_vertices = 0;
     };
-    // Instance records of one pass, reused frame to frame.
+    // Instance records of one pass, reused frame to frame: a shell each, or
+    // with fur.march a tribble each (bend_height.w its shell count).
     struct InstanceList {
         std::vector<FurInstanceRecord> data;
         std::vector<Run> runs;
-        int count = 0;
+        int count = 0;  // records
+        int shells = 0; // shells they stand for
     };
     // shadow: cull against the light's frustum (light_vp, a map `shadow_width`
     // texels wide) and cap the shell count.
-    // main pass: `pixel_scale` is the shells' target's pixels per frame pixel.
+    // main pass: `pixel_scale` is the shells' target's pixels per frame pixel;
+    // `per_tribble`: one record a tribble, for the march.
     void fill_instances(const FrameView& view, const glm::mat4* light_vp, int shadow_width, float pixel_scale,
-                        InstanceList* out);
+                        bool per_tribble, InstanceList* out);
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
+    // The main pass's coat with fur.march, with the state the shells would
+    // draw with (into the frame, or the reduced target).
+    void draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
     void set_shading_uniforms(const gl::Program& program, const HairLayout& layout);
 
@@ -90,6 +97,7 @@ private:
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
     FinPass fins_; // with fur.fins, drawn just before the shells
+    FurMarch march_; // with fur.march, drawn instead of the shells and fins
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;

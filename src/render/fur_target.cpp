@@ -59,37 +59,40 @@ bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     return true;
 }
 
-void FurTarget::make_storage(int scene_width, int scene_height, int width, int height) {
-    if (scene_depth_fbo_ && scene_width == scene_width_ && scene_height == scene_height_ && width == width_ &&
-        height == height_)
-        return;
-    scene_width_ = scene_width;
-    scene_height_ = scene_height;
-    width_ = width;
-    height_ = height;
+void FurTarget::make_scene_depth(int width, int height) {
+    if (scene_depth_fbo_ && width == scene_width_ && height == scene_height_) return;
+    scene_width_ = width;
+    scene_height_ = height;
     // Depth with stencil as the scene's (a depth copy needs the same format).
-    scene_depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, scene_width,
-                                   scene_height, "fur target: scene depth");
-    color_ = make_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, "fur target colour");
-    depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, width, height,
-                             "fur target depth");
+    scene_depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, width, height,
+                                   "fur target: scene depth");
     scene_depth_fbo_ = gl::make_framebuffer("fur target: scene depth");
     glBindFramebuffer(GL_FRAMEBUFFER, scene_depth_fbo_.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, scene_depth_.get(), 0);
     glDrawBuffer(GL_NONE);
     glReadBuffer(GL_NONE);
+}
+
+void FurTarget::make_storage(int width, int height) {
+    if (fbo_ && width == width_ && height == height_) return;
+    width_ = width;
+    height_ = height;
+    color_ = make_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, "fur target colour");
+    depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, width, height,
+                             "fur target depth");
     fbo_ = gl::make_framebuffer("fur target");
     glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_.get(), 0);
+    color_fbo_ = gl::make_framebuffer("fur target colour only");
+    glBindFramebuffer(GL_FRAMEBUFFER, color_fbo_.get());
+    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
 }
 
-bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* shells) {
+bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
     if (copy_failed_) return false;
     const int w = scene.viewport[2], h = scene.viewport[3];
-    int lw = 0, lh = 0;
-    scaled_size(w, h, scale, &lw, &lh);
-    make_storage(w, h, lw, lh);
+    make_scene_depth(w, h);
     // Errors from earlier passes are counted (not swallowed), so the one
     // checked below is the blit's own.
     gl::drain_errors("the passes before the fur's reduced target");
@@ -102,6 +105,15 @@ bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* sh
         copy_failed_ = true;
         return false;
     }
+    return true;
+}
+
+bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* shells) {
+    if (!copy_scene_depth(scene)) return false;
+    const int w = scene.viewport[2], h = scene.viewport[3];
+    int lw = 0, lh = 0;
+    scaled_size(w, h, scale, &lw, &lh);
+    make_storage(lw, lh);
     // The nearest scene depth under each pixel, and a transparent colour.
     gl::PassState reduce = gl::target_state(fbo_.get(), lw, lh);
     reduce.depth_test = gl::DepthTest::Off; // still writes depth (GL: depth writes need the test enabled)
@@ -124,6 +136,14 @@ bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* sh
     shells->stencil_mark = -1; // the composite marks the scene's stencil
     shells->blend = gl::Blend::OverCoverage;
     return true;
+}
+
+gl::PassState FurTarget::color_only(const gl::PassState& shells) const {
+    gl::PassState s = shells;
+    s.framebuffer = color_fbo_.get();
+    s.depth_test = gl::DepthTest::Off;
+    s.depth_write = false;
+    return s;
 }
 
 void FurTarget::composite(const gl::PassState& scene) {

@@ -36,12 +36,25 @@ public:
     int width() const { return width_; }
     int height() const { return height_; }
 
+    // For the ray-marched coat (render/fur_march.h), which tests its samples
+    // against a depth texture instead of the depth buffer:
+    // copies `scene`'s depth into scene_depth() (what begin() does first);
+    // false where it cannot (as begin()).
+    bool copy_scene_depth(const gl::PassState& scene);
+    GLuint scene_depth() const { return scene_depth_.get(); }
+    // After begin(): the reduced target's nearest scene depth, and the state
+    // to draw into its colour alone (no depth attached, so that depth can be
+    // read while drawing).
+    GLuint reduced_depth() const { return depth_.get(); }
+    gl::PassState color_only(const gl::PassState& shells) const;
+
 private:
-    void make_storage(int scene_width, int scene_height, int width, int height);
+    void make_scene_depth(int width, int height);
+    void make_storage(int width, int height);
 
     gl::Program reduce_, composite_;
     gl::VertexArray empty_;
-    gl::Framebuffer scene_depth_fbo_, fbo_;
+    gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_;
     gl::Texture scene_depth_, color_, depth_;
     int scene_width_ = 0, scene_height_ = 0, width_ = 0, height_ = 0;
     bool copy_failed_ = false;

@@ -1,0 +1,101 @@
+#version 330 core
+// The ray-marched coat (render/fur_march.h): this pixel's view ray crosses
+// the shells a shell pass would draw, outermost first. At each crossing the
+// bend is undone to find the hair under it, read with the shells' own
+// functions (fur_hair.glsl), and composited front to back in display values
+// as the shells blend; samples behind the scene's depth are hidden as the
+// depth test hides shell fragments. FUR_MARCH_EXACT lights every sample
+// as a shell fragment (fur_shade, shadow lookup and all); otherwise the
+// lighting is evaluated once per pixel at the root and the tip
+// (fur_march_light.glsl) and each sample pays only its hair.
+#include "frame.glsl"
+#include "quaternion.glsl"
+#include "fur_bend.glsl"
+#include "fur_hair.glsl"
+#include "lighting.glsl"
+#include "shadow.glsl"
+
+uniform sampler2DArray u_hair;
+uniform sampler2D u_scene_depth; // in this target's pixels
+uniform float u_hair_lod_bias;   // < 0 at reduced resolution (fur.scale_sharpen)
+uniform float u_tremble;         // tip tremble at beat 1, in fur depths
+uniform float u_max_inward;      // largest inward radial bend
+
+vec3 v_normal; // the sample's, for fur_shading.glsl's marched self-shadow (not a varying here)
+#include "fur_shading.glsl"
+#include "fur_light_lift.glsl"
+#include "fur_march_geometry.glsl"
+
+flat in vec4 v_position_radius;
+flat in vec4 v_orientation;
+flat in vec4 v_bend_count; // xyz bend in fur depths (model space), w shell count
+flat in vec3 v_color;
+flat in float v_exponent;
+in vec3 v_world;
+out vec4 o_color;
+
+const float kOpaque = 0.998; // past this the shells further in change nothing visible
+
+// Where the ray o + t d (model space, radius 1) crosses the shell at height h:
+// t, the root direction n under the crossing and its bend b. The shell is
+// n (core + depth h) + b(n) h^2 depth: a sphere about b h^2 depth where b is
+// the tribble's bend alone, and one fixed-point step more takes the
+// tremble and the inward clamp at that point.
+bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b) {
+    float k = h * h * u_depth, r = u_core + u_depth * h;
+    b = v_bend_count.xyz;
+    if (!sphere_near_hit(o - b * k, d, r, t)) return false;
+    n = normalize(o + t * d - b * k);
+    b = fur_bend(n, v_bend_count.xyz, u_tremble, u_max_inward);
+    if (!sphere_near_hit(o - b * k, d, r, t)) return false;
+    n = normalize(o + t * d - b * k);
+    return true;
+}
+
+#ifdef FUR_MARCH_EXACT
+// A sample lit exactly as a shell fragment there (fur.frag, fur.vert).
+vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
+    vec4 q = v_orientation;
+    vec3 world = v_position_radius.xyz + rotate(q, p * v_position_radius.w);
+    v_normal = rotate(q, n);
+    vec3 strand = rotate(q, normalize(n + 2.0 * h * b));
+    float shadow = fur_light_visibility(world, v_normal, h, v_position_radius.w);
+    return encode_display(fur_shade(v_color, hair, uvw, h, v_normal, strand, world, shadow));
+}
+#endif
+
+void main() {
+    vec3 ray = normalize(v_world - u_eye.xyz);
+    vec3 ray_x = dFdx(ray), ray_y = dFdy(ray); // before any branch: the whole quad is on the proxy
+    float radius = v_position_radius.w;
+    vec4 q = v_orientation;
+    vec3 o = rotate_inverse(q, u_eye.xyz - v_position_radius.xyz) / radius;
+    vec3 d = rotate_inverse(q, ray), d_x = rotate_inverse(q, ray_x), d_y = rotate_inverse(q, ray_y);
+    vec3 forward = -vec3(u_view[0][2], u_view[1][2], u_view[2][2]);
+    // The scene's surface under this pixel, in model units along the ray.
+    float scene = view_distance(texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r) / (dot(ray, forward) * radius);
+    float lod_scale = exp2(u_hair_lod_bias);
+    float count = v_bend_count.w;
+    int shells = int(count + 0.999); // shell_instances()
+    vec4 sum = vec4(0.0);
+    // Outer to inner is front to back: the shells are nested.
+    for (int i = shells - 1; i >= 0; --i) {
+        float h = float(i + 1) / count; // shell_height()
+        float t;
+        vec3 n, b;
+        if (!shell_crossing(o, d, h, t, n, b)) break; // the ray passes outside: it misses those inside too
+        if (t > scene) break;                         // hidden, and so is every shell further in
+        float r = u_core + u_depth * h;
+        vec2 duv_x, duv_y;
+        vec3 uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
+        vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
+        float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
+        float a = hair_alpha(hair, h, v_exponent, fade);
+        if (a < 1.0 / 255.0) continue; // as the shells discard
+        vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
+        sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
+        if (sum.a > kOpaque) break;
+    }
+    if (sum.a < 1.0 / 255.0) discard;
+    o_color = vec4(sum.rgb / sum.a, sum.a);
+}

@@ -1,0 +1,49 @@
+#include "render/fur_march.h"
+
+namespace tribbles {
+namespace {
+constexpr GLuint kHairUnit = 0;       // the hair layout, where render/fur_pass.cpp binds it
+constexpr GLuint kSceneDepthUnit = 1;
+} // namespace
+
+bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defines, bool exact, std::string* error) {
+    if (exact) defines.push_back("FUR_MARCH_EXACT 1");
+    program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
+    if (!program_) return false;
+    instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur march instances");
+    vao_ = gl::make_vertex_array("fur march proxies");
+    glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
+    gl::enable_instance_attributes(instance_layout::kFurLayout);
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glUseProgram(program_.get());
+    glUniform1i(gl::uniform(program_, "u_scene_depth"), kSceneDepthUnit);
+    glUseProgram(0);
+    return true;
+}
+
+void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, const gl::PassState& state, GLuint hair_layout,
+                    GLuint scene_depth, RenderCounters* counters) {
+    if (!program_ || tribbles.empty()) return;
+    gl::PassState s = state;
+    s.cull = gl::Cull::Off; // a proxy faces the eye; which way it winds does not matter
+    gl::apply(s);
+    glUseProgram(program_.get());
+    glActiveTexture(GL_TEXTURE0 + kHairUnit);
+    glBindTexture(GL_TEXTURE_2D_ARRAY, hair_layout);
+    glActiveTexture(GL_TEXTURE0 + kSceneDepthUnit);
+    glBindTexture(GL_TEXTURE_2D, scene_depth);
+    glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(tribbles.size() * sizeof(FurInstanceRecord)), tribbles.data(),
+                 GL_STREAM_DRAW);
+    glBindVertexArray(vao_.get());
+    gl::point_instance_attributes(instance_layout::kFurLayout, 0);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(tribbles.size()));
+    counters->draw_calls += 1;
+    glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
+    glActiveTexture(GL_TEXTURE0);
+}
+
+} // namespace tribbles

@@ -1,0 +1,40 @@
+// The coat as a ray march (fur.march): instead of N blended shells, one quad
+// per tribble covering its projected bound, whose fragment shader
+// (shaders/fur_march.frag) crosses the view ray with the same shells, outer
+// to inner: the same heights, count-matched opacity, fade, bend and hair
+// (fur/fur_lod.h, shaders/fur_hair.glsl), composited front to back and
+// blended over the frame once. Samples behind the scene's depth (a copy, as a
+// texture) are hidden as the depth test hides shell fragments. All tribbles
+// in one instanced draw, back to front, so nearer coats blend over farther.
+#pragma once
+#include <string>
+#include <vector>
+
+#include "gfx/gl_handles.h"
+#include "gfx/pass_state.h"
+#include "gfx/shader.h"
+#include "render/frame_view.h"
+#include "render/instance_records.h"
+
+namespace tribbles {
+
+class FurMarch {
+public:
+    // `defines`: the shells' lit program's; `exact` lights every sample as
+    // a shell fragment is lit (fur.march 2) instead of once per pixel.
+    bool init(const std::string& shader_dir, std::vector<std::string> defines, bool exact, std::string* error);
+    explicit operator bool() const { return bool(program_); }
+    const gl::Program& program() const { return program_; }
+    // `tribbles`: one record a tribble in draw order, its bend_height.w the
+    // shell count. `scene_depth`: the depth to test against, in `state`'s
+    // pixels. `hair_layout`: the shells' texture.
+    void draw(const std::vector<FurInstanceRecord>& tribbles, const gl::PassState& state, GLuint hair_layout,
+              GLuint scene_depth, RenderCounters* counters);
+
+private:
+    gl::Program program_;
+    gl::VertexArray vao_;
+    gl::Buffer instances_;
+};
+
+} // namespace tribbles
