@@ -52,7 +52,9 @@ bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b
     return true;
 }
 
-#ifdef FUR_MARCH_EXACT
+#ifndef FUR_MARCH_EXACT
+#include "fur_march_light.glsl"
+#else
 // A sample lit exactly as a shell fragment there (fur.frag, fur.vert).
 vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
     vec4 q = v_orientation;
@@ -77,6 +79,15 @@ void main() {
     float lod_scale = exp2(u_hair_lod_bias);
     float count = v_bend_count.w;
     int shells = int(count + 0.999); // shell_instances()
+    {
+        float t;
+        vec3 n, b;
+        float top = float(shells) / count;
+        if (!shell_crossing(o, d, top, t, n, b) || t > scene) discard; // outside the coat, or hidden
+#ifndef FUR_MARCH_EXACT
+        light_coat(o, d, top, o + t * d, n, b);
+#endif
+    }
     vec4 sum = vec4(0.0);
     // Outer to inner is front to back: the shells are nested.
     for (int i = shells - 1; i >= 0; --i) {

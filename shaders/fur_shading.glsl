@@ -108,30 +108,31 @@ float fur_self_shadow(vec3 uvw, vec4 hair, float h, vec3 n, vec3 l, float occlus
 
 // Light through the tips: with the sun behind a tribble, thin hair at its
 // rim scatters light forward to the eye (Marschner's TT lobe, cheaply),
-// tinted by the hair twice over.
-vec3 fur_rim(vec3 albedo, vec3 n, vec3 v, vec3 l, float h) {
+// tinted by the hair twice over (fur_shade multiplies by albedo^2).
+float fur_rim(vec3 n, vec3 v, vec3 l, float h) {
 #ifdef FUR_RIM
     float behind = pow(max(-dot(v, l), 0.0), 6.0);
     float edge = 1.0 - abs(dot(n, v));
-    return albedo * albedo * (u_rim * behind * edge * edge * h * h);
+    return u_rim * behind * edge * edge * h * h;
 #else
-    return vec3(0.0);
+    return 0.0;
 #endif
 }
 
-// The light leaving the hair at height h (linear colour): coat colour `coat`,
-// its texel `hair` at layout coordinate `uvw`, world surface normal n and
-// strand direction t (unit), at world point `world`, with `shadow` of the
-// light reaching it past other casters.
-vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
+// The light on the hair at height h with its colour factored out: the hair
+// of albedo a leaves a * diffuse + specular + a * a * through (linear).
+// `hair` is its texel at layout coordinate `uvw` (for the self-shadow), n the
+// world surface normal and t the strand direction (unit), at world point
+// `world`, with `shadow` of the light reaching it past other casters.
+struct FurLight {
+    vec3 diffuse, specular, through;
+};
+FurLight fur_light(vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
     vec3 l = u_light_direction.xyz;
     vec3 v = normalize(u_eye.xyz - world);
     vec3 hv = normalize(l + v);
-
-    // Each hair its own colour (seeded), darker at the root, a little brighter
-    // toward the tip where more light gets in.
+    // Darker at the root, a little brighter toward the tip where more light gets in.
     float occlusion = mix(kRootShade, 1.0, h);
-    vec3 albedo = hair_albedo(coat, hair, h);
 
     // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
     // to the light, not on a surface normal.
@@ -143,6 +144,17 @@ vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 wor
     // Hair on the side of the ball away from the light is in the ball's shade.
     float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
     float lit = shadow * facing * fur_self_shadow(uvw, hair, h, n, l, occlusion);
-    return albedo * fur_sky(n, t, occlusion) + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * lit
-           + fur_rim(albedo, n, v, l, h) * u_light_color.rgb * shadow;
+    FurLight f;
+    f.diffuse = fur_sky(n, t, occlusion) + diffuse * 0.75 * u_light_color.rgb * lit;
+    f.specular = vec3(specular) * u_light_color.rgb * lit;
+    f.through = fur_rim(n, v, l, h) * u_light_color.rgb * shadow;
+    return f;
+}
+
+// The light leaving the hair at height h (linear colour): coat colour `coat`,
+// the rest as fur_light(). Each hair its own colour (seeded).
+vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
+    vec3 albedo = hair_albedo(coat, hair, h);
+    FurLight f = fur_light(hair, uvw, h, n, t, world, shadow);
+    return albedo * f.diffuse + f.specular + albedo * albedo * f.through;
 }

@@ -1,0 +1,59 @@
+// The march's lighting once per pixel (shaders/fur_march.frag without
+// FUR_MARCH_EXACT): fur_light() where the view ray crosses the heights 0,
+// top/2 and top (top: the outermost shell's; where the ray passes outside
+// one, at the next one out), with one shadow lookup at the middle, and
+// between them the quadratic through the three in h. A sample then pays for
+// its hair's colour alone. Approximated: the strand, normal and view are the
+// three crossings' (interpolated), the shadow one lookup for the pixel, and
+// the coat's self-shadow that of hair that does not stretch on a beat.
+// Needs shell_crossing() and the frag's flat inputs.
+
+FurLight g_light[3]; // at heights 0, top / 2, top
+float g_top;
+
+// A texel whose hair neither stretches nor shrinks on this beat
+// (hair_stretch() is 1): the coat's mean, for the self-shadow.
+vec4 unstretched_hair() { return vec4(0.0, 0.0, 0.0, fract(-u_time_beat.x * 19.0 / 6.2831853)); }
+
+// The crossing of height h, or (unchanged) the one outside it where the ray
+// passes outside h's.
+void cross_or_keep(vec3 o, vec3 d, float h, inout vec3 p, inout vec3 n, inout vec3 b) {
+    float t;
+    vec3 n2, b2;
+    if (!shell_crossing(o, d, h, t, n2, b2)) return;
+    p = o + t * d;
+    n = n2;
+    b = b2;
+}
+
+vec3 world_point(vec3 p) { return v_position_radius.xyz + rotate(v_orientation, p * v_position_radius.w); }
+
+FurLight light_at(float h, float shadow, vec3 p, vec3 n, vec3 b) {
+    vec4 q = v_orientation;
+    return fur_light(unstretched_hair(), vec3(0.0), h, rotate(q, n), rotate(q, normalize(n + 2.0 * h * b)),
+                     world_point(p), shadow);
+}
+
+// The three lights for a ray whose crossing with the outermost shell (height
+// `top`) is p, n, b.
+void light_coat(vec3 o, vec3 d, float top, vec3 p, vec3 n, vec3 b) {
+    g_top = top;
+    vec3 p1 = p, n1 = n, b1 = b;
+    cross_or_keep(o, d, 0.5 * top, p1, n1, b1);
+    float shadow = fur_light_visibility(world_point(p1), rotate(v_orientation, n1), 0.5 * top, v_position_radius.w);
+    g_light[2] = light_at(top, shadow, p, n, b);
+    g_light[1] = light_at(0.5 * top, shadow, p1, n1, b1);
+    cross_or_keep(o, d, 0.0, p1, n1, b1);
+    g_light[0] = light_at(0.0, shadow, p1, n1, b1);
+}
+
+// A sample lit from the three lights: the quadratic through them at h.
+vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
+    float x = h / g_top;
+    vec3 w = vec3(2.0 * (x - 0.5) * (x - 1.0), -4.0 * x * (x - 1.0), 2.0 * x * (x - 0.5));
+    vec3 albedo = hair_albedo(v_color, hair, h);
+    vec3 diffuse = g_light[0].diffuse * w.x + g_light[1].diffuse * w.y + g_light[2].diffuse * w.z;
+    vec3 specular = g_light[0].specular * w.x + g_light[1].specular * w.y + g_light[2].specular * w.z;
+    vec3 through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
+    return encode_display(albedo * diffuse + specular + albedo * albedo * through);
+}
