@@ -37,18 +37,27 @@ out vec4 o_color;
 const float kOpaque = 0.998; // past this the shells further in change nothing visible
 
 // Where the ray o + t d (model space, radius 1) crosses the shell at height h:
-// t, the root direction n under the crossing and its bend b. The shell is
-// n (core + depth h) + b(n) h^2 depth: a sphere about b h^2 depth where b is
-// the tribble's bend alone, and one fixed-point step more takes the
-// tremble and the inward clamp at that point.
+// t, the root direction n under the crossing and its bend b there. The shell
+// is n (core + depth h) + b(n) h^2 depth (fur_bend.glsl), and as the tremble
+// is tangential and the inward clamp radial, that is the surface at radius
+// core + depth h + clamp(n) h^2 depth about the point bend h^2 depth, each of
+// its points slid along it by the tremble. Its crossing: spheres about that
+// point, from the largest the clamp makes, at the radius under the last
+// crossing; then the root the tremble slid there, one fixed-point step.
 bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b) {
     float k = h * h * u_depth, r = u_core + u_depth * h;
-    b = v_bend_count.xyz;
-    if (!sphere_near_hit(o - b * k, d, r, t)) return false;
-    n = normalize(o + t * d - b * k);
-    b = fur_bend(n, v_bend_count.xyz, u_tremble, u_max_inward);
-    if (!sphere_near_hit(o - b * k, d, r, t)) return false;
-    n = normalize(o + t * d - b * k);
+    vec3 bend = v_bend_count.xyz;
+    vec3 oc = o - bend * k;
+    float radius = r + k * max(length(bend) - u_max_inward, 0.0);
+    for (int j = 0; j < 3; ++j) {
+        if (!sphere_near_hit(oc, d, radius, t)) return false;
+        n = normalize(oc + t * d);
+        radius = r + k * max(-u_max_inward - dot(bend, n), 0.0);
+    }
+    if (!sphere_near_hit(oc, d, radius, t)) return false;
+    vec3 p = oc + t * d;
+    n = normalize(p - tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y * k));
+    b = fur_bend(n, bend, u_tremble, u_max_inward);
     return true;
 }
 

@@ -1,0 +1,106 @@
+// The ray-marched coat (fur.march, render/fur_march.h) drawn for real against
+// the shells it stands for: a close tribble (bent by its motion, on a beat,
+// resting on the floor) and a crowd (overlapping coats, far ones at fewer
+// shells, tribbles in front of each other and of the walls), at full and at
+// half resolution. Lit per sample (fur.march=2) the march is the shells'
+// image within the difference of a flat triangle and the sphere it stands
+// on; lit per pixel (fur.march=1) a little further.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "bench/region_error.h"
+#include "render_harness.h"
+
+using namespace tribbles;
+using namespace tribbles::test;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+struct Shot {
+    Image image;
+    std::vector<std::uint8_t> coverage;
+};
+
+FrameView close_scene(const RenderHarness& h) {
+    BodyInstance b = tribble({0.0f, 0.35f, 0.0f}, 0.35f, {0.32f, 0.15f, 0.06f});
+    b.velocity_mean = glm::vec3(3.0f, 0.0f, 1.0f);
+    FrameView v = h.view(b.position + glm::vec3(0.0f, 0.3f, 0.95f), b.position, {0.5f, 0.8f, 0.35f});
+    v.bodies.push_back(b);
+    v.time = 10.3;
+    v.beat = 0.6f;
+    return v;
+}
+
+FrameView crowd_scene(const RenderHarness& h) {
+    FrameView v = h.view({0.0f, 0.7f, 2.2f}, {0.0f, 0.25f, -1.0f}, {-0.4f, 0.7f, -0.6f}); // sun behind: the rim light
+    const glm::vec3 colors[3] = {{0.5f, 0.35f, 0.15f}, {0.8f, 0.8f, 0.75f}, {0.3f, 0.2f, 0.1f}};
+    for (int i = 0; i < 9; ++i) {
+        const float r = 0.2f + 0.05f * float(i % 3);
+        BodyInstance b = tribble({-1.2f + 0.3f * float(i), r, 0.6f - 0.7f * float(i % 4)}, r, colors[i % 3],
+                                 std::uint32_t(i + 1));
+        b.velocity_mean = glm::vec3(float(i % 3) - 1.0f, 0.0f, 0.5f * float(i % 2)) * 2.0f;
+        v.bodies.push_back(b);
+    }
+    v.time = 4.1;
+    v.beat = 0.3f;
+    return v;
+}
+
+Shot render(FrameView (*scene)(const RenderHarness&), const std::string& march, const std::string& scale) {
+    const std::string m = "fur.march=" + march, s = "fur.scale=" + scale;
+    RenderHarness h(kWidth, kHeight, {m.c_str(), s.c_str(), "fur.scale_min_height=1"});
+    EXPECT_TRUE(h.ok()) << h.error();
+    if (!h.ok()) return {Image(kWidth, kHeight), {}};
+    Shot shot;
+    shot.image = h.render(scene(h));
+    shot.coverage = h.coverage();
+    return shot;
+}
+
+PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
+
+// The march's fur-region error against the shells' image of the same scene.
+RegionError against_shells(FrameView (*scene)(const RenderHarness&), const char* name, const std::string& march,
+                           const std::string& scale) {
+    const Shot shells = render(scene, "0", scale), marched = render(scene, march, scale);
+    const PixelMask fur = dilate(PixelMask{kWidth, kHeight, shells.coverage}, 2);
+    const RegionError e = frame_error(shells.image, marched.image, fur, none()).fur;
+    if (const char* dir = std::getenv("FUR_MARCH_TEST_SAVE")) { // to look at them
+        const std::string base = std::string(dir) + "/" + name + "_" + march + "_" + scale;
+        write_png(base + "_shells.png", shells.image, nullptr);
+        write_png(base + "_march.png", marched.image, nullptr);
+    }
+    std::printf("%s, fur.march=%s, fur.scale=%s: fur-region SSIM %.4f, PSNR %.1f dB over %d pixels\n", name,
+                march.c_str(), scale.c_str(), e.ssim, e.psnr, e.pixels);
+    return e;
+}
+
+} // namespace
+
+TEST(FurMarch, LitPerSampleMatchesTheShells) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "2", "1");
+        EXPECT_GT(e.pixels, 4000);
+        EXPECT_GE(e.ssim, 0.97);
+        EXPECT_GE(e.psnr, 33.0);
+    }
+}
+
+TEST(FurMarch, LitPerPixelStaysCloseToTheShells) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "1", "1");
+        EXPECT_GE(e.ssim, 0.96);
+        EXPECT_GE(e.psnr, 31.0);
+    }
+}
+
+TEST(FurMarch, MarchesIntoTheReducedTarget) {
+    const RegionError e = against_shells(crowd_scene, "crowd", "1", "0.5");
+    EXPECT_GE(e.ssim, 0.96);
+    EXPECT_GE(e.psnr, 31.0);
+}
