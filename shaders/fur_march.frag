@@ -56,8 +56,11 @@ bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b
     }
     if (!sphere_near_hit(oc, d, radius, t)) return false;
     vec3 p = oc + t * d;
-    n = normalize(p - tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y * k));
-    b = fur_bend(n, bend, u_tremble, u_max_inward);
+    vec3 tremble = tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y);
+    n = normalize(p - tremble * k);
+    // fur_bend(n) with the tremble from the point above: the same to first order
+    b = bend + tremble;
+    b += n * max(-u_max_inward - dot(b, n), 0.0);
     return true;
 }
 

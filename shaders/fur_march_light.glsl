@@ -1,15 +1,18 @@
-// The march's lighting once per pixel (shaders/fur_march.frag without
+// The march's lighting per pixel (shaders/fur_march.frag without
 // FUR_MARCH_EXACT): fur_light() where the view ray crosses the heights 0,
 // top/2 and top (top: the outermost shell's; where the ray passes outside
 // one, at the next one out), with one shadow lookup at the middle, and
-// between them the quadratic through the three in h. A sample then pays for
-// its hair's colour alone. Approximated: the strand, normal and view are the
-// three crossings' (interpolated), the shadow one lookup for the pixel, and
-// the coat's self-shadow that of hair that does not stretch on a beat.
-// Needs shell_crossing() and the frag's flat inputs.
+// between them the quadratic through the three in h. A sample pays for its
+// hair's colour and its strand's Kajiya-Kay lobes alone (fur_strand_light,
+// in model space: the light and half vectors turned once per pixel).
+// Approximated: the sky, shadow, facing, self-shadow and rim light are the
+// three crossings' (interpolated), the shadow one lookup for the pixel, the
+// self-shadow that of hair that does not stretch on a beat, the half vector
+// the outermost crossing's. Needs shell_crossing() and the frag's inputs.
 
 FurLight g_light[3]; // at heights 0, top / 2, top
 float g_top;
+vec3 g_light_direction, g_half; // model space
 
 // A texel whose hair neither stretches nor shrinks on this beat
 // (hair_stretch() is 1): the coat's mean, for the self-shadow.
@@ -37,10 +40,13 @@ FurLight light_at(float h, float shadow, vec3 p, vec3 n, vec3 b) {
 // The three lights for a ray whose crossing with the outermost shell (height
 // `top`) is p, n, b.
 void light_coat(vec3 o, vec3 d, float top, vec3 p, vec3 n, vec3 b) {
+    vec4 q = v_orientation;
     g_top = top;
+    g_light_direction = rotate_inverse(q, u_light_direction.xyz);
+    g_half = normalize(g_light_direction - d);
     vec3 p1 = p, n1 = n, b1 = b;
     cross_or_keep(o, d, 0.5 * top, p1, n1, b1);
-    float shadow = fur_light_visibility(world_point(p1), rotate(v_orientation, n1), 0.5 * top, v_position_radius.w);
+    float shadow = fur_light_visibility(world_point(p1), rotate(q, n1), 0.5 * top, v_position_radius.w);
     g_light[2] = light_at(top, shadow, p, n, b);
     g_light[1] = light_at(0.5 * top, shadow, p1, n1, b1);
     cross_or_keep(o, d, 0.0, p1, n1, b1);
@@ -51,9 +57,10 @@ void light_coat(vec3 o, vec3 d, float top, vec3 p, vec3 n, vec3 b) {
 vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
     float x = h / g_top;
     vec3 w = vec3(2.0 * (x - 0.5) * (x - 1.0), -4.0 * x * (x - 1.0), 2.0 * x * (x - 0.5));
-    vec3 albedo = hair_albedo(v_color, hair, h);
-    vec3 diffuse = g_light[0].diffuse * w.x + g_light[1].diffuse * w.y + g_light[2].diffuse * w.z;
-    vec3 specular = g_light[0].specular * w.x + g_light[1].specular * w.y + g_light[2].specular * w.z;
-    vec3 through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
-    return encode_display(albedo * diffuse + specular + albedo * albedo * through);
+    FurLight f;
+    f.sky = g_light[0].sky * w.x + g_light[1].sky * w.y + g_light[2].sky * w.z;
+    f.lit = dot(vec3(g_light[0].lit, g_light[1].lit, g_light[2].lit), w);
+    f.through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
+    vec3 strand = normalize(n + 2.0 * h * b);
+    return encode_display(fur_strand_light(hair_albedo(v_color, hair, h), strand, g_light_direction, g_half, f));
 }

@@ -119,42 +119,48 @@ float fur_rim(vec3 n, vec3 v, vec3 l, float h) {
 #endif
 }
 
-// The light on the hair at height h with its colour factored out: the hair
-// of albedo a leaves a * diffuse + specular + a * a * through (linear).
-// `hair` is its texel at layout coordinate `uvw` (for the self-shadow), n the
-// world surface normal and t the strand direction (unit), at world point
-// `world`, with `shadow` of the light reaching it past other casters.
+// The light on the hair at height h apart from the strand's own lobes (those
+// are fur_strand_light's): `hair` is its texel at layout coordinate `uvw`
+// (for the self-shadow), n the world surface normal and t the strand
+// direction (unit), at world point `world`, with `shadow` of the light
+// reaching it past other casters.
 struct FurLight {
-    vec3 diffuse, specular, through;
+    vec3 sky;     // sky and floor light on it (times the albedo)
+    float lit;    // share of the sun's light reaching it
+    vec3 through; // light through the tips (times the albedo squared)
 };
 FurLight fur_light(vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
     vec3 l = u_light_direction.xyz;
     vec3 v = normalize(u_eye.xyz - world);
-    vec3 hv = normalize(l + v);
     // Darker at the root, a little brighter toward the tip where more light gets in.
     float occlusion = mix(kRootShade, 1.0, h);
+    // Hair on the side of the ball away from the light is in the ball's shade.
+    float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
+    FurLight f;
+    f.sky = fur_sky(n, t, occlusion);
+    f.lit = shadow * facing * fur_self_shadow(uvw, hair, h, n, l, occlusion);
+    f.through = fur_rim(n, v, l, h) * u_light_color.rgb * shadow;
+    return f;
+}
 
-    // Kajiya-Kay: light scattered by a cylinder depends on the strand's angle
-    // to the light, not on a surface normal.
+// The light leaving hair of colour `albedo` along strand t (unit) lit by f,
+// with l toward the light and hv halfway between it and the eye. Kajiya-Kay:
+// light scattered by a cylinder depends on the strand's angle to the light,
+// not on a surface normal.
+vec3 fur_strand_light(vec3 albedo, vec3 t, vec3 l, vec3 hv, FurLight f) {
     float tl = dot(t, l), th = dot(t, hv);
     // Pure Kajiya-Kay darkens hair pointing straight at the light (the top of a
     // ball under a high sun); real fur scatters some light there anyway.
     float diffuse = mix(sqrt(max(1.0 - tl * tl, 0.0)), 1.0, 0.4);
     float specular = pow(sqrt(max(1.0 - th * th, 0.0)), 60.0) * 0.12;
-    // Hair on the side of the ball away from the light is in the ball's shade.
-    float facing = clamp(dot(n, l) * 0.7 + 0.3, 0.0, 1.0);
-    float lit = shadow * facing * fur_self_shadow(uvw, hair, h, n, l, occlusion);
-    FurLight f;
-    f.diffuse = fur_sky(n, t, occlusion) + diffuse * 0.75 * u_light_color.rgb * lit;
-    f.specular = vec3(specular) * u_light_color.rgb * lit;
-    f.through = fur_rim(n, v, l, h) * u_light_color.rgb * shadow;
-    return f;
+    return albedo * f.sky + (albedo * diffuse * 0.75 + vec3(specular)) * u_light_color.rgb * f.lit
+           + albedo * albedo * f.through;
 }
 
 // The light leaving the hair at height h (linear colour): coat colour `coat`,
 // the rest as fur_light(). Each hair its own colour (seeded).
 vec3 fur_shade(vec3 coat, vec4 hair, vec3 uvw, float h, vec3 n, vec3 t, vec3 world, float shadow) {
-    vec3 albedo = hair_albedo(coat, hair, h);
-    FurLight f = fur_light(hair, uvw, h, n, t, world, shadow);
-    return albedo * f.diffuse + f.specular + albedo * albedo * f.through;
+    vec3 hv = normalize(u_light_direction.xyz + normalize(u_eye.xyz - world));
+    return fur_strand_light(hair_albedo(coat, hair, h), t, u_light_direction.xyz, hv,
+                            fur_light(hair, uvw, h, n, t, world, shadow));
 }
