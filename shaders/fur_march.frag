@@ -49,7 +49,7 @@ bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b
     vec3 bend = v_bend_count.xyz;
     vec3 oc = o - bend * k;
     float radius = r + k * max(length(bend) - u_max_inward, 0.0);
-    for (int j = 0; j < 3; ++j) {
+    for (int j = 0; j < 2; ++j) {
         if (!sphere_near_hit(oc, d, radius, t)) return false;
         n = normalize(oc + t * d);
         radius = r + k * max(-u_max_inward - dot(bend, n), 0.0);

@@ -6,9 +6,9 @@
 // hair's colour and its strand's Kajiya-Kay lobes alone (fur_strand_light,
 // in model space: the light and half vectors turned once per pixel).
 // Approximated: the sky, shadow, facing, self-shadow and rim light are the
-// three crossings' (interpolated), the shadow one lookup for the pixel, the
-// self-shadow that of hair that does not stretch on a beat, the half vector
-// the outermost crossing's. Needs shell_crossing() and the frag's inputs.
+// three crossings' (interpolated; a hair stretched on a beat reads the
+// self-shadow's at its unstretched height), the shadow one lookup for the
+// pixel, the half vector the outermost crossing's. Needs shell_crossing() and the frag's inputs.
 
 FurLight g_light[3]; // at heights 0, top / 2, top
 float g_top;
@@ -54,12 +54,16 @@ void light_coat(vec3 o, vec3 d, float top, vec3 p, vec3 n, vec3 b) {
 }
 
 // A sample lit from the three lights: the quadratic through them at h.
+// The weights of the quadratic through x = 0, 1/2, 1.
+vec3 quadratic_weights(float x) { return vec3(2.0 * (x - 0.5) * (x - 1.0), -4.0 * x * (x - 1.0), 2.0 * x * (x - 0.5)); }
+
 vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
-    float x = h / g_top;
-    vec3 w = vec3(2.0 * (x - 0.5) * (x - 1.0), -4.0 * x * (x - 1.0), 2.0 * x * (x - 0.5));
+    vec3 w = quadratic_weights(h / g_top);
     FurLight f;
     f.sky = g_light[0].sky * w.x + g_light[1].sky * w.y + g_light[2].sky * w.z;
-    f.lit = dot(vec3(g_light[0].lit, g_light[1].lit, g_light[2].lit), w);
+    // A hair stretched by s on a beat holds at h the coat's shadow at h / s
+    // (fur_self_shadow()).
+    f.lit = dot(vec3(g_light[0].lit, g_light[1].lit, g_light[2].lit), quadratic_weights(h / (hair_stretch(hair) * g_top)));
     f.through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
     vec3 strand = normalize(n + 2.0 * h * b);
     return encode_display(fur_strand_light(hair_albedo(v_color, hair, h), strand, g_light_direction, g_half, f));

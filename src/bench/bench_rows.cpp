@@ -99,6 +99,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
     for (Q q : {Q::High, Q::Low})
         rows.push_back({std::string(q == Q::High ? "high" : "low") + " + fins", RowGroup::Sweep, q,
                         [](T& t) { t.fur.fins = 1; }, "fins at the silhouettes (fur.fins=1)"});
+    // The coat ray-marched through the same shells, lit once per pixel
+    // (render/fur_march.h), instead of blending them (docs/fur.md, Ray march).
+    for (Q q : {Q::High, Q::Low})
+        rows.push_back({std::string(q == Q::High ? "high" : "low") + " + march", RowGroup::Saving, q,
+                        [](T& t) { t.fur.march = 1; }, "the shells ray-marched in one draw (fur.march=1)"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,
