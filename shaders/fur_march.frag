@@ -97,7 +97,7 @@ void main() {
         float top = float(shells) / count;
         if (!shell_crossing(o, d, top, t, n, b) || t > scene) discard; // outside the coat, or hidden
 #ifndef FUR_MARCH_EXACT
-        light_coat(o, d, top, o + t * d, n, b);
+        light_coat(o, d, scene, top, o + t * d, n, b);
 #endif
     }
     vec4 sum = vec4(0.0);

@@ -19,11 +19,11 @@ vec3 g_light_direction, g_half; // model space
 vec4 unstretched_hair() { return vec4(0.0, 0.0, 0.0, fract(-u_time_beat.x * 19.0 / 6.2831853)); }
 
 // The crossing of height h, or (unchanged) the one outside it where the ray
-// passes outside h's.
-void cross_or_keep(vec3 o, vec3 d, float h, inout vec3 p, inout vec3 n, inout vec3 b) {
+// passes outside h's or the scene (at `scene` along the ray) hides it.
+void cross_or_keep(vec3 o, vec3 d, float h, float scene, inout vec3 p, inout vec3 n, inout vec3 b) {
     float t;
     vec3 n2, b2;
-    if (!shell_crossing(o, d, h, t, n2, b2)) return;
+    if (!shell_crossing(o, d, h, t, n2, b2) || t > scene) return;
     p = o + t * d;
     n = n2;
     b = b2;
@@ -39,17 +39,17 @@ FurLight light_at(float h, float shadow, vec3 p, vec3 n, vec3 b) {
 
 // The three lights for a ray whose crossing with the outermost shell (height
 // `top`) is p, n, b.
-void light_coat(vec3 o, vec3 d, float top, vec3 p, vec3 n, vec3 b) {
+void light_coat(vec3 o, vec3 d, float scene, float top, vec3 p, vec3 n, vec3 b) {
     vec4 q = v_orientation;
     g_top = top;
     g_light_direction = rotate_inverse(q, u_light_direction.xyz);
     g_half = normalize(g_light_direction - d);
     vec3 p1 = p, n1 = n, b1 = b;
-    cross_or_keep(o, d, 0.5 * top, p1, n1, b1);
+    cross_or_keep(o, d, 0.5 * top, scene, p1, n1, b1);
     float shadow = fur_light_visibility(world_point(p1), rotate(q, n1), 0.5 * top, v_position_radius.w);
     g_light[2] = light_at(top, shadow, p, n, b);
     g_light[1] = light_at(0.5 * top, shadow, p1, n1, b1);
-    cross_or_keep(o, d, 0.0, p1, n1, b1);
+    cross_or_keep(o, d, 0.0, scene, p1, n1, b1);
     g_light[0] = light_at(0.0, shadow, p1, n1, b1);
 }
 

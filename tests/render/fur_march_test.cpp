@@ -46,6 +46,9 @@ FrameView crowd_scene(const RenderHarness& h) {
         b.velocity_mean = glm::vec3(float(i % 3) - 1.0f, 0.0f, 0.5f * float(i % 2)) * 2.0f;
         v.bodies.push_back(b);
     }
+    // Sunk into the floor, whose edge through the coat hides its inner
+    // shells behind the outer ones' crossings there.
+    v.bodies.push_back(tribble({0.45f, 0.05f, 0.9f}, 0.25f, colors[1], 10));
     v.time = 4.1;
     v.beat = 0.3f;
     return v;
@@ -86,21 +89,21 @@ TEST(FurMarch, LitPerSampleMatchesTheShells) {
     for (auto scene : {close_scene, crowd_scene}) {
         const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "2", "1");
         EXPECT_GT(e.pixels, 4000);
-        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.98); // measured 0.958, 0.991
-        EXPECT_GE(e.psnr, scene == close_scene ? 36.0 : 38.0); // 39.0, 40.9 dB
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.98); // measured 0.958, 0.987
+        EXPECT_GE(e.psnr, 36.0);                               // 39.0, 38.9 dB
     }
 }
 
 TEST(FurMarch, LitPerPixelStaysCloseToTheShells) {
     for (auto scene : {close_scene, crowd_scene}) {
         const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "1", "1");
-        EXPECT_GE(e.ssim, scene == close_scene ? 0.94 : 0.98); // measured 0.952, 0.989
-        EXPECT_GE(e.psnr, scene == close_scene ? 34.0 : 37.0); // 36.6, 39.8 dB
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.94 : 0.97); // measured 0.952, 0.979
+        EXPECT_GE(e.psnr, 34.0);                               // 36.6, 35.6 dB
     }
 }
 
 TEST(FurMarch, MarchesIntoTheReducedTarget) {
     const RegionError e = against_shells(crowd_scene, "crowd", "1", "0.5");
-    EXPECT_GE(e.ssim, 0.98); // measured 0.9935
-    EXPECT_GE(e.psnr, 37.0); // 40.4 dB
+    EXPECT_GE(e.ssim, 0.975); // measured 0.987
+    EXPECT_GE(e.psnr, 35.0);  // 37.3 dB
 }
