@@ -74,6 +74,9 @@ vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
     v_normal = rotate(q, n);
     vec3 strand = rotate(q, normalize(n + 2.0 * h * b));
     float shadow = fur_light_visibility(world, v_normal, h, v_position_radius.w);
+#ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+    return vec3(shadow);
+#endif
     return encode_display(fur_shade(v_color, hair, uvw, h, v_normal, strand, world, shadow));
 }
 #endif

@@ -11,7 +11,7 @@
 // pixel, the half vector the outermost crossing's. Needs shell_crossing() and the frag's inputs.
 
 FurLight g_light[3]; // at heights 0, top / 2, top
-float g_top;
+float g_top, g_shadow;
 vec3 g_light_direction, g_half; // model space
 
 // A texel whose hair neither stretches nor shrinks on this beat
@@ -47,6 +47,7 @@ void light_coat(vec3 o, vec3 d, float scene, float top, vec3 p, vec3 n, vec3 b) 
     vec3 p1 = p, n1 = n, b1 = b;
     cross_or_keep(o, d, 0.5 * top, scene, p1, n1, b1);
     float shadow = fur_light_visibility(world_point(p1), rotate(q, n1), 0.5 * top, v_position_radius.w);
+    g_shadow = shadow;
     g_light[2] = light_at(top, shadow, p, n, b);
     g_light[1] = light_at(0.5 * top, shadow, p1, n1, b1);
     cross_or_keep(o, d, 0.0, scene, p1, n1, b1);
@@ -65,6 +66,9 @@ vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
     // (fur_self_shadow()).
     f.lit = dot(vec3(g_light[0].lit, g_light[1].lit, g_light[2].lit), quadratic_weights(h / (hair_stretch(hair) * g_top)));
     f.through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
+#ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+    return vec3(g_shadow);
+#endif
     vec3 strand = normalize(n + 2.0 * h * b);
     return encode_display(fur_strand_light(hair_albedo(v_color, hair, h), strand, g_light_direction, g_half, f));
 }

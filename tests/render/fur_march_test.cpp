@@ -12,6 +12,7 @@
 #include <string>
 
 #include "bench/region_error.h"
+#include "gfx/shader.h"
 #include "render_harness.h"
 
 using namespace tribbles;
@@ -106,4 +107,23 @@ TEST(FurMarch, MarchesIntoTheReducedTarget) {
     const RegionError e = against_shells(crowd_scene, "crowd", "1", "0.5");
     EXPECT_GE(e.ssim, 0.975); // measured 0.987
     EXPECT_GE(e.psnr, 35.0);  // 37.3 dB
+}
+
+// The variants no preset draws today still build: lit per sample or per
+// pixel, with the benchmark's shadow term, the marched self-shadow
+// (reference), every shading term, and without shadows.
+TEST(FurMarch, EveryVariantCompiles) {
+    RenderHarness h(16, 16); // for its GL context
+    ASSERT_TRUE(h.ok()) << h.error();
+    const std::string dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
+    const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
+    for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
+        for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0"}) {
+            std::vector<std::string> defines = full;
+            if (*exact) defines.push_back(exact);
+            if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
+            else defines.push_back(extra);
+            std::string error;
+            EXPECT_TRUE(gl::build_program({dir, "fur_march", defines}, &error)) << exact << " " << extra << ": " << error;
+        }
 }
