@@ -1,22 +1,19 @@
 // The march's lighting per pixel (shaders/fur_march.frag without
-// FUR_MARCH_EXACT): fur_light() where the view ray crosses the heights 0,
-// top/2 and top (top: the outermost shell's; where the ray passes outside
-// one, at the next one out), with one shadow lookup at the middle, and
-// between them the quadratic through the three in h. A sample pays for its
-// hair's colour and its strand's Kajiya-Kay lobes alone (fur_strand_light,
-// in model space: the light and half vectors turned once per pixel).
-// Approximated: the sky, shadow, facing, self-shadow and rim light are the
-// three crossings' (interpolated; a hair stretched on a beat reads the
-// self-shadow's at its unstretched height), the shadow one lookup for the
-// pixel, the half vector the outermost crossing's. Needs shell_crossing() and the frag's inputs.
+// FUR_MARCH_EXACT): one shadow lookup where the view ray crosses the middle
+// height, and the smooth terms of fur_light() (sky and rim light) where it
+// crosses the heights 0, top/2 and top (top: the outermost shell's; where
+// the ray passes outside one or the scene hides it, at the next one out),
+// with the quadratic through the three in h between them. A sample pays for
+// its hair's colour, its strand's Kajiya-Kay lobes, its facing and the coat's
+// shadow over it (fur_strand_light, fur_self_shadow: in model space, the
+// light and half vectors turned once per pixel). Approximated: the sky and
+// rim light (interpolated), the shadow (one lookup for the pixel), the half
+// vector (the outermost crossing's). Needs shell_crossing() and the frag's
+// inputs.
 
-FurLight g_light[3]; // at heights 0, top / 2, top
+FurLight g_light[3]; // at heights 0, top / 2, top (their .lit unused)
 float g_top, g_shadow;
 vec3 g_light_direction, g_half; // model space
-
-// A texel whose hair neither stretches nor shrinks on this beat
-// (hair_stretch() is 1): the coat's mean, for the self-shadow.
-vec4 unstretched_hair() { return vec4(0.0, 0.0, 0.0, fract(-u_time_beat.x * 19.0 / 6.2831853)); }
 
 // The crossing of height h, or (unchanged) the one outside it where the ray
 // passes outside h's or the scene (at `scene` along the ray) hides it.
@@ -31,9 +28,10 @@ void cross_or_keep(vec3 o, vec3 d, float h, float scene, inout vec3 p, inout vec
 
 vec3 world_point(vec3 p) { return v_position_radius.xyz + rotate(v_orientation, p * v_position_radius.w); }
 
+// fur_light() there; no hair texel: its .lit, which needs one, goes unused.
 FurLight light_at(float h, float shadow, vec3 p, vec3 n, vec3 b) {
     vec4 q = v_orientation;
-    return fur_light(unstretched_hair(), vec3(0.0), h, rotate(q, n), rotate(q, normalize(n + 2.0 * h * b)),
+    return fur_light(vec4(0.0), vec3(0.0), h, rotate(q, n), rotate(q, normalize(n + 2.0 * h * b)),
                      world_point(p), shadow);
 }
 
@@ -62,9 +60,8 @@ vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
     vec3 w = quadratic_weights(h / g_top);
     FurLight f;
     f.sky = g_light[0].sky * w.x + g_light[1].sky * w.y + g_light[2].sky * w.z;
-    // A hair stretched by s on a beat holds at h the coat's shadow at h / s
-    // (fur_self_shadow()).
-    f.lit = dot(vec3(g_light[0].lit, g_light[1].lit, g_light[2].lit), quadratic_weights(h / (hair_stretch(hair) * g_top)));
+    float facing = clamp(dot(n, g_light_direction) * 0.7 + 0.3, 0.0, 1.0);
+    f.lit = g_shadow * facing * fur_self_shadow(uvw, hair, h, n, g_light_direction, mix(kRootShade, 1.0, h));
     f.through = g_light[0].through * w.x + g_light[1].through * w.y + g_light[2].through * w.z;
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
     return vec3(g_shadow);

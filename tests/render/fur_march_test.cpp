@@ -4,7 +4,11 @@
 // shells, tribbles in front of each other and of the walls), at full and at
 // half resolution. Lit per sample (fur.march=2) the march is the shells'
 // image within the difference of a flat triangle and the sphere it stands
-// on; lit per pixel (fur.march=1) a little further.
+// on; lit per pixel (fur.march=1) a little further. Each tolerance fails
+// when the property breaks: without the per-sample depth test the crowd
+// (its sunk tribble) drops to 32.8 dB, without undoing the bend the close
+// tribble to SSIM 0.76, without the per-pixel shadow lookup the crowd to
+// 27.4 dB.
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -98,15 +102,15 @@ TEST(FurMarch, LitPerSampleMatchesTheShells) {
 TEST(FurMarch, LitPerPixelStaysCloseToTheShells) {
     for (auto scene : {close_scene, crowd_scene}) {
         const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "1", "1");
-        EXPECT_GE(e.ssim, scene == close_scene ? 0.94 : 0.97); // measured 0.952, 0.979
-        EXPECT_GE(e.psnr, 34.0);                               // 36.6, 35.6 dB
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.975); // measured 0.9575, 0.981
+        EXPECT_GE(e.psnr, scene == close_scene ? 36.0 : 34.0);  // 39.0, 36.3 dB
     }
 }
 
 TEST(FurMarch, MarchesIntoTheReducedTarget) {
     const RegionError e = against_shells(crowd_scene, "crowd", "1", "0.5");
-    EXPECT_GE(e.ssim, 0.975); // measured 0.987
-    EXPECT_GE(e.psnr, 35.0);  // 37.3 dB
+    EXPECT_GE(e.ssim, 0.98); // measured 0.9885
+    EXPECT_GE(e.psnr, 35.0); // 38.1 dB
 }
 
 // The variants no preset draws today still build: lit per sample or per
