@@ -26,9 +26,12 @@ namespace {
 
 constexpr int kWidth = 320, kHeight = 240;
 
+PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
+
+// A frame and where its tribbles' fur may lie (their marks, dilated).
 struct Shot {
     Image image;
-    std::vector<std::uint8_t> coverage;
+    PixelMask fur;
 };
 
 FrameView close_scene(const RenderHarness& h) {
@@ -63,21 +66,16 @@ Shot render(FrameView (*scene)(const RenderHarness&), const std::string& march, 
     const std::string m = "fur.march=" + march, s = "fur.scale=" + scale;
     RenderHarness h(kWidth, kHeight, {m.c_str(), s.c_str(), "fur.scale_min_height=1"});
     EXPECT_TRUE(h.ok()) << h.error();
-    if (!h.ok()) return {Image(kWidth, kHeight), {}};
-    Shot shot;
-    shot.image = h.render(scene(h));
-    shot.coverage = h.coverage();
-    return shot;
+    if (!h.ok()) return {Image(kWidth, kHeight), none()};
+    const Image image = h.render(scene(h));
+    return {image, dilate(PixelMask{kWidth, kHeight, h.coverage()}, 2)};
 }
-
-PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
 
 // The march's fur-region error against the shells' image of the same scene.
 RegionError against_shells(FrameView (*scene)(const RenderHarness&), const char* name, const std::string& march,
                            const std::string& scale) {
     const Shot shells = render(scene, "0", scale), marched = render(scene, march, scale);
-    const PixelMask fur = dilate(PixelMask{kWidth, kHeight, shells.coverage}, 2);
-    const RegionError e = frame_error(shells.image, marched.image, fur, none()).fur;
+    const RegionError e = frame_error(shells.image, marched.image, shells.fur, none()).fur;
     if (const char* dir = std::getenv("FUR_MARCH_TEST_SAVE")) { // to look at them
         const std::string base = std::string(dir) + "/" + name + "_" + march + "_" + scale;
         write_png(base + "_shells.png", shells.image, nullptr);
