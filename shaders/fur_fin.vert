@@ -22,11 +22,11 @@ uniform int u_face_vertices;      // vertices per cube face: face = gl_VertexID 
 uniform int u_subdivisions;       // grid lines per face - 1 (fur/fin_mesh.h)
 uniform float u_core;             // core radius / radius
 uniform float u_depth;            // fur depth / radius
-#include "fur_light_lift.glsl"
 uniform float u_tremble;          // tip tremble at beat 1, in fur depths
 uniform float u_max_inward;       // largest inward radial bend
 uniform float u_fin_strength;     // fur.fins
 uniform float u_silhouette_cosine; // fins with |n.v| above this are not drawn
+#include "fur_light_lift.glsl"
 
 out vec3 v_hair_uvw;
 out float v_height;

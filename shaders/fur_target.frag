@@ -28,7 +28,6 @@ out vec4 o_color;
 // through two pixels); fur behind a core lies a fur depth or more behind it.
 const float kSameSurface = 0.02;
 
-
 void main() {
     ivec2 size = textureSize(u_fur, 0);
     float here = view_distance(texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r) * (1.0 + kSameSurface);
