@@ -5,9 +5,9 @@
 // functions (fur_hair.glsl), and composited front to back in display values
 // as the shells blend; samples behind the scene's depth are hidden as the
 // depth test hides shell fragments. FUR_MARCH_EXACT lights every sample
-// as a shell fragment (fur_shade, shadow lookup and all); otherwise the
-// lighting is evaluated once per pixel at the root and the tip
-// (fur_march_light.glsl) and each sample pays only its hair.
+// as a shell fragment (fur_shade, shadow lookup and all); otherwise one
+// shadow lookup and the smooth light terms at three heights serve the whole
+// pixel (fur_march_light.glsl) and each sample pays only for its hair.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
