@@ -26,7 +26,7 @@ void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, const gl::Pa
                     GLuint scene_depth, RenderCounters* counters) {
     if (!program_ || tribbles.empty()) return;
     gl::PassState s = state;
-    s.cull = gl::Cull::Off; // a proxy faces the eye; which way it winds does not matter
+    s.cull = gl::Cull::Off; // a proxy faces the eye; its strip winds both ways
     gl::apply(s);
     glUseProgram(program_.get());
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
@@ -38,7 +38,7 @@ void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, const gl::Pa
                  GL_STREAM_DRAW);
     glBindVertexArray(vao_.get());
     gl::point_instance_attributes(instance_layout::kFurLayout, 0);
-    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, GLsizei(tribbles.size()));
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 8, GLsizei(tribbles.size())); // octagons (fur_march.vert)
     counters->draw_calls += 1;
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);

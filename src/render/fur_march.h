@@ -1,4 +1,4 @@
-// The coat as a ray march (fur.march): instead of N blended shells, one quad
+// The coat as a ray march (fur.march): instead of N blended shells, one octagon
 // per tribble covering its projected bound, whose fragment shader
 // (shaders/fur_march.frag) crosses the view ray with the same shells, outer
 // to inner: the same heights, count-matched opacity, fade, bend and hair
