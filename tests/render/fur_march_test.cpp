@@ -1,0 +1,131 @@
+// The ray-marched coat (fur.march, render/fur_march.h) drawn for real against
+// the shells it stands for: a close tribble (bent by its motion, on a beat,
+// resting on the floor) and a crowd (overlapping coats, far ones at fewer
+// shells, tribbles in front of each other and of the walls), at full and at
+// half resolution. Lit per sample (fur.march=2) the march is the shells'
+// image within the difference of a flat triangle and the sphere it stands
+// on; lit per pixel (fur.march=1) a little further. Each tolerance fails
+// when the property breaks: without the per-sample depth test the crowd
+// (its sunk tribble) drops to 32.8 dB, without undoing the bend the close
+// tribble to SSIM 0.76, without the per-pixel shadow lookup the crowd to
+// 27.4 dB.
+#include <gtest/gtest.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+
+#include "bench/region_error.h"
+#include "gfx/shader.h"
+#include "render_harness.h"
+
+using namespace tribbles;
+using namespace tribbles::test;
+
+namespace {
+
+constexpr int kWidth = 320, kHeight = 240;
+
+PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)}; }
+
+// A frame and where its tribbles' fur may lie (their marks, dilated).
+struct Shot {
+    Image image;
+    PixelMask fur;
+};
+
+FrameView close_scene(const RenderHarness& h) {
+    BodyInstance b = tribble({0.0f, 0.35f, 0.0f}, 0.35f, {0.32f, 0.15f, 0.06f});
+    b.velocity_mean = glm::vec3(3.0f, 0.0f, 1.0f);
+    FrameView v = h.view(b.position + glm::vec3(0.0f, 0.3f, 0.95f), b.position, {0.5f, 0.8f, 0.35f});
+    v.bodies.push_back(b);
+    v.time = 10.3;
+    v.beat = 0.6f;
+    return v;
+}
+
+FrameView crowd_scene(const RenderHarness& h) {
+    FrameView v = h.view({0.0f, 0.7f, 2.2f}, {0.0f, 0.25f, -1.0f}, {-0.4f, 0.7f, -0.6f}); // sun behind: the rim light
+    const glm::vec3 colors[3] = {{0.5f, 0.35f, 0.15f}, {0.8f, 0.8f, 0.75f}, {0.3f, 0.2f, 0.1f}};
+    for (int i = 0; i < 9; ++i) {
+        const float r = 0.2f + 0.05f * float(i % 3);
+        BodyInstance b = tribble({-1.2f + 0.3f * float(i), r, 0.6f - 0.7f * float(i % 4)}, r, colors[i % 3],
+                                 std::uint32_t(i + 1));
+        b.velocity_mean = glm::vec3(float(i % 3) - 1.0f, 0.0f, 0.5f * float(i % 2)) * 2.0f;
+        v.bodies.push_back(b);
+    }
+    // Sunk into the floor, whose edge through the coat hides its inner
+    // shells behind the outer ones' crossings there.
+    v.bodies.push_back(tribble({0.45f, 0.05f, 0.9f}, 0.25f, colors[1], 10));
+    v.time = 4.1;
+    v.beat = 0.3f;
+    return v;
+}
+
+Shot render(FrameView (*scene)(const RenderHarness&), const std::string& march, const std::string& scale) {
+    const std::string m = "fur.march=" + march, s = "fur.scale=" + scale;
+    RenderHarness h(kWidth, kHeight, {m.c_str(), s.c_str(), "fur.scale_min_height=1"});
+    EXPECT_TRUE(h.ok()) << h.error();
+    if (!h.ok()) return {Image(kWidth, kHeight), none()};
+    const Image image = h.render(scene(h));
+    return {image, dilate(PixelMask{kWidth, kHeight, h.coverage()}, 2)};
+}
+
+// The march's fur-region error against the shells' image of the same scene.
+RegionError against_shells(FrameView (*scene)(const RenderHarness&), const char* name, const std::string& march,
+                           const std::string& scale) {
+    const Shot shells = render(scene, "0", scale), marched = render(scene, march, scale);
+    const RegionError e = frame_error(shells.image, marched.image, shells.fur, none()).fur;
+    if (const char* dir = std::getenv("FUR_MARCH_TEST_SAVE")) { // to look at them
+        const std::string base = std::string(dir) + "/" + name + "_" + march + "_" + scale;
+        write_png(base + "_shells.png", shells.image, nullptr);
+        write_png(base + "_march.png", marched.image, nullptr);
+    }
+    std::printf("%s, fur.march=%s, fur.scale=%s: fur-region SSIM %.4f, PSNR %.1f dB over %d pixels\n", name,
+                march.c_str(), scale.c_str(), e.ssim, e.psnr, e.pixels);
+    return e;
+}
+
+} // namespace
+
+TEST(FurMarch, LitPerSampleMatchesTheShells) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "2", "1");
+        EXPECT_GT(e.pixels, 4000);
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.98); // measured 0.958, 0.987
+        EXPECT_GE(e.psnr, 36.0);                               // 39.0, 38.9 dB
+    }
+}
+
+TEST(FurMarch, LitPerPixelStaysCloseToTheShells) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "1", "1");
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.975); // measured 0.9575, 0.981
+        EXPECT_GE(e.psnr, scene == close_scene ? 36.0 : 34.0);  // 39.0, 36.3 dB
+    }
+}
+
+TEST(FurMarch, MarchesIntoTheReducedTarget) {
+    const RegionError e = against_shells(crowd_scene, "crowd", "1", "0.5");
+    EXPECT_GE(e.ssim, 0.98); // measured 0.9885
+    EXPECT_GE(e.psnr, 35.0); // 38.1 dB
+}
+
+// The variants no preset draws today still build: lit per sample or per
+// pixel, with the benchmark's shadow term, the marched self-shadow
+// (reference), every shading term, and without shadows.
+TEST(FurMarch, EveryVariantCompiles) {
+    RenderHarness h(16, 16); // for its GL context
+    ASSERT_TRUE(h.ok()) << h.error();
+    const std::string dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
+    const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
+    for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
+        for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0"}) {
+            std::vector<std::string> defines = full;
+            if (*exact) defines.push_back(exact);
+            if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
+            else defines.push_back(extra);
+            std::string error;
+            EXPECT_TRUE(gl::build_program({dir, "fur_march", defines}, &error)) << exact << " " << extra << ": " << error;
+        }
+}
