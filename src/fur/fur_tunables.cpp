@@ -63,8 +63,10 @@ TunableTable<FurTunables> fur_tunable_table() {
         // texel decides. The reference lights every fragment.
         {&T::vertex_light,         "fur.vertex_light",       0,   1,   {1,    1,    0},
          "the shells' light that is smooth across them (Kajiya-Kay, sky, rim) per vertex, interpolated (0: per fragment)"},
-        {&T::march,                "fur.march",              0,   2,   {0,    0,    0},
-         "the coat as shells (0), or ray-marched through the same shells in one draw per tribble (1), lit per sample (2: exact, slow)"},
+        // On in every preset but the reference (docs/fur.md, Ray march): at
+        // 720p, high's fur pass 30% cheaper for 0.002 of fur-region SSIM.
+        {&T::march,                "fur.march",              0,   2,   {1,    1,    0},
+         "the coat as shells (0), or ray-marched through the same shells in one draw per tribble (1), lit per sample (2: exact, slow); shells with fins or a marched self-shadow"},
     };
 }
 

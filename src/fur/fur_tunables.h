@@ -28,7 +28,7 @@ struct FurTunables {
     float scale_sharpen = 1;          // fur.scale_sharpen: share of the finer hair mip kept at reduced resolution
     bool hair_trilinear = true;       // fur.hair_trilinear: the hair texture blends two mip levels (0: the nearest)
     bool vertex_light = true;         // fur.vertex_light: the light smooth across a shell per vertex (0: per fragment)
-    int march = 0;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
+    int march = 1;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

@@ -77,8 +77,11 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     gl::finish_mipmapped_texture(GL_TEXTURE_2D_ARRAY, GL_CLAMP_TO_EDGE, desc.tunables.hair_trilinear);
     if (desc.tunables.fins > 0 && !fins_.init({desc.shader_dir, lit_defines, &layout, desc.tunables.fins}, error))
         return false;
-    if (desc.tunables.march > 0 && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error))
-        return false;
+    // The march draws the coat only where it can stand for the shells: the
+    // marched self-shadow reads a shell's screen derivatives, and fins are
+    // drawn with the shells.
+    const bool march = desc.tunables.march > 0 && desc.tunables.self_shadow <= 1 && !fins_;
+    if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error)) return false;
 
     std::vector<const gl::Program*> programs = {&program_, &depth_program_};
     if (fins_) programs.push_back(&fins_.program());

@@ -101,6 +101,8 @@ bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
     glDisable(GL_SCISSOR_TEST);
     glBlitFramebuffer(scene.viewport[0], scene.viewport[1], scene.viewport[0] + w, scene.viewport[1] + h, 0, 0, w, h,
                       GL_DEPTH_BUFFER_BIT, GL_NEAREST);
+    // Back to the scene: whatever draws next (the overlay, a panel) draws there.
+    glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer);
     if (glGetError() != GL_NO_ERROR) {
         copy_failed_ = true;
         return false;

@@ -52,7 +52,7 @@ TEST(FurFins, AddHairOnlyNearTheSilhouette) {
     const BodyInstance b = tribble({0, 0.35f, 0}, 0.35f, glm::vec3(0.32f, 0.15f, 0.06f));
     std::vector<std::uint8_t> shells;
     auto render = [&](const char* fins) {
-        RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.shells=4", fins});
+        RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.shells=4", "fur.march=0", fins});
         EXPECT_TRUE(h.ok()) << h.error();
         if (!h.ok()) return Image(kWidth, kHeight);
         FrameView v = h.view(b.position + glm::vec3(0.0f, 0.3f, 0.95f), b.position, glm::vec3(0.5f, 0.8f, 0.35f));

@@ -23,7 +23,7 @@ struct Shot {
 // One near tribble and a far crowd, at the given mesh error.
 Shot crowd(const std::string& mesh_error) {
     const std::string set = "fur.mesh_error_px=" + mesh_error;
-    RenderHarness h(320, 240, {"fur.lod=0", set.c_str()});
+    RenderHarness h(320, 240, {"fur.lod=0", "fur.march=0", set.c_str()}); // the shell meshes
     EXPECT_TRUE(h.ok()) << h.error();
     FrameView v = h.view(glm::vec3(0.0f, 0.6f, 2.0f), glm::vec3(0.0f, 0.3f, -4.0f), glm::vec3(0.5f, 0.8f, 0.35f));
     v.bodies.push_back(tribble(glm::vec3(-0.35f, 0.2f, 1.0f), 0.2f, glm::vec3(0.32f, 0.15f, 0.06f), 1));

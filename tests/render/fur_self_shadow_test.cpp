@@ -63,7 +63,7 @@ struct Shot {
 
 // Every scene drawn at `high` with this self-shadow setting.
 std::vector<Shot> draw_scenes(const char* self_shadow) {
-    RenderHarness h(kWidth, kHeight, {self_shadow});
+    RenderHarness h(kWidth, kHeight, {self_shadow, "fur.march=0"}); // the shells' self-shadow
     EXPECT_TRUE(h.ok()) << h.error();
     std::vector<Shot> out;
     if (!h.ok()) return out;
