@@ -19,12 +19,19 @@ namespace {
 // the "frame" block): each switched off at `high`, and its knob swept.
 void append_frame_cost_rows(std::vector<BenchRowSpec>* rows) {
     using T = Tunables;
+    // The shell meshes' rows draw shells (the march needs no mesh).
     rows->push_back({"high, finest shell mesh", RowGroup::Saving, Quality::High,
-                     [](T& t) { t.fur.mesh_error_px = 0; },
+                     [](T& t) {
+                         t.fur.march = 0;
+                         t.fur.mesh_error_px = 0;
+                     },
                      "every shell at the near tessellation, however small the tribble"});
     for (float px : {1.0f, 2.0f, 4.0f})
         rows->push_back({"shell mesh " + std::to_string(px).substr(0, 3) + " px", RowGroup::Sweep, Quality::High,
-                         [px](T& t) { t.fur.mesh_error_px = px; },
+                         [px](T& t) {
+                             t.fur.march = 0;
+                             t.fur.mesh_error_px = px;
+                         },
                          "high with this shell silhouette error (fur.mesh_error_px)"});
     // Fur at reduced resolution (render/fur_target.h): low draws its shells
     // at half the frame's size; high's hair detail needs the full size.
@@ -51,6 +58,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
         // How the 2007 original drew, at the high preset's image settings.
         {"naive", RowGroup::Baseline, Q::High,
          [](T& t) {
+             t.fur.march = 0;
              t.fur.instanced = false;
              t.fur.lod = false;
              t.render.cull = false;
@@ -98,11 +106,12 @@ std::vector<BenchRowSpec> bench_row_specs() {
     for (Q q : {Q::High, Q::Low})
         rows.push_back({std::string(q == Q::High ? "high" : "low") + " + fins", RowGroup::Sweep, q,
                         [](T& t) { t.fur.fins = 1; }, "fins at the silhouettes (fur.fins=1)"});
-    // The coat ray-marched through the same shells, lit once per pixel
-    // (render/fur_march.h), instead of blending them (docs/fur.md, Ray march).
+    // The presets ray-march the coat through the same shells, lit once per
+    // pixel (render/fur_march.h); these blend the shells one by one instead
+    // (docs/fur.md, Ray march).
     for (Q q : {Q::High, Q::Low})
-        rows.push_back({std::string(q == Q::High ? "high" : "low") + " + march", RowGroup::Saving, q,
-                        [](T& t) { t.fur.march = 1; }, "the shells ray-marched in one draw (fur.march=1)"});
+        rows.push_back({std::string(q == Q::High ? "high" : "low") + ", shells", RowGroup::Saving, q,
+                        [](T& t) { t.fur.march = 0; }, "the coat as blended shells (fur.march=0): what the march saves"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,
@@ -121,7 +130,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "what shadows cost and give"},
         {"high, no fur", RowGroup::Saving, Q::High, [](T& t) { t.fur.enabled = false; },
          "bare cores: what the fur costs and gives"},
-        {"high, fur lit per fragment", RowGroup::Saving, Q::High, [](T& t) { t.fur.vertex_light = false; },
+        {"high, shells lit per fragment", RowGroup::Saving, Q::High,
+         [](T& t) {
+             t.fur.march = 0;
+             t.fur.vertex_light = false;
+         },
          "the shells' smooth light (Kajiya-Kay, sky, rim) at every fragment, as the reference lights them"},
         {"high, nearest hair mip", RowGroup::Saving, Q::High, [](T& t) { t.fur.hair_trilinear = false; },
          "the hair texture read from its nearest mip level (4 texels a fetch, not 8)"},
