@@ -7,9 +7,9 @@
 #include "instance.glsl"
 #include "fur_bend.glsl"
 #ifndef FUR_DEPTH_ONLY
-// Fur is lit per fragment but shadowed per shell vertex: the lookup (k x k
-// taps) would otherwise run on every fragment of every shell, and a soft
-// fuzzy surface loses nothing by interpolating it.
+// Fur is shadowed per shell vertex: the lookup (k x k taps) would otherwise
+// run on every fragment of every shell, and a soft fuzzy surface loses
+// nothing by interpolating it (with fur.vertex_light its smooth light too).
 #include "shadow.glsl"
 #ifdef FUR_VERTEX_LIGHT // fur.vertex_light: the light smooth across a shell, here
 #include "lighting.glsl"
