@@ -11,7 +11,8 @@ packages=(build-essential cmake pkg-config libimgui-dev
 if [ "${1:-}" = "--test" ]; then
   packages+=(xvfb xdotool imagemagick clang libclang-rt-14-dev
              ffmpeg  # ffprobe and framemd5: the recording tests read the videos back
-             butteraugli)  # the benchmark's perceptual score (bench.smoke)
+             butteraugli  # the benchmark's perceptual score (bench.smoke)
+             linux-perf)  # profiling, and scripts/thread_split.py's scheduler trace
   # The real-music beat corpus: libopenmpt renders the tracker modules these
   # game-data packages ship; aubio is the peer in the music benchmark.
   packages+=(libopenmpt-dev aubio-tools ironseed-data pekka-kana-2-data gl-117-data freedroid-data biniax2-data

@@ -17,6 +17,7 @@
 #include "app/panel_host.h"
 #include "demo/demo_world.h"
 #include "app/quit_signal.h"
+#include "core/cpu_clock.h"
 #include "demo/run_stats.h"
 #include "core/image.h"
 #include "gfx/gl_debug.h"
@@ -304,6 +305,7 @@ int run_demo(const Options& options, const Settings& start_settings, const DataP
     bool failed = false;
     while (!options.frames || app.frame < *options.frames) {
         const double frame_start = app.platform->seconds();
+        const double cpu_start = process_cpu_ms(), main_cpu_start = thread_cpu_ms();
         app.platform->poll(&app.input);
         app.panel.filter_input(&app.input);
         if (app.press_next_tribble) app.input.pressed.push_back(Key::N);
@@ -340,6 +342,7 @@ int run_demo(const Options& options, const Settings& start_settings, const DataP
         app.stats.add_gpu(gpu);
         const double frame_end = app.platform->seconds(), frame_seconds = frame_end - frame_start;
         app.stats.add_frame(frame_seconds * 1000.0, counters);
+        app.stats.add_cpu(process_cpu_ms() - cpu_start, thread_cpu_ms() - main_cpu_start);
         app.panel.record(frame_end, frame_seconds * 1000.0, app.renderer.pass_times(), gpu);
         app.frame_rate.add(frame_seconds, since_last);
         if (app.auto_quality.add_frame(frame_seconds * 1000.0, dt, gpu)) app.rebuild_renderer(); // auto moved a build knob

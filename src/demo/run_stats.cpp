@@ -21,13 +21,18 @@ void SampleLog::add(double x) {
     values_.push_back(x);
 }
 
-void RunStats::add_frame(double cpu_ms, const RenderCounters& c) {
-    frame_ms_.add(cpu_ms);
+void RunStats::add_frame(double wall_ms, const RenderCounters& c) {
+    frame_ms_.add(wall_ms);
     ++frames_;
     draw_calls_ += c.draw_calls;
     bodies_drawn_ += c.bodies_drawn;
     bodies_culled_ += c.bodies_culled;
     shells_drawn_ += c.shells_drawn;
+}
+
+void RunStats::add_cpu(double process_ms, double main_thread_ms) {
+    cpu_ms_.add(process_ms);
+    main_thread_cpu_ms_.add(main_thread_ms);
 }
 
 void RunStats::add_gpu(const gl::GpuFrameResult& r) {
@@ -52,6 +57,9 @@ std::string RunStats::to_json(const RunInfo& info) const {
     if (!info.context.empty()) j.value("context", info.context);
     j.begin_object("frame_ms").value("median", ms.median).value("p95", ms.p95).value("max", ms.max)
         .value("mean", ms.mean).end_object();
+    const Summary cpu = summarize(cpu_ms_.values()), main = summarize(main_thread_cpu_ms_.values());
+    j.begin_object("cpu_ms").value("median", cpu.median).value("mean", cpu.mean)
+        .value("main_thread_median", main.median).value("main_thread_mean", main.mean).end_object();
     j.begin_object("render")
         .value("draw_calls", draw_calls_ / n)
         .value("fragments", fragments_ / g)

@@ -46,7 +46,10 @@ class RunStats {
 public:
     static constexpr std::size_t kMaxSamples = SampleLog::kMaxSamples;
 
-    void add_frame(double cpu_ms, const RenderCounters& counters);
+    void add_frame(double wall_ms, const RenderCounters& counters);
+    // The same frame's CPU time: the process's (every thread, llvmpipe's
+    // rasterizers included) and the frame loop's thread alone.
+    void add_cpu(double process_ms, double main_thread_ms);
     void add_gpu(const gl::GpuFrameResult& result);
     std::uint64_t frames() const { return frames_; }
 
@@ -54,7 +57,7 @@ public:
 
 private:
     std::uint64_t frames_ = 0;
-    SampleLog frame_ms_, gpu_ms_;
+    SampleLog frame_ms_, gpu_ms_, cpu_ms_, main_thread_cpu_ms_;
     double draw_calls_ = 0, bodies_drawn_ = 0, bodies_culled_ = 0, shells_drawn_ = 0;
     double fragments_ = 0;
     std::uint64_t gpu_frames_ = 0;

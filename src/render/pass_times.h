@@ -4,10 +4,9 @@
 // CPU wall time; where timer queries are trusted (gfx/timer_trust.h) the
 // same passes also come as GPU time from timestamps (gpu_pass_times).
 #pragma once
-#include <time.h>
-
 #include <chrono>
 
+#include "core/cpu_clock.h"
 #include "gfx/gl.h"
 #include "gfx/gpu_counters.h"
 
@@ -30,14 +29,6 @@ inline PassTimes gpu_pass_times(const gl::GpuFrameResult& r) {
     t.fur_ms = r.mark_ms[2] - r.mark_ms[1];
     t.overlay_ms = r.mark_ms[3] - r.mark_ms[2];
     return t;
-}
-
-// CPU time of the calling thread: with LP_NUM_THREADS=0 llvmpipe rasterises
-// on it, so this is the pass's own cost whatever else loads the machine.
-inline double thread_cpu_ms() {
-    timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) * 1e3 + double(t.tv_nsec) * 1e-6;
 }
 
 class PassClock {

@@ -147,7 +147,7 @@ set_tests_properties(golden.not_blank.render golden.repeat.render golden.not_bla
 # every --stats key docs/design.md lists.
 add_test(NAME golden.stats_and_gl_errors COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
   "-DARGS=--size;160x90;--frames;20;--seed;3" -DOUT=${GOLDEN_OUT}/stats.json
-  "-DEXPECT=gl_errors=^0$;renderer=llvmpipe;frames=^20$;size.0=^160$;size.1=^90$;seed=^3$;quality=^high$;frame_ms.median>0;frame_ms.p95>0;frame_ms.max>0;render.draw_calls>0;render.fragments>1000"
+  "-DEXPECT=gl_errors=^0$;renderer=llvmpipe;frames=^20$;size.0=^160$;size.1=^90$;seed=^3$;quality=^high$;frame_ms.median>0;frame_ms.p95>0;frame_ms.max>0;cpu_ms.median>0;cpu_ms.main_thread_median>0;render.draw_calls>0;render.fragments>1000"
   -P ${GOLDEN_DIR}/check_stats.cmake)
 set_tests_properties(golden.stats_and_gl_errors PROPERTIES LABELS golden)
 

@@ -125,6 +125,18 @@ TEST(RunStatsGpu, TrustedTimersGiveMedianAndP95) {
     EXPECT_EQ(j.find("gpu_ms_reason"), std::string::npos) << j;
 }
 
+// The frames' CPU time: the process's (every thread) and the frame loop's
+// thread alone, each its own median and mean.
+TEST(RunStatsCpu, ProcessAndMainThreadEachGetTheirMedianAndMean) {
+    RunStats stats;
+    for (double ms : {10.0, 30.0, 20.0}) stats.add_cpu(ms, ms / 10);
+    std::string j;
+    for (char c : stats.to_json(RunInfo{}))
+        if (c != ' ' && c != '\n') j += c;
+    EXPECT_NE(j.find("\"cpu_ms\":{\"median\":20,\"mean\":20,\"main_thread_median\":2,\"main_thread_mean\":2}"),
+              std::string::npos) << j;
+}
+
 TEST(RunStatsGpu, UntrustedTimersGiveNullAndTheReason) {
     const std::string j = stats_json(false, {1.0, 2.0});
     EXPECT_NE(j.find("\"gpu_ms\":null"), std::string::npos) << j;
