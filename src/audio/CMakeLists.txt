@@ -14,6 +14,7 @@ add_library(tribbles_audio STATIC
   analysis/real_fft.cpp
   analysis/onset_envelope.cpp
   analysis/tempo_path.cpp
+  analysis/tempo_state_path.cpp
   analysis/beat_tracker.cpp
   analysis/beat_track.cpp
   analysis/beat_analyzer.cpp

@@ -1,6 +1,7 @@
 #include "audio/analysis/beat_tracker.h"
 
 #include "audio/analysis/tempo_path.h"
+#include "audio/analysis/tempo_state_path.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,16 @@ constexpr double kTightness = 1000;
 // rows from an off-beat intro, the looser path gets there sooner.
 constexpr double kFinalTightness = 2000;
 constexpr std::size_t kAgreeBeats = 16;
+// Where the held path's beats meet onsets under kLostShare of its typical
+// beat's (median) for two beats or more, it has lost the music (a slow-down
+// beyond the grid); the tempo-state path's beats replace it there if theirs
+// are kFollowGain times stronger. 0.7 instead of 0.5 also replaced held
+// beats in quiet passages of ironseed-combat and pekka-kana-2-intro.
+constexpr double kLostShare = 0.5, kFollowGain = 1.5;
+// The tempo-state path: a change of interval from beat to beat costs
+// kChangeCost log(ratio)^2; leaving the grid costs kGridCost log(ratio)^2 up
+// to 4% and no more beyond (a slow-down is followed, not fought).
+constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04};
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
@@ -127,6 +138,17 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
     }
 }
 
+// Where the music is: the first and last frames of a clear onset (one RMS
+// above zero; first == size where there is none). Beats are not invented in
+// the silence around it.
+std::pair<int, int> music_extent(const std::vector<float>& o) {
+    const int n = int(o.size());
+    int first = 0, last = n - 1;
+    while (first < n && o[std::size_t(first)] < 1.0f) ++first;
+    while (last > first && o[std::size_t(last)] < 1.0f) --last;
+    return {first, last};
+}
+
 // The dynamic-programming path (Ellis 2007): beat frames maximising the
 // onset strength at the beats (of `scored`, or of `o` where that is null)
 // minus the spacing cost, from the first to the last clear onset of `o`. The
@@ -137,11 +159,7 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, double t
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
-    // Where the music is: from the first to the last clear onset (one RMS
-    // above zero). Beats are not invented in the silence around it.
-    int first = 0, last = n - 1;
-    while (first < n && o[std::size_t(first)] < 1.0f) ++first;
-    while (last > first && o[std::size_t(last)] < 1.0f) --last;
+    const auto [first, last] = music_extent(o);
     if (first >= n) return beats;
 
     double longest = period;
@@ -223,6 +241,43 @@ double median_peak(const std::vector<float>& x, const std::vector<double>& beats
     if (v.empty()) return 0;
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     return v[v.size() / 2];
+}
+
+// Beat frames `path` meets from `a` to `b` (exclusive, +-1.5 frames kept out).
+std::vector<double> beats_between(const std::vector<double>& path, double a, double b) {
+    std::vector<double> out;
+    for (double x : path)
+        if (x > a + 1.5 && x < b - 1.5) out.push_back(x);
+    return out;
+}
+
+// The held path with its lost stretches (kLostShare) taken from the
+// tempo-state path. Stretches are runs of held beats with no tempo-state
+// beat within 1.5 frames, between beats where the two agree.
+std::vector<double> follow_where_lost(const std::vector<float>& scored, const std::vector<double>& held,
+                                      const std::vector<double>& follower) {
+    const double typical = median_peak(scored, held);
+    auto agrees = [&](double b) {
+        const auto it = std::lower_bound(follower.begin(), follower.end(), b - 1.5);
+        return it != follower.end() && std::fabs(*it - b) <= 1.5;
+    };
+    std::vector<double> out;
+    for (std::size_t i = 0, j = 0; i < held.size(); i = j) {
+        if (agrees(held[i])) {
+            out.push_back(held[i]);
+            j = i + 1;
+            continue;
+        }
+        for (j = i; j < held.size() && !agrees(held[j]);) ++j;
+        const std::vector<double> mine(held.begin() + std::ptrdiff_t(i), held.begin() + std::ptrdiff_t(j));
+        const std::vector<double> theirs =
+            beats_between(follower, out.empty() ? -1e300 : out.back(), j < held.size() ? held[j] : 1e300);
+        const double m = median_peak(scored, mine);
+        const bool lost = mine.size() >= 2 && !theirs.empty() && m < kLostShare * typical &&
+                          median_peak(scored, theirs) > kFollowGain * m;
+        out.insert(out.end(), lost ? theirs.begin() : mine.begin(), lost ? theirs.end() : mine.end());
+    }
+    return out;
 }
 
 // The quarter of a beat (0, 1/4 or 3/4) by which moving the path puts its
@@ -430,8 +485,11 @@ Meter estimate_meter(const OnsetSet& env) {
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
     const std::vector<float> scored = compressed(o);
-    const std::vector<double> path = splice_paths(dp_path(o, period, kTightness, periods, &scored),
+    const std::vector<double> held = splice_paths(dp_path(o, period, kTightness, periods, &scored),
                                                   dp_path(o, period, kFinalTightness, periods, &scored));
+    const auto [first, last] = music_extent(o);
+    const std::vector<double> path =
+        follow_where_lost(scored, held, tempo_state_path(scored, periods, period, first, last, kFollowCosts));
     const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
     std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
