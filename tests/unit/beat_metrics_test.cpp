@@ -168,6 +168,28 @@ TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
+TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
+    // 120 BPM with an onset of 3 on every beat and 2 half-way, then from
+    // 40 s a slow-down to 75 BPM (the interval grows 8% a beat), six beats
+    // there and back up to 120, the beats alone (as gl-117-dark's end
+    // does): beyond the grid's +-30% and faster than its 8 s windows. The
+    // held path loses the beats there (F 0.85); the tempo-state path
+    // (tempo_state_path.h) follows them where it has.
+    const double rate = 86.13;
+    std::vector<double> beats = grid(0.5, 0.5, 80);
+    double interval = 0.5;
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
+    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    std::vector<float> onsets = silent_minute(rate);
+    for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
+        put(onsets, beats[k], rate, 3.0f);
+        if (beats[k] < 40) put(onsets, 0.5 * (beats[k] + beats[k + 1]), rate, 2.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
     // Equal clicks at 375 BPM for a minute: two of them (187.5) or four
     // (93.75) make a beat; three (125, nearest the tempo prior) do not.
