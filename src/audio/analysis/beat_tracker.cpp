@@ -35,6 +35,9 @@ constexpr double kLostShare = 0.5, kFollowGain = 1.5;
 // kChangeCost log(ratio)^2; leaving the grid costs kGridCost log(ratio)^2 up
 // to 4% and no more beyond (a slow-down is followed, not fought).
 constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04};
+// The follower is found from this many held beats before a run of weak
+// beats to as many after it.
+constexpr std::size_t kFollowMargin = 16;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
@@ -251,12 +254,11 @@ std::vector<double> beats_between(const std::vector<double>& path, double a, dou
     return out;
 }
 
-// The held path with its lost stretches (kLostShare) taken from the
-// tempo-state path. Stretches are runs of held beats with no tempo-state
-// beat within 1.5 frames, between beats where the two agree.
-std::vector<double> follow_where_lost(const std::vector<float>& scored, const std::vector<double>& held,
-                                      const std::vector<double>& follower) {
-    const double typical = median_peak(scored, held);
+// `held` with its lost stretches taken from `follower`: runs of held beats
+// with no follower beat within 1.5 frames, between beats where the two
+// agree, whose median onset is under kLostShare of `typical`.
+std::vector<double> replace_lost(const std::vector<float>& scored, const std::vector<double>& held,
+                                 const std::vector<double>& follower, double typical) {
     auto agrees = [&](double b) {
         const auto it = std::lower_bound(follower.begin(), follower.end(), b - 1.5);
         return it != follower.end() && std::fabs(*it - b) <= 1.5;
@@ -277,6 +279,46 @@ std::vector<double> follow_where_lost(const std::vector<float>& scored, const st
                           median_peak(scored, theirs) > kFollowGain * m;
         out.insert(out.end(), lost ? theirs.begin() : mine.begin(), lost ? theirs.end() : mine.end());
     }
+    return out;
+}
+
+// Where the held path may have lost the music: runs of two or more held
+// beats whose onsets are under kLostShare of its typical beat's, widened
+// by kFollowMargin beats each side (for the follower to lock on), merged
+// where they overlap. Pairs of held-beat indices [first, last].
+std::vector<std::pair<std::size_t, std::size_t>> weak_windows(const std::vector<float>& scored,
+                                                              const std::vector<double>& held, double typical) {
+    std::vector<std::pair<std::size_t, std::size_t>> windows;
+    for (std::size_t a = 0, b = 0; a < held.size(); a = std::max(a + 1, b)) {
+        for (b = a; b < held.size() && peak_at(scored, held[b]) < kLostShare * typical;) ++b;
+        if (b - a < 2) continue;
+        const std::size_t first = a > kFollowMargin ? a - kFollowMargin : 0;
+        const std::size_t last = std::min(held.size() - 1, b - 1 + kFollowMargin);
+        if (!windows.empty() && first <= windows.back().second) windows.back().second = last;
+        else windows.push_back({first, last});
+    }
+    return windows;
+}
+
+// The held path, with the tempo-state path (tempo_state_path.h) followed
+// where the held one has lost the music; the follower is only found around
+// runs of weak held beats, where it may be kept.
+std::vector<double> follow_where_lost(const std::vector<float>& scored, const std::vector<float>& periods,
+                                      double period, const std::vector<double>& held) {
+    const double typical = median_peak(scored, held);
+    std::vector<double> out;
+    std::size_t next = 0; // held beats before it are placed
+    for (const auto& [first, last] : weak_windows(scored, held, typical)) {
+        out.insert(out.end(), held.begin() + std::ptrdiff_t(next), held.begin() + std::ptrdiff_t(first));
+        const std::vector<double> follower =
+            tempo_state_path(scored, periods, period, int(held[first]), int(held[last]), kFollowCosts);
+        const std::vector<double> local =
+            replace_lost(scored, {held.begin() + std::ptrdiff_t(first), held.begin() + std::ptrdiff_t(last + 1)},
+                         follower, typical);
+        out.insert(out.end(), local.begin(), local.end());
+        next = last + 1;
+    }
+    out.insert(out.end(), held.begin() + std::ptrdiff_t(next), held.end());
     return out;
 }
 
@@ -487,9 +529,7 @@ std::vector<double> track_beats(const std::vector<float>& o, double period, doub
     const std::vector<float> scored = compressed(o);
     const std::vector<double> held = splice_paths(dp_path(o, period, kTightness, periods, &scored),
                                                   dp_path(o, period, kFinalTightness, periods, &scored));
-    const auto [first, last] = music_extent(o);
-    const std::vector<double> path =
-        follow_where_lost(scored, held, tempo_state_path(scored, periods, period, first, last, kFollowCosts));
+    const std::vector<double> path = follow_where_lost(scored, periods, period, held);
     const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
     std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
