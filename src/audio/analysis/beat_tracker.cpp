@@ -254,11 +254,27 @@ std::vector<double> beats_between(const std::vector<double>& path, double a, dou
     return out;
 }
 
+// Whether most intervals of `beats` (after `before`, the beat before them)
+// leave the grid's period by more than the follower's free 4%: the follower
+// follows a tempo the grid does not have there, not another phase of it.
+bool off_the_grid(const std::vector<double>& beats, double before, const std::vector<float>& periods) {
+    std::size_t off = 0;
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        const double from = k ? beats[k - 1] : before;
+        if (from < 0) continue;
+        const double p = periods[std::size_t(std::lround(beats[k]))];
+        off += std::fabs(std::log((beats[k] - from) / p)) > std::sqrt(kFollowCosts.anchor_cap);
+    }
+    return 2 * off > beats.size();
+}
+
 // `held` with its lost stretches taken from `follower`: runs of held beats
 // with no follower beat within 1.5 frames, between beats where the two
-// agree, whose median onset is under kLostShare of `typical`.
-std::vector<double> replace_lost(const std::vector<float>& scored, const std::vector<double>& held,
-                                 const std::vector<double>& follower, double typical) {
+// agree, whose median onset is under kLostShare of `typical`, where the
+// follower leaves the grid.
+std::vector<double> replace_lost(const std::vector<float>& scored, const std::vector<float>& periods,
+                                 const std::vector<double>& held, const std::vector<double>& follower,
+                                 double typical) {
     auto agrees = [&](double b) {
         const auto it = std::lower_bound(follower.begin(), follower.end(), b - 1.5);
         return it != follower.end() && std::fabs(*it - b) <= 1.5;
@@ -272,11 +288,11 @@ std::vector<double> replace_lost(const std::vector<float>& scored, const std::ve
         }
         for (j = i; j < held.size() && !agrees(held[j]);) ++j;
         const std::vector<double> mine(held.begin() + std::ptrdiff_t(i), held.begin() + std::ptrdiff_t(j));
-        const std::vector<double> theirs =
-            beats_between(follower, out.empty() ? -1e300 : out.back(), j < held.size() ? held[j] : 1e300);
+        const double before = out.empty() ? -1e300 : out.back();
+        const std::vector<double> theirs = beats_between(follower, before, j < held.size() ? held[j] : 1e300);
         const double m = median_peak(scored, mine);
         const bool lost = mine.size() >= 2 && !theirs.empty() && m < kLostShare * typical &&
-                          median_peak(scored, theirs) > kFollowGain * m;
+                          median_peak(scored, theirs) > kFollowGain * m && off_the_grid(theirs, before, periods);
         out.insert(out.end(), lost ? theirs.begin() : mine.begin(), lost ? theirs.end() : mine.end());
     }
     return out;
@@ -313,8 +329,9 @@ std::vector<double> follow_where_lost(const std::vector<float>& scored, const st
         const std::vector<double> follower =
             tempo_state_path(scored, periods, period, int(held[first]), int(held[last]), kFollowCosts);
         const std::vector<double> local =
-            replace_lost(scored, {held.begin() + std::ptrdiff_t(first), held.begin() + std::ptrdiff_t(last + 1)},
-                         follower, typical);
+            replace_lost(scored, periods,
+                         {held.begin() + std::ptrdiff_t(first), held.begin() + std::ptrdiff_t(last + 1)}, follower,
+                         typical);
         out.insert(out.end(), local.begin(), local.end());
         next = last + 1;
     }
