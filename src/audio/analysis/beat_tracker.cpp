@@ -32,8 +32,9 @@ constexpr std::size_t kAgreeBeats = 16;
 // beats in quiet passages of ironseed-combat and pekka-kana-2-intro.
 constexpr double kLostShare = 0.5, kFollowGain = 1.5;
 // The tempo-state path: a change of interval from beat to beat costs
-// kChangeCost log(ratio)^2; leaving the grid costs kGridCost log(ratio)^2 up
-// to 4% and no more beyond (a slow-down is followed, not fought).
+// 100 log(ratio)^2; leaving the grid's period costs 100 log(ratio)^2 up to
+// 4% and no more beyond (a slow-down is followed, not fought). Changes or
+// grid at 300 followed less of gl-117-dark's slow-down (F 0.93, not 0.97).
 constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04};
 // The follower is found from this many held beats before a run of weak
 // beats to as many after it.
@@ -141,17 +142,6 @@ void snap_to_peaks(const std::vector<float>& o, std::vector<double>& beats, int 
     }
 }
 
-// Where the music is: the first and last frames of a clear onset (one RMS
-// above zero; first == size where there is none). Beats are not invented in
-// the silence around it.
-std::pair<int, int> music_extent(const std::vector<float>& o) {
-    const int n = int(o.size());
-    int first = 0, last = n - 1;
-    while (first < n && o[std::size_t(first)] < 1.0f) ++first;
-    while (last > first && o[std::size_t(last)] < 1.0f) --last;
-    return {first, last};
-}
-
 // The dynamic-programming path (Ellis 2007): beat frames maximising the
 // onset strength at the beats (of `scored`, or of `o` where that is null)
 // minus the spacing cost, from the first to the last clear onset of `o`. The
@@ -162,7 +152,11 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, double t
     const int n = int(o.size());
     std::vector<double> beats;
     if (n == 0 || period < 2) return beats;
-    const auto [first, last] = music_extent(o);
+    // Where the music is: from the first to the last clear onset (one RMS
+    // above zero). Beats are not invented in the silence around it.
+    int first = 0, last = n - 1;
+    while (first < n && o[std::size_t(first)] < 1.0f) ++first;
+    while (last > first && o[std::size_t(last)] < 1.0f) --last;
     if (first >= n) return beats;
 
     double longest = period;

@@ -39,10 +39,11 @@ std::vector<double> tempo_state_path(const std::vector<float>& scored, const std
             change[std::size_t(r * width + e - lo[std::size_t(r)])] = float(costs.change * x * x);
         }
     }
-    // Scores of the last dmax + 1 frames (a ring), back-pointers of every frame.
+    // Scores of the last dmax + 1 frames (a ring), back-pointers of every
+    // frame from start to stop.
     const int ring = dmax + 1;
     std::vector<float> score(std::size_t(ring * states), 0.0f);
-    std::vector<std::int16_t> back(std::size_t(stop - start + 1) * std::size_t(states), -1); // previous interval, -1: path starts
+    std::vector<std::int16_t> back(std::size_t(stop - start + 1) * std::size_t(states), -1); // -1: path starts
     double best_end = -1e300;
     int end_i = -1, end_d = -1;
     for (int i = start; i <= stop; ++i) {
