@@ -1,6 +1,7 @@
 #include "audio/analysis/beat_tracker.h"
 
 #include "audio/analysis/tempo_path.h"
+#include "audio/analysis/tempo_state_path.h"
 
 #include <algorithm>
 #include <cmath>
@@ -24,6 +25,20 @@ constexpr double kTightness = 1000;
 // rows from an off-beat intro, the looser path gets there sooner.
 constexpr double kFinalTightness = 2000;
 constexpr std::size_t kAgreeBeats = 16;
+// Where the held path's beats meet onsets under kLostShare of its typical
+// beat's (median) for two beats or more, it has lost the music (a slow-down
+// beyond the grid); the tempo-state path's beats replace it there if theirs
+// are kFollowGain times stronger. 0.7 instead of 0.5 also replaced held
+// beats in quiet passages of ironseed-combat and pekka-kana-2-intro.
+constexpr double kLostShare = 0.5, kFollowGain = 1.5;
+// The tempo-state path: a change of interval from beat to beat costs
+// 100 log(ratio)^2; leaving the grid's period costs 100 log(ratio)^2 up to
+// 4% and no more beyond (a slow-down is followed, not fought). Changes or
+// grid at 300 followed less of gl-117-dark's slow-down (F 0.93, not 0.97).
+constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04};
+// The follower is found from this many held beats before a run of weak
+// beats to as many after it.
+constexpr std::size_t kFollowMargin = 16;
 // A backbeat: in the median bar, the snare beats clear the two others by
 // this share of the stronger snare beat ...
 constexpr double kBackbeatContrast = 0.2;
@@ -223,6 +238,99 @@ double median_peak(const std::vector<float>& x, const std::vector<double>& beats
     if (v.empty()) return 0;
     std::nth_element(v.begin(), v.begin() + std::ptrdiff_t(v.size() / 2), v.end());
     return v[v.size() / 2];
+}
+
+// Beat frames `path` meets from `a` to `b` (exclusive, +-1.5 frames kept out).
+std::vector<double> beats_between(const std::vector<double>& path, double a, double b) {
+    std::vector<double> out;
+    for (double x : path)
+        if (x > a + 1.5 && x < b - 1.5) out.push_back(x);
+    return out;
+}
+
+// Whether most intervals of `beats` (after `before`, the beat before them)
+// leave the grid's period by more than the follower's free 4%: the follower
+// follows a tempo the grid does not have there, not another phase of it.
+bool off_the_grid(const std::vector<double>& beats, double before, const std::vector<float>& periods) {
+    std::size_t off = 0;
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        const double from = k ? beats[k - 1] : before;
+        if (from < 0) continue;
+        const double p = periods[std::size_t(std::lround(beats[k]))];
+        off += std::fabs(std::log((beats[k] - from) / p)) > std::sqrt(kFollowCosts.anchor_cap);
+    }
+    return 2 * off > beats.size();
+}
+
+// `held` with its lost stretches taken from `follower`: runs of held beats
+// with no follower beat within 1.5 frames, between beats where the two
+// agree, whose median onset is under kLostShare of `typical`, where the
+// follower leaves the grid.
+std::vector<double> replace_lost(const std::vector<float>& scored, const std::vector<float>& periods,
+                                 const std::vector<double>& held, const std::vector<double>& follower,
+                                 double typical) {
+    auto agrees = [&](double b) {
+        const auto it = std::lower_bound(follower.begin(), follower.end(), b - 1.5);
+        return it != follower.end() && std::fabs(*it - b) <= 1.5;
+    };
+    std::vector<double> out;
+    for (std::size_t i = 0, j = 0; i < held.size(); i = j) {
+        if (agrees(held[i])) {
+            out.push_back(held[i]);
+            j = i + 1;
+            continue;
+        }
+        for (j = i; j < held.size() && !agrees(held[j]);) ++j;
+        const std::vector<double> mine(held.begin() + std::ptrdiff_t(i), held.begin() + std::ptrdiff_t(j));
+        const double before = out.empty() ? -1e300 : out.back();
+        const std::vector<double> theirs = beats_between(follower, before, j < held.size() ? held[j] : 1e300);
+        const double m = median_peak(scored, mine);
+        const bool lost = mine.size() >= 2 && !theirs.empty() && m < kLostShare * typical &&
+                          median_peak(scored, theirs) > kFollowGain * m && off_the_grid(theirs, before, periods);
+        out.insert(out.end(), lost ? theirs.begin() : mine.begin(), lost ? theirs.end() : mine.end());
+    }
+    return out;
+}
+
+// Where the held path may have lost the music: runs of two or more held
+// beats whose onsets are under kLostShare of its typical beat's, widened
+// by kFollowMargin beats each side (for the follower to lock on), merged
+// where they overlap. Pairs of held-beat indices [first, last].
+std::vector<std::pair<std::size_t, std::size_t>> weak_windows(const std::vector<float>& scored,
+                                                              const std::vector<double>& held, double typical) {
+    std::vector<std::pair<std::size_t, std::size_t>> windows;
+    for (std::size_t a = 0, b = 0; a < held.size(); a = std::max(a + 1, b)) {
+        for (b = a; b < held.size() && peak_at(scored, held[b]) < kLostShare * typical;) ++b;
+        if (b - a < 2) continue;
+        const std::size_t first = a > kFollowMargin ? a - kFollowMargin : 0;
+        const std::size_t last = std::min(held.size() - 1, b - 1 + kFollowMargin);
+        if (!windows.empty() && first <= windows.back().second) windows.back().second = last;
+        else windows.push_back({first, last});
+    }
+    return windows;
+}
+
+// The held path, with the tempo-state path (tempo_state_path.h) followed
+// where the held one has lost the music; the follower is only found around
+// runs of weak held beats, where it may be kept.
+std::vector<double> follow_where_lost(const std::vector<float>& scored, const std::vector<float>& periods,
+                                      double period, const std::vector<double>& held) {
+    const double typical = median_peak(scored, held);
+    std::vector<double> out;
+    std::size_t next = 0; // held beats before it are placed
+    for (const auto& [first, last] : weak_windows(scored, held, typical)) {
+        out.insert(out.end(), held.begin() + std::ptrdiff_t(next), held.begin() + std::ptrdiff_t(first));
+        const std::vector<double> follower =
+            tempo_state_path(scored, periods, period, int(held[first]), int(held[last]), kFollowCosts);
+        const std::vector<double> local =
+            replace_lost(scored, periods,
+                         {held.begin() + std::ptrdiff_t(first), held.begin() + std::ptrdiff_t(last + 1)}, follower,
+                         typical);
+        out.insert(out.end(), local.begin(), local.end());
+        next = last + 1;
+    }
+    out.insert(out.end(), held.begin() + std::ptrdiff_t(next), held.end());
+    return out;
 }
 
 // The quarter of a beat (0, 1/4 or 3/4) by which moving the path puts its
@@ -430,8 +538,9 @@ Meter estimate_meter(const OnsetSet& env) {
 std::vector<double> track_beats(const std::vector<float>& o, double period, double phase, double frame_rate) {
     const std::vector<float> periods = local_periods(o, period, frame_rate);
     const std::vector<float> scored = compressed(o);
-    const std::vector<double> path = splice_paths(dp_path(o, period, kTightness, periods, &scored),
+    const std::vector<double> held = splice_paths(dp_path(o, period, kTightness, periods, &scored),
                                                   dp_path(o, period, kFinalTightness, periods, &scored));
+    const std::vector<double> path = follow_where_lost(scored, periods, period, held);
     const double fraction = std::fmod(quarter_phase(scored, path, period) + phase, 1.0);
     std::vector<double> beats = shift_beats(path, period, fraction);
     // The grid's frames are whole; the onsets are not.
