@@ -23,6 +23,11 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
         {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
+        // The shadow pass's cost is its casters' fragments running the hair
+        // test; under the inner shells' disc the outer shells change nothing
+        // outside the coat (docs/light.md, Fur casters).
+        {&T::shadow_solid,         "fur.shadow_solid",       0,   1,   {0.7,  0.7,  0},
+         "shadow shells up to this height cast solid without the hair test, outer ones only where they reach past them (0: every shell tests its hair)"},
         {&T::instanced,            "fur.instanced",          0,   1,   {1,    1,    1},
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},
@@ -32,6 +37,8 @@ TunableTable<FurTunables> fur_tunable_table() {
         // 0.007, 2 px 0.02; low and medium have the least margin to spare.
         {&T::mesh_error_px,        "fur.mesh_error_px",      0,   4,   {1,    0.75, 0},
          "far tribbles get coarser shell meshes while the silhouette stays within this many pixels (0: finest always)"},
+        {&T::shadow_mesh_error,    "fur.shadow_mesh_error",  0,   8,   {1,    0.75, 0},
+         "the shadow shells' meshes are coarser while their silhouette stays within this many map texels (0: finest always)"},
         // The look in every light (docs/fur.md): each costs a few fragment
         // operations, the marched self-shadow a texture read per step.
         {&T::sky,                  "fur.sky",                0,   1,   {1,    1,    1},

@@ -13,9 +13,11 @@ struct FurTunables {
     float lod_shells_per_pixel = 2;   // fur.lod_shells_per_pixel
     int lod_min_shells = 12;          // fur.lod_min_shells: the fewest shells LOD gives a tribble
     int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
+    float shadow_solid = 0.7f;        // fur.shadow_solid: shadow shells up to this height cast solid, the rest only their rim (0: every shell tests its hair)
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
     float mesh_error_px = 0.5f;       // fur.mesh_error_px: shell silhouette error allowed (fur/shell_mesh_lod.h)
+    float shadow_mesh_error = 0.5f;   // fur.shadow_mesh_error: the shadow shells' silhouette error allowed, map texels
     bool sky = true;                  // fur.sky: sky and floor light by strand direction
     float hair_hue = 20;              // fur.hair_hue: largest hue turn of one hair, degrees (0: off)
     bool palettes = true;             // fur.palettes: a seeded natural coat per tribble

@@ -53,8 +53,17 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
     program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
-    depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
+    // With fur.shadow_solid the shadow shells draw twice: the inner ones
+    // solid, the outer ones as their rim.
+    const bool solid = desc.tunables.shadow_solid > 0;
+    std::vector<std::string> depth_defines = {"FUR_DEPTH_ONLY 1"};
+    if (solid) depth_defines.push_back("FUR_DEPTH_RIM 1");
+    depth_program_ = gl::build_program({desc.shader_dir, "fur", depth_defines}, error);
     if (!depth_program_) return false;
+    if (solid) {
+        depth_solid_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
+        if (!depth_solid_program_) return false;
+    }
 
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
     for (int level = 0; level < kShellMeshLevelCount; ++level) {
@@ -84,6 +93,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error)) return false;
 
     std::vector<const gl::Program*> programs = {&program_, &depth_program_};
+    if (depth_solid_program_) programs.push_back(&depth_solid_program_);
     if (fins_) programs.push_back(&fins_.program());
     if (march_) programs.push_back(&march_.program());
     for (const gl::Program* p : programs) {
@@ -148,7 +158,8 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
         float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, lod_);
         if (shadow) shells = std::min(shells, float(desc_.tunables.shadow_shells));
         const float radius_px = b.radius * bound * (shadow ? texels_per_metre : focal / distance);
-        visible_.push_back({depth, i, shells, shell_mesh_level(radius_px, desc_.tunables.mesh_error_px)});
+        const float mesh_error = shadow ? desc_.tunables.shadow_mesh_error : desc_.tunables.mesh_error_px;
+        visible_.push_back({depth, i, shells, shell_mesh_level(radius_px, mesh_error)});
     }
     // Back to front, so nearer fur blends over farther fur.
     std::sort(visible_.begin(), visible_.end(), [](const Visible& a, const Visible& b) { return a.depth > b.depth; });
@@ -185,7 +196,8 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
 
 void FurPass::draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters) {
     glUseProgram(program.get());
-    const GLint face_vertices = face_vertices_uniform_[&program == &program_ ? 0 : 1];
+    const GLint face_vertices = &program == &program_ ? face_vertices_uniform_[0]
+                                : &program == &depth_program_ ? face_vertices_uniform_[1] : -1;
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
@@ -263,9 +275,13 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
         // light; the far side of a closed shell lies in the core's own
         // shadow, and drawing it doubled the pass's cost.
         gl::apply(target);
-        glUseProgram(depth_program_.get());
-        glUniformMatrix4fv(gl::uniform(depth_program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
-        draw_instances(depth_program_, shadow_, counters);
+        for (const gl::Program* p : {&depth_solid_program_, &depth_program_}) {
+            if (!*p) continue;
+            glUseProgram(p->get());
+            glUniformMatrix4fv(gl::uniform(*p, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
+            glUniform1f(gl::uniform(*p, "u_solid_height"), desc_.tunables.shadow_solid);
+            draw_instances(*p, shadow_, counters);
+        }
     }
 }
 

@@ -52,7 +52,8 @@ public:
     void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
     // Shadow pass with the caster state `target`: shells write depth where
     // their hair coverage exceeds 0.03 (shaders/fur.frag), with at most
-    // fur.shadow_shells shells per tribble.
+    // fur.shadow_shells shells per tribble; with fur.shadow_solid those up
+    // to its height write it everywhere, the others only beyond them.
     void draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
                     RenderCounters* counters);
 
@@ -96,13 +97,14 @@ private:
     FurLodParams lod_;   // from desc_.tunables
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
+    gl::Program depth_solid_program_; // with fur.shadow_solid: the inner shadow shells, no hair test
     FinPass fins_; // with fur.fins, drawn just before the shells
     FurMarch march_; // with fur.march, drawn instead of the shells and fins
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
     FurTarget reduced_; // with fur.scale < 1
-    GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_
+    GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_ (the solid one reads no hair)
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;
 };
