@@ -45,23 +45,10 @@ const float kFinShadeLift = 0.5;  // fins: how far toward the tips their hair is
 #include "fur_shading.glsl"
 #endif
 
-#ifdef FUR_DEPTH_RIM
-in vec3 v_disc;
-// An outer shell's fragment over the solid coat (or the core) only moves
-// the map's depth above it, which nothing outside the coat can see: it is
-// dropped before the hair is read (where a whole block is, llvmpipe skips
-// the rest). A little inside the radius: the solid's facets and the
-// tremble left out of its centre leave no crack.
-const float kRimInside = 0.96;
-#endif
-
 #ifdef FUR_DEPTH_SOLID
 void main() {} // the inner coat blocks the light wherever it is: depth only
 #else
 void main() {
-#ifdef FUR_DEPTH_RIM
-    if (dot(v_disc, v_disc) < kRimInside * kRimInside) discard;
-#endif
 #ifdef FUR_DEPTH_ONLY
     // Two mip levels coarser: single hair tips are thinner than a shadow
     // texel and would alias into speckles; the filtered texel's hair density

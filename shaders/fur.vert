@@ -34,7 +34,7 @@ uniform float u_max_inward;    // largest inward radial bend (shells stay nested
 #endif
 #ifdef FUR_DEPTH_ONLY
 uniform mat4 u_caster_view_projection; // the light's, for the shadow map
-uniform float u_solid_height; // fur.shadow_solid: shells up to it cast solid (FUR_DEPTH_SOLID), the rest their rim (FUR_DEPTH_RIM)
+uniform float u_solid_height; // fur.shadow_solid: shells up to it cast solid (FUR_DEPTH_SOLID)
 #endif
 
 out vec3 v_hair_uvw;     // hair layout coordinate: uv and face layer
@@ -47,9 +47,6 @@ out float v_fade;
 out float v_exponent;
 out float v_slab;        // height of fur one shell stands for: 1 / shells
 out float v_shadow;      // light reaching this shell vertex, 0..1
-#ifdef FUR_DEPTH_RIM
-out vec3 v_disc;         // offset across the light from the solid coat's centre, in its radius
-#endif
 #ifdef FUR_VERTEX_LIGHT
 out vec4 v_sky;          // fur_light() here (and v_shadow): sky, cosine;
 out vec3 v_light;        // tl, th, rim
@@ -75,23 +72,13 @@ void main() {
 #ifdef FUR_DEPTH_ONLY
     gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
     v_shadow = 1.0;
-#if defined(FUR_DEPTH_SOLID) || defined(FUR_DEPTH_RIM)
-    // Both programs draw the same shells and each drops the ones it does
-    // not (every vertex outside the clip volume: unrasterised). The solid
-    // one draws only the outermost solid shell (hs; 0: none, the core):
-    // the ones inside it are hidden behind it from the light.
-    float hs = floor(u_solid_height / v_slab + 1e-3) * v_slab;
 #ifdef FUR_DEPTH_SOLID
-    if (abs(h - hs) > 0.5 * v_slab) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-#else
-    if (h <= hs + 0.5 * v_slab) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
-    // Across the light from the outermost solid shell's centre (moved by
-    // the bend's mean, no tremble), in its radius: affine in the position,
-    // so interpolating it is exact.
-    vec3 centre = i_position_radius.xyz + rotate(i_orientation, i_bend_height.xyz * (hs * hs * u_depth * radius));
-    vec3 p = v_world - centre;
-    v_disc = (p - u_light_direction.xyz * dot(p, u_light_direction.xyz)) / (radius * (u_core + u_depth * hs));
-#endif
+    // fur.shadow_solid: only the outermost shell up to its height is drawn
+    // (every other vertex outside the clip volume: unrasterised); those
+    // inside it are hidden behind it from the light, those above it cast
+    // their rims (shaders/shadow_fur_rim.*).
+    float solid = floor(u_solid_height / v_slab + 1e-3) * v_slab;
+    if (abs(h - solid) > 0.5 * v_slab) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 #endif
 #else
     v_shadow = fur_light_visibility(v_world, v_normal, h, radius);

@@ -9,6 +9,7 @@ add_library(tribbles_render STATIC
   room_pass.cpp
   body_pass.cpp
   fur_pass.cpp
+  fur_rim_caster.cpp
   fin_pass.cpp
   fur_target.cpp
   fur_march.cpp

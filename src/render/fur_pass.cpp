@@ -53,16 +53,14 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
     program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
-    // With fur.shadow_solid the shadow shells draw twice: the inner ones
-    // solid, the outer ones as their rim.
-    const bool solid = desc.tunables.shadow_solid > 0;
-    std::vector<std::string> depth_defines = {"FUR_DEPTH_ONLY 1"};
-    if (solid) depth_defines.push_back("FUR_DEPTH_RIM 1");
-    depth_program_ = gl::build_program({desc.shader_dir, "fur", depth_defines}, error);
-    if (!depth_program_) return false;
-    if (solid) {
+    // With fur.shadow_solid the shadow shells draw as a solid coat and the
+    // rims of the shells above it (render/fur_rim_caster.h), else as shells.
+    if (desc.tunables.shadow_solid > 0) {
         depth_solid_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
         if (!depth_solid_program_) return false;
+    } else {
+        depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
+        if (!depth_program_) return false;
     }
 
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
@@ -76,6 +74,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (depth_solid_program_ && !rim_.init(desc.shader_dir, instances_.get(), error)) return false;
 
     // The hair layout: six layers, one per cube-sphere face, mipmapped and
     // linearly filtered (the seed's advice for softer fur).
@@ -92,8 +91,10 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     const bool march = desc.tunables.march > 0 && desc.tunables.self_shadow <= 1 && !fins_;
     if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error)) return false;
 
-    std::vector<const gl::Program*> programs = {&program_, &depth_program_};
-    if (depth_solid_program_) programs.push_back(&depth_solid_program_);
+    std::vector<const gl::Program*> programs = {&program_};
+    const gl::Program* depth_programs[] = {&depth_program_, &depth_solid_program_, &rim_.program()};
+    for (const gl::Program* p : depth_programs)
+        if (*p) programs.push_back(p);
     if (fins_) programs.push_back(&fins_.program());
     if (march_) programs.push_back(&march_.program());
     for (const gl::Program* p : programs) {
@@ -275,12 +276,14 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
         // light; the far side of a closed shell lies in the core's own
         // shadow, and drawing it doubled the pass's cost.
         gl::apply(target);
-        for (const gl::Program* p : {&depth_solid_program_, &depth_program_}) {
-            if (!*p) continue;
-            glUseProgram(p->get());
-            glUniformMatrix4fv(gl::uniform(*p, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
-            glUniform1f(gl::uniform(*p, "u_solid_height"), desc_.tunables.shadow_solid);
-            draw_instances(*p, shadow_, counters);
+        const gl::Program& shells = rim_ ? depth_solid_program_ : depth_program_;
+        glUseProgram(shells.get());
+        glUniformMatrix4fv(gl::uniform(shells, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
+        glUniform1f(gl::uniform(shells, "u_solid_height"), desc_.tunables.shadow_solid);
+        draw_instances(shells, shadow_, counters);
+        if (rim_) { // the instances and the hair are bound by now
+            rim_.draw(target, light_view_projection, desc_.tunables.shadow_solid, shadow_.count);
+            counters->draw_calls += 1;
         }
     }
 }

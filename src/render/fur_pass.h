@@ -18,6 +18,7 @@
 #include "gfx/shader.h"
 #include "render/fin_pass.h"
 #include "render/fur_march.h"
+#include "render/fur_rim_caster.h"
 #include "render/frame_view.h"
 #include "render/fur_target.h"
 #include "render/instance_records.h"
@@ -97,7 +98,8 @@ private:
     FurLodParams lod_;   // from desc_.tunables
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
-    gl::Program depth_solid_program_; // with fur.shadow_solid: the inner shadow shells, no hair test
+    gl::Program depth_solid_program_; // with fur.shadow_solid: the solid coat's shell, no hair test
+    FurRimCaster rim_;                // with fur.shadow_solid: the outer shadow shells' rims
     FinPass fins_; // with fur.fins, drawn just before the shells
     FurMarch march_; // with fur.march, drawn instead of the shells and fins
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
