@@ -17,6 +17,7 @@ uniform float u_core;         // core radius / radius
 uniform float u_depth;        // fur depth / radius
 uniform float u_solid_height; // shells up to it cast solid (shaders/fur.vert's FUR_DEPTH_SOLID)
 uniform float u_ring_outer;   // 1 / cos(pi / segments): the ring's polygon holds the circle
+uniform float u_solid_sag;    // metres the solid shell's facets may lie inside its sphere, plus a texel
 
 out vec3 v_across;            // world offset from the shell's centre, across the light
 flat out vec3 v_centre;       // the shell's centre
@@ -25,7 +26,7 @@ flat out vec4 v_orientation;
 flat out vec4 v_shell;        // radius (m), solid radius inside which the rim is dropped (m), height, slab
 flat out float v_fade;
 
-const float kRimInside = 0.96; // of the solid radius: its facets and the tremble leave no crack
+const float kRimInside = 0.98; // of the solid radius: the tremble left out of its centre leaves no crack
 
 vec3 shell_centre(float h, float radius) {
     return i_position_radius.xyz + rotate(i_orientation, i_bend_height.xyz * (h * h * u_depth * radius));
@@ -40,7 +41,7 @@ void main() {
     v_centre = shell_centre(h, radius);
     vec3 offset = shell_centre(hs, radius) - v_centre;
     v_solid_offset = offset - l * dot(offset, l);
-    float r = radius * (u_core + u_depth * h), inside = kRimInside * radius * (u_core + u_depth * hs);
+    float r = radius * (u_core + u_depth * h), inside = kRimInside * radius * (u_core + u_depth * hs) - u_solid_sag;
     float ring = a_position.z > 0.5 ? r * u_ring_outer : max(inside - length(v_solid_offset), 0.0);
     v_across = (right * a_position.x + up * a_position.y) * ring;
     v_orientation = i_orientation;

@@ -282,7 +282,8 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
         glUniform1f(gl::uniform(shells, "u_solid_height"), desc_.tunables.shadow_solid);
         draw_instances(shells, shadow_, counters);
         if (rim_) { // the instances and the hair are bound by now
-            rim_.draw(target, light_view_projection, desc_.tunables.shadow_solid, shadow_.count);
+            rim_.draw(target, light_view_projection, desc_.tunables.shadow_solid, desc_.tunables.shadow_mesh_error,
+                      shadow_.count);
             counters->draw_calls += 1;
         }
     }

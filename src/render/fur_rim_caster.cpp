@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include <glm/geometric.hpp>
+
 #include "render/instance_records.h"
 #include "scene/mesh_data.h"
 
@@ -44,13 +46,19 @@ bool FurRimCaster::init(const std::string& shader_dir, GLuint instances, std::st
 }
 
 void FurRimCaster::draw(const gl::PassState& caster, const glm::mat4& light_view_projection, float solid_height,
-                        int count) {
+                        float solid_sag_texels, int count) {
+    // A map texel in metres: the orthographic projection maps its window's
+    // width to 2 in clip space.
+    const float texel = 2.0f / (glm::length(glm::vec3(light_view_projection[0][0], light_view_projection[1][0],
+                                                       light_view_projection[2][0])) *
+                                float(caster.viewport[2]));
     gl::PassState s = caster;
     s.cull = gl::Cull::Off; // a flat ring: either winding, as the light's basis turns it
     gl::apply(s);
     glUseProgram(program_.get());
     glUniformMatrix4fv(gl::uniform(program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
     glUniform1f(gl::uniform(program_, "u_solid_height"), solid_height);
+    glUniform1f(gl::uniform(program_, "u_solid_sag"), (solid_sag_texels + 1.0f) * texel);
     glBindVertexArray(ring_.vao.get());
     glDrawElementsInstanced(GL_TRIANGLES, ring_.index_count, GL_UNSIGNED_INT, nullptr, count);
     glBindVertexArray(0);

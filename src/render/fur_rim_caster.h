@@ -25,8 +25,10 @@ public:
     const gl::Program& program() const { return program_; }
     // The records [0, count) of the bound instance buffer, with the hair
     // texture already bound; solid shells (at or below `solid_height`) are
-    // left to the solid program.
-    void draw(const gl::PassState& caster, const glm::mat4& light_view_projection, float solid_height, int count);
+    // left to the solid program, whose facets lie up to `solid_sag_texels`
+    // map texels inside its sphere.
+    void draw(const gl::PassState& caster, const glm::mat4& light_view_projection, float solid_height,
+              float solid_sag_texels, int count);
 
 private:
     gl::Program program_;
