@@ -63,6 +63,7 @@ std::vector<BenchRowSpec> bench_row_specs() {
              t.fur.lod = false;
              t.render.cull = false;
              t.fur.shadow_shells = 32;
+             t.fur.shadow_solid = 0;
              t.shadow.cache = false;
              t.render.cores_first = false;
          },
@@ -124,6 +125,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "tribbles outside the view drawn too"},
         {"high, 32 shadow shells", RowGroup::Saving, Q::High, [](T& t) { t.fur.shadow_shells = 32; },
          "the shadow pass at the full shell count"},
+        {"high, whole shadow shells", RowGroup::Saving, Q::High, [](T& t) { t.fur.shadow_solid = 0; },
+         "every fur shadow shell drawn whole with its hair test: no solid coat, no rims"},
         {"high, room first", RowGroup::Saving, Q::High, [](T& t) { t.render.cores_first = false; },
          "walls shaded before the cores hide them"},
         {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },
@@ -151,6 +154,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
     // costs against the 1024 it had.
     rows.push_back({"low, map 1024", RowGroup::Saving, Q::Low, [](T& t) { t.shadow.size = 1024; },
                     "low with the 1024 shadow map it had before 512"});
+    rows.push_back({"low, whole shadow shells", RowGroup::Saving, Q::Low, [](T& t) { t.fur.shadow_solid = 0; },
+                    "low's fur shadow shells drawn whole with their hair test: no solid coat, no rims"});
     // A candidate for high at 720p (docs/bench.md, after issue 15): at 1024
     // texels one tap blurs about as wide as the reference's 7 at 4096.
     rows.push_back({"high, map 1024 pcf 1", RowGroup::Sweep, Q::High,

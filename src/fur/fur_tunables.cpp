@@ -28,6 +28,8 @@ TunableTable<FurTunables> fur_tunable_table() {
         // outside the coat (docs/light.md, Fur casters).
         {&T::shadow_solid,         "fur.shadow_solid",       0,   1,   {0.7,  0.7,  0},
          "shadow shells up to this height cast solid without the hair test, outer ones only where they reach past them (0: every shell tests its hair)"},
+        {&T::shadow_rims,          "fur.shadow_rims",        0,   1,   {0,    0,    1},
+         "with fur.shadow_solid: the shells above the solid coat cast their rims, the hair tested where the light meets them (0: the solid coat alone)"},
         {&T::instanced,            "fur.instanced",          0,   1,   {1,    1,    1},
          "all shells in one instanced draw (0: one draw call per shell, the 2007 way)"},
         {&T::tremble,              "fur.tremble",            0,   0.5, {0.12, 0.12, 0.12},

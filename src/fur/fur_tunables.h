@@ -14,6 +14,7 @@ struct FurTunables {
     int lod_min_shells = 12;          // fur.lod_min_shells: the fewest shells LOD gives a tribble
     int shadow_shells = 3;            // fur.shadow_shells: most shells in the shadow map
     float shadow_solid = 0.7f;        // fur.shadow_solid: shadow shells up to this height cast solid, the rest only their rim (0: every shell tests its hair)
+    bool shadow_rims = false;         // fur.shadow_rims: with fur.shadow_solid, the shells above the solid coat cast their rims
     bool instanced = true;            // fur.instanced: one draw for all shells (off: one per shell)
     float tremble = 0.12f;            // fur.tremble: tip tremble at beat 1, in fur depths
     float mesh_error_px = 0.5f;       // fur.mesh_error_px: shell silhouette error allowed (fur/shell_mesh_lod.h)

@@ -53,8 +53,9 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
     program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
-    // With fur.shadow_solid the shadow shells draw as a solid coat and the
-    // rims of the shells above it (render/fur_rim_caster.h), else as shells.
+    // With fur.shadow_solid the shadow shells draw as a solid coat (and with
+    // fur.shadow_rims the rims of the shells above it, render/fur_rim_caster.h),
+    // else as shells.
     if (desc.tunables.shadow_solid > 0) {
         depth_solid_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
         if (!depth_solid_program_) return false;
@@ -74,7 +75,8 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    if (depth_solid_program_ && !rim_.init(desc.shader_dir, instances_.get(), error)) return false;
+    if (depth_solid_program_ && desc.tunables.shadow_rims && !rim_.init(desc.shader_dir, instances_.get(), error))
+        return false;
 
     // The hair layout: six layers, one per cube-sphere face, mipmapped and
     // linearly filtered (the seed's advice for softer fur).
@@ -108,7 +110,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         glUniform1f(gl::uniform(*p, "u_max_inward"), kMaxInwardBend);
     }
     face_vertices_uniform_[0] = gl::uniform(program_, "u_face_vertices");
-    face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
+    if (depth_program_) face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
     if (march_) set_shading_uniforms(march_.program(), layout);
@@ -276,7 +278,7 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
         // light; the far side of a closed shell lies in the core's own
         // shadow, and drawing it doubled the pass's cost.
         gl::apply(target);
-        const gl::Program& shells = rim_ ? depth_solid_program_ : depth_program_;
+        const gl::Program& shells = depth_solid_program_ ? depth_solid_program_ : depth_program_;
         glUseProgram(shells.get());
         glUniformMatrix4fv(gl::uniform(shells, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
         glUniform1f(gl::uniform(shells, "u_solid_height"), desc_.tunables.shadow_solid);
