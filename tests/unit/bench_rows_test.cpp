@@ -31,6 +31,7 @@ TEST(BenchRows, ReferenceComesFirstAtTheMostAccurateSettings) {
     EXPECT_FALSE(t.fur.lod);
     EXPECT_FALSE(t.render.cull);
     EXPECT_EQ(t.fur.shadow_shells, 128);
+    EXPECT_EQ(t.fur.shadow_solid, 0.0f); // every shadow shell whole, with its hair test
     EXPECT_EQ(t.shadow.size, 4096);
     EXPECT_EQ(t.shadow.pcf, 7); // the widest filter the tunable allows
     EXPECT_GE(t.fur.self_shadow, 32); // marched through the hairs, many steps
@@ -44,6 +45,7 @@ TEST(BenchRows, NaiveDrawsTheOldWayAtHighsImageSettings) {
     EXPECT_FALSE(naive.fur.lod);
     EXPECT_FALSE(naive.render.cull);
     EXPECT_EQ(naive.fur.shadow_shells, high.fur.shells);
+    EXPECT_EQ(naive.fur.shadow_solid, 0.0f); // shadow shells drawn whole, as 2007 did
     EXPECT_EQ(naive.fur.shells, high.fur.shells);
     EXPECT_EQ(naive.shadow.size, high.shadow.size);
     EXPECT_EQ(naive.shadow.pcf, high.shadow.pcf);
