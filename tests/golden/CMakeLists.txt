@@ -169,7 +169,7 @@ repeat_test(follow_repeats_every_frame --camera follow --size 160x90 --fps 10 --
 # target no frame here holds it steps down to low at a reduced scale, and two
 # runs agree frame by frame, scaled frames included. The renderer then draws
 # with the level's shadow knobs (low's size; below half scale a small map).
-set(AUTO_ARGS --quality auto --set auto.fps=240 --size 160x90 --fps 10 --frames 40)
+set(AUTO_ARGS --quality auto --set auto.fps=240 --size 160x90 --fps 10 --frames 60)
 repeat_test(auto_repeats_every_frame ${AUTO_ARGS})
 list(JOIN AUTO_ARGS ";" auto_args)
 add_test(NAME golden.auto_headless_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
