@@ -75,8 +75,8 @@ void main() {
 #ifdef FUR_DEPTH_SOLID
     // fur.shadow_solid: only the outermost shell up to its height is drawn
     // (every other vertex outside the clip volume: unrasterised); those
-    // inside it are hidden behind it from the light, those above it cast
-    // their rims (shaders/shadow_fur_rim.*).
+    // inside it are hidden behind it from the light; those above it cast
+    // nothing, or with fur.shadow_rims their rims (shaders/shadow_fur_rim.*).
     float solid = floor(u_solid_height / v_slab + 1e-3) * v_slab;
     if (abs(h - solid) > 0.5 * v_slab) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
 #endif

@@ -57,7 +57,8 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     // fur.shadow_rims the rims of the shells above it, render/fur_rim_caster.h),
     // else as shells.
     if (desc.tunables.shadow_solid > 0) {
-        depth_solid_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
+        depth_solid_program_ =
+            gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
         if (!depth_solid_program_) return false;
     } else {
         depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);

@@ -53,8 +53,9 @@ public:
     void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
     // Shadow pass with the caster state `target`: shells write depth where
     // their hair coverage exceeds 0.03 (shaders/fur.frag), with at most
-    // fur.shadow_shells shells per tribble; with fur.shadow_solid those up
-    // to its height write it everywhere, the others only beyond them.
+    // fur.shadow_shells shells per tribble; with fur.shadow_solid the
+    // outermost up to its height writes it everywhere (no hair test), and
+    // with fur.shadow_rims the shells above it only beyond it.
     void draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
                     RenderCounters* counters);
 
@@ -99,14 +100,14 @@ private:
     FurBendParams bend_; // from desc_.tunables
     gl::Program program_, depth_program_;
     gl::Program depth_solid_program_; // with fur.shadow_solid: the solid coat's shell, no hair test
-    FurRimCaster rim_;                // with fur.shadow_solid: the outer shadow shells' rims
+    FurRimCaster rim_;                // with fur.shadow_rims: the outer shadow shells' rims
     FinPass fins_; // with fur.fins, drawn just before the shells
     FurMarch march_; // with fur.march, drawn instead of the shells and fins
     ShellMesh shells_[kShellMeshLevelCount]; // finest first
     gl::Buffer instances_;
     gl::Texture hair_;
     FurTarget reduced_; // with fur.scale < 1
-    GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_ (the solid one reads no hair)
+    GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_ (the solid reads no hair)
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;
 };

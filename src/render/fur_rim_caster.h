@@ -1,4 +1,4 @@
-// The rims of the fur's outer shadow shells (fur.shadow_solid): each shell
+// The rims of the fur's outer shadow shells (fur.shadow_rims): each shell
 // above the solid coat is drawn into the shadow map as a ring facing the
 // light, from the solid coat's edge out past the shell's silhouette
 // (shaders/shadow_fur_rim.*), instead of its whole mesh: the shadow pass's
