@@ -45,6 +45,9 @@ const float kFinShadeLift = 0.5;  // fins: how far toward the tips their hair is
 #include "fur_shading.glsl"
 #endif
 
+#ifdef FUR_DEPTH_SOLID
+void main() {} // the inner coat blocks the light wherever it is: depth only
+#else
 void main() {
 #ifdef FUR_DEPTH_ONLY
     // Two mip levels coarser: single hair tips are thinner than a shadow
@@ -88,3 +91,4 @@ void main() {
 #endif
 #endif
 }
+#endif

@@ -34,6 +34,7 @@ uniform float u_max_inward;    // largest inward radial bend (shells stay nested
 #endif
 #ifdef FUR_DEPTH_ONLY
 uniform mat4 u_caster_view_projection; // the light's, for the shadow map
+uniform float u_solid_height; // fur.shadow_solid: shells up to it cast solid (FUR_DEPTH_SOLID)
 #endif
 
 out vec3 v_hair_uvw;     // hair layout coordinate: uv and face layer
@@ -71,6 +72,14 @@ void main() {
 #ifdef FUR_DEPTH_ONLY
     gl_Position = u_caster_view_projection * vec4(v_world, 1.0);
     v_shadow = 1.0;
+#ifdef FUR_DEPTH_SOLID
+    // fur.shadow_solid: only the outermost shell up to its height is drawn
+    // (every other vertex outside the clip volume: unrasterised); those
+    // inside it are hidden behind it from the light; those above it cast
+    // nothing, or with fur.shadow_rims their rims (shaders/shadow_fur_rim.*).
+    float solid = floor(u_solid_height / v_slab + 1e-3) * v_slab;
+    if (abs(h - solid) > 0.5 * v_slab) gl_Position = vec4(2.0, 2.0, 2.0, 1.0);
+#endif
 #else
     v_shadow = fur_light_visibility(v_world, v_normal, h, radius);
 #ifdef FUR_VERTEX_LIGHT

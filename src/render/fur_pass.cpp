@@ -53,8 +53,17 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (desc.tunables.vertex_light) shell_defines.push_back("FUR_VERTEX_LIGHT 1");
     program_ = gl::build_program({desc.shader_dir, "fur", shell_defines}, error);
     if (!program_) return false;
-    depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
-    if (!depth_program_) return false;
+    // With fur.shadow_solid the shadow shells draw as a solid coat (and with
+    // fur.shadow_rims the rims of the shells above it, render/fur_rim_caster.h),
+    // else as shells.
+    if (desc.tunables.shadow_solid > 0) {
+        depth_solid_program_ =
+            gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1", "FUR_DEPTH_SOLID 1"}}, error);
+        if (!depth_solid_program_) return false;
+    } else {
+        depth_program_ = gl::build_program({desc.shader_dir, "fur", {"FUR_DEPTH_ONLY 1"}}, error);
+        if (!depth_program_) return false;
+    }
 
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur instances");
     for (int level = 0; level < kShellMeshLevelCount; ++level) {
@@ -67,6 +76,8 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     }
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
+    if (depth_solid_program_ && desc.tunables.shadow_rims && !rim_.init(desc.shader_dir, instances_.get(), error))
+        return false;
 
     // The hair layout: six layers, one per cube-sphere face, mipmapped and
     // linearly filtered (the seed's advice for softer fur).
@@ -83,7 +94,10 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     const bool march = desc.tunables.march > 0 && desc.tunables.self_shadow <= 1 && !fins_;
     if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error)) return false;
 
-    std::vector<const gl::Program*> programs = {&program_, &depth_program_};
+    std::vector<const gl::Program*> programs = {&program_};
+    const gl::Program* depth_programs[] = {&depth_program_, &depth_solid_program_, &rim_.program()};
+    for (const gl::Program* p : depth_programs)
+        if (*p) programs.push_back(p);
     if (fins_) programs.push_back(&fins_.program());
     if (march_) programs.push_back(&march_.program());
     for (const gl::Program* p : programs) {
@@ -97,7 +111,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
         glUniform1f(gl::uniform(*p, "u_max_inward"), kMaxInwardBend);
     }
     face_vertices_uniform_[0] = gl::uniform(program_, "u_face_vertices");
-    face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
+    if (depth_program_) face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
     if (march_) set_shading_uniforms(march_.program(), layout);
@@ -148,7 +162,8 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
         float shells = fur_shell_count(b.radius * desc_.shape.depth_fraction, distance, focal, lod_);
         if (shadow) shells = std::min(shells, float(desc_.tunables.shadow_shells));
         const float radius_px = b.radius * bound * (shadow ? texels_per_metre : focal / distance);
-        visible_.push_back({depth, i, shells, shell_mesh_level(radius_px, desc_.tunables.mesh_error_px)});
+        const float mesh_error = shadow ? desc_.tunables.shadow_mesh_error : desc_.tunables.mesh_error_px;
+        visible_.push_back({depth, i, shells, shell_mesh_level(radius_px, mesh_error)});
     }
     // Back to front, so nearer fur blends over farther fur.
     std::sort(visible_.begin(), visible_.end(), [](const Visible& a, const Visible& b) { return a.depth > b.depth; });
@@ -185,7 +200,8 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
 
 void FurPass::draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters) {
     glUseProgram(program.get());
-    const GLint face_vertices = face_vertices_uniform_[&program == &program_ ? 0 : 1];
+    const GLint face_vertices = &program == &program_ ? face_vertices_uniform_[0]
+                                : &program == &depth_program_ ? face_vertices_uniform_[1] : -1;
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_.get());
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
@@ -263,9 +279,16 @@ void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, con
         // light; the far side of a closed shell lies in the core's own
         // shadow, and drawing it doubled the pass's cost.
         gl::apply(target);
-        glUseProgram(depth_program_.get());
-        glUniformMatrix4fv(gl::uniform(depth_program_, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
-        draw_instances(depth_program_, shadow_, counters);
+        const gl::Program& shells = depth_solid_program_ ? depth_solid_program_ : depth_program_;
+        glUseProgram(shells.get());
+        glUniformMatrix4fv(gl::uniform(shells, "u_caster_view_projection"), 1, GL_FALSE, &light_view_projection[0][0]);
+        glUniform1f(gl::uniform(shells, "u_solid_height"), desc_.tunables.shadow_solid);
+        draw_instances(shells, shadow_, counters);
+        if (rim_) { // the instances and the hair are bound by now
+            rim_.draw(target, light_view_projection, desc_.tunables.shadow_solid, desc_.tunables.shadow_mesh_error,
+                      shadow_.count);
+            counters->draw_calls += 1;
+        }
     }
 }
 
