@@ -1,0 +1,42 @@
+// Where on the screen the fur can land, as a few rectangles: the reduced
+// fur target (render/fur_target.h) reduces depth and composites only there,
+// not over the whole frame. Each tribble's projected bound marks the tiles
+// it touches; the marked tiles come back as rectangles that never overlap
+// (the composite blends, so no pixel may be drawn twice).
+#pragma once
+#include <vector>
+
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+
+namespace tribbles {
+
+// Pixels [x0, x1) x [y0, y1) of a viewport, y up as GL's window coordinates.
+struct PixelRect {
+    int x0 = 0, y0 = 0, x1 = 0, y1 = 0;
+    bool empty() const { return x1 <= x0 || y1 <= y0; }
+    bool operator==(const PixelRect& o) const { return x0 == o.x0 && y0 == o.y0 && x1 == o.x1 && y1 == o.y1; }
+};
+
+// The pixels of a width x height viewport a sphere (world centre and radius)
+// can cover under view and projection (perspective): the projected corners of
+// its view-aligned bounding cube, one pixel wider each side; the whole
+// viewport where the cube reaches the eye's plane, empty off screen.
+PixelRect sphere_pixel_rect(const glm::mat4& view, const glm::mat4& projection, glm::vec3 centre, float radius,
+                            int width, int height);
+
+class ScreenTiles {
+public:
+    ScreenTiles(int width, int height, int tile);
+    void mark(const PixelRect& r);
+    // The marked tiles as disjoint rectangles (clipped to the viewport):
+    // each tile row's runs, a run merged with the same run in the row below.
+    std::vector<PixelRect> rects() const;
+    bool any() const;
+
+private:
+    int width_, height_, tile_, columns_, rows_;
+    std::vector<unsigned char> marked_;
+};
+
+} // namespace tribbles
