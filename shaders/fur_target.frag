@@ -1,20 +1,25 @@
 #version 330 core
-// The reduced-resolution fur's two full-viewport passes (render/fur_target.h).
+// The reduced-resolution fur's two passes over the rectangles it covers
+// (render/fur_target.h).
 // FUR_REDUCE: the nearest scene depth under each low-resolution pixel.
 // Otherwise: the depth-aware upsample of the premultiplied shells.
-uniform sampler2D u_scene_depth; // full resolution
+uniform sampler2D u_scene_depth; // full resolution: the scene's own or a copy
+uniform ivec2 u_depth_origin;    // its texel under the viewport's first pixel
 uniform vec2 u_ratio;            // full-resolution pixels per low-resolution pixel
 #ifdef FUR_REDUCE
+uniform int u_span;              // most full-resolution pixel centres under a low-resolution pixel, per axis
+uniform ivec2 u_last;            // the viewport's last full-resolution pixel
 void main() {
-    ivec2 size = textureSize(u_scene_depth, 0);
+    // The full-resolution pixels whose centres it covers (at 0.5 and 0.71
+    // of the size 2 x 2: each depth read is a large share of this pass).
     ivec2 low = ivec2(gl_FragCoord.xy);
-    ivec2 first = ivec2(floor(vec2(low) * u_ratio));
-    ivec2 last = min(ivec2(ceil(vec2(low + 1) * u_ratio)) - 1, size - 1);
+    ivec2 first = ivec2(ceil(vec2(low) * u_ratio - 0.5));
+    ivec2 last = clamp(ivec2(ceil(vec2(low + 1) * u_ratio - 0.5)) - 1, first, u_last);
     float nearest = 1.0;
-    for (int y = 0; y < 4; ++y)
-        for (int x = 0; x < 4; ++x) {
+    for (int y = 0; y < u_span; ++y)
+        for (int x = 0; x < u_span; ++x) {
             ivec2 p = min(first + ivec2(x, y), last);
-            nearest = min(nearest, texelFetch(u_scene_depth, p, 0).r);
+            nearest = min(nearest, texelFetch(u_scene_depth, u_depth_origin + p, 0).r);
         }
     gl_FragDepth = nearest;
 }
@@ -28,10 +33,13 @@ out vec4 o_color;
 // through two pixels); fur behind a core lies a fur depth or more behind it.
 const float kSameSurface = 0.02;
 
+uniform vec2 u_origin;         // the viewport's first pixel in the framebuffer
+
 void main() {
     ivec2 size = textureSize(u_fur, 0);
-    float here = view_distance(texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r) * (1.0 + kSameSurface);
-    vec2 low = gl_FragCoord.xy / u_ratio - 0.5; // in low-resolution texel centres
+    vec2 pixel = gl_FragCoord.xy - u_origin;
+    float here = view_distance(texelFetch(u_scene_depth, u_depth_origin + ivec2(pixel), 0).r) * (1.0 + kSameSurface);
+    vec2 low = pixel / u_ratio - 0.5; // in low-resolution texel centres
     ivec2 base = ivec2(floor(low));
     vec2 f = low - vec2(base);
     vec4 sum = vec4(0.0);

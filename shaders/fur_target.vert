@@ -1,6 +1,7 @@
 #version 330 core
-// One triangle over the whole viewport (render/fur_target.h).
-void main() {
-    vec2 ndc = vec2(float((gl_VertexID & 1) << 2) - 1.0, float((gl_VertexID & 2) << 1) - 1.0);
-    gl_Position = vec4(ndc, 0.0, 1.0);
-}
+// The rectangles the reduced fur covers (render/fur_target.h), as triangles
+// in the target's pixels.
+layout(location = 0) in vec2 a_pixel;
+uniform vec2 u_size; // the viewport's size in pixels
+
+void main() { gl_Position = vec4(a_pixel / u_size * 2.0 - 1.0, 0.0, 1.0); }

@@ -28,10 +28,14 @@ PixelRect sphere_pixel_rect(const glm::mat4& view, const glm::mat4& projection, 
     return r;
 }
 
-ScreenTiles::ScreenTiles(int width, int height, int tile)
-    : width_(std::max(width, 0)), height_(std::max(height, 0)), tile_(std::max(tile, 1)),
-      columns_((width_ + tile_ - 1) / tile_), rows_((height_ + tile_ - 1) / tile_),
-      marked_(std::size_t(columns_) * std::size_t(rows_), 0) {}
+void ScreenTiles::reset(int width, int height, int tile) {
+    width_ = std::max(width, 0);
+    height_ = std::max(height, 0);
+    tile_ = std::max(tile, 1);
+    columns_ = (width_ + tile_ - 1) / tile_;
+    rows_ = (height_ + tile_ - 1) / tile_;
+    marked_.assign(std::size_t(columns_) * std::size_t(rows_), 0);
+}
 
 void ScreenTiles::mark(const PixelRect& r) {
     const int x0 = std::max(r.x0, 0), y0 = std::max(r.y0, 0), x1 = std::min(r.x1, width_), y1 = std::min(r.y1, height_);
@@ -42,11 +46,12 @@ void ScreenTiles::mark(const PixelRect& r) {
 
 bool ScreenTiles::any() const { return std::find(marked_.begin(), marked_.end(), 1) != marked_.end(); }
 
-std::vector<PixelRect> ScreenTiles::rects() const {
-    std::vector<PixelRect> out;
-    std::vector<std::size_t> open, next; // rectangles ending at the current tile row
+void ScreenTiles::rects(std::vector<PixelRect>* rects) {
+    std::vector<PixelRect>& out = *rects;
+    out.clear();
+    open_.clear();
     for (int ty = 0; ty < rows_; ++ty) {
-        next.clear();
+        next_.clear();
         const int y0 = ty * tile_, y1 = std::min(height_, y0 + tile_);
         for (int tx = 0; tx < columns_;) {
             if (!marked_[std::size_t(ty * columns_ + tx)]) {
@@ -56,21 +61,20 @@ std::vector<PixelRect> ScreenTiles::rects() const {
             int end = tx;
             while (end < columns_ && marked_[std::size_t(ty * columns_ + end)]) ++end;
             const int x0 = tx * tile_, x1 = std::min(width_, end * tile_);
-            const auto same = std::find_if(open.begin(), open.end(), [&](std::size_t i) {
+            const auto same = std::find_if(open_.begin(), open_.end(), [&](std::size_t i) {
                 return out[i].x0 == x0 && out[i].x1 == x1;
             });
-            if (same != open.end()) {
+            if (same != open_.end()) {
                 out[*same].y1 = y1;
-                next.push_back(*same);
+                next_.push_back(*same);
             } else {
-                next.push_back(out.size());
+                next_.push_back(out.size());
                 out.push_back({x0, y0, x1, y1});
             }
             tx = end;
         }
-        open.swap(next);
+        open_.swap(next_);
     }
-    return out;
 }
 
 } // namespace tribbles

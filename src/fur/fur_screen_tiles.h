@@ -25,18 +25,22 @@ struct PixelRect {
 PixelRect sphere_pixel_rect(const glm::mat4& view, const glm::mat4& projection, glm::vec3 centre, float radius,
                             int width, int height);
 
+// Reused frame to frame: no allocation once its storage has grown.
 class ScreenTiles {
 public:
-    ScreenTiles(int width, int height, int tile);
+    // No tile marked, over a width x height viewport of tile x tile tiles.
+    void reset(int width, int height, int tile);
     void mark(const PixelRect& r);
-    // The marked tiles as disjoint rectangles (clipped to the viewport):
-    // each tile row's runs, a run merged with the same run in the row below.
-    std::vector<PixelRect> rects() const;
+    // The marked tiles as disjoint rectangles (clipped to the viewport) into
+    // *out: each tile row's runs, a run merged with the same run in the row
+    // above.
+    void rects(std::vector<PixelRect>* out);
     bool any() const;
 
 private:
-    int width_, height_, tile_, columns_, rows_;
+    int width_ = 0, height_ = 0, tile_ = 1, columns_ = 0, rows_ = 0;
     std::vector<unsigned char> marked_;
+    std::vector<std::size_t> open_, next_; // rectangles ending at the last tile row, and at this one
 };
 
 } // namespace tribbles

@@ -11,6 +11,7 @@
 #include "fur/hair_layout.h"
 #include "fur/shell_mesh_lod.h"
 #include "render/frame_uniforms.h"
+#include "render/scaled_target.h"
 
 namespace tribbles {
 namespace {
@@ -20,6 +21,8 @@ namespace {
 // the core (16); kShellMeshLevels[0] = 10 gives 726 vertices a shell. Far
 // tribbles get coarser ones (fur/shell_mesh_lod.h).
 constexpr GLuint kHairUnit = 0;
+// The reduced target's work is rounded out to tiles of this many pixels.
+constexpr int kScreenTile = 16;
 
 // The shading terms the lit program compiles in (shaders/fur_shading.glsl):
 // llvmpipe runs both sides of a branch, so an unused term costs nothing
@@ -216,24 +219,28 @@ void FurPass::draw_instances(const gl::Program& program, const InstanceList& lis
 
 void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters) {
     main_.count = 0;
+    if (!desc_.tunables.enabled) return;
+    const int height = target.viewport[3];
+    const float scale = fur_target_scale(height, desc_.tunables.scale, desc_.tunables.scale_min_height);
+    int reduced_width = 0, reduced_height = height;
+    if (scale < 1) scaled_size(target.viewport[2], height, scale, &reduced_width, &reduced_height);
+    const bool want_march = bool(march_);
+    fill_instances(view, nullptr, 0, float(reduced_height) / float(height), want_march, &main_);
+    if (main_.count == 0) return; // nothing in view: no depth copy, no composite
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
-    const float scale = fur_target_scale(target.viewport[3], desc_.tunables.scale, desc_.tunables.scale_min_height);
-    const bool reduced = scale < 1 && desc_.tunables.enabled && reduced_.begin(target, scale, &s);
-    const float pixel_scale = reduced ? float(reduced_.height()) / float(target.viewport[3]) : 1.0f;
+    const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), &s);
     // The march tests against a copy of the depth (in the reduced target
-    // its own); where the frame's cannot be copied the shells draw instead.
-    const bool march = march_ && desc_.tunables.enabled && (reduced || reduced_.copy_scene_depth(target));
-    if (desc_.tunables.enabled) fill_instances(view, nullptr, 0, pixel_scale, march, &main_);
+    // its own); where the frame's can be neither read nor copied (a
+    // window's own framebuffer), the shells draw at full resolution.
+    const bool march = want_march && (reduced || reduced_.copy_scene_depth(target));
+    if (march != want_march || reduced != (scale < 1)) fill_instances(view, nullptr, 0, 1.0f, march, &main_);
     counters->shells_drawn += main_.shells;
-    if (main_.count > 0) {
-        s.depth_test = gl::DepthTest::LessEqual;
-        s.depth_write = false; // shells blend; they never hide each other by depth
-        if (march) {
-            draw_march(s, reduced, counters);
-            if (reduced) reduced_.composite(target);
-            return;
-        }
+    s.depth_test = gl::DepthTest::LessEqual;
+    s.depth_write = false; // shells blend; they never hide each other by depth
+    if (march) {
+        draw_march(s, reduced, counters);
+    } else {
         gl::apply(s);
         // Fins first: the shells' semi-transparent hair above a fin's root lies
         // in front of it at a silhouette, and neither writes depth.
@@ -242,6 +249,20 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
         draw_instances(program_, main_, counters);
     }
     if (reduced) reduced_.composite(target);
+}
+
+const std::vector<PixelRect>& FurPass::screen_rects(const FrameView& view, const gl::PassState& target) {
+    const int w = target.viewport[2], h = target.viewport[3];
+    // The march's proxy bound (fur_march.vert) at the strongest beat.
+    const float bound =
+        (desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + bend_.max_bend + 1.42f * bend_.tremble)) * 1.01f;
+    tiles_.reset(w, h, kScreenTile);
+    for (const Visible& v : visible_) {
+        const BodyInstance& b = view.bodies[std::size_t(v.body)];
+        tiles_.mark(sphere_pixel_rect(view.view, view.projection, b.position, b.radius * bound, w, h));
+    }
+    tiles_.rects(&rects_);
+    return rects_;
 }
 
 void FurPass::draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters) {

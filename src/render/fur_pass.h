@@ -89,6 +89,9 @@ private:
     // The main pass's coat with fur.march, with the state the shells would
     // draw with (into the frame, or the reduced target).
     void draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters);
+    // The pixels of `target`'s viewport the visible tribbles (fill_instances)
+    // may cover, as disjoint rectangles.
+    const std::vector<PixelRect>& screen_rects(const FrameView& view, const gl::PassState& target);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
     void set_shading_uniforms(const gl::Program& program, const HairLayout& layout);
 
@@ -102,6 +105,8 @@ private:
     gl::Buffer instances_;
     gl::Texture hair_;
     FurTarget reduced_; // with fur.scale < 1
+    ScreenTiles tiles_;              // where reduced_ works, reused frame to frame
+    std::vector<PixelRect> rects_;
     GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;

@@ -1,6 +1,7 @@
 #include "render/fur_target.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gfx/gl_debug.h"
 #include "render/frame_uniforms.h"
@@ -10,6 +11,9 @@ namespace tribbles {
 namespace {
 
 constexpr GLuint kSceneDepthUnit = 0, kFurUnit = 1, kFurDepthUnit = 2;
+// Low-resolution texels each side of a composited rectangle that the
+// bilinear taps reach (one) and a margin for rounding.
+constexpr int kReduceMargin = 2;
 
 gl::Texture make_texture_2d(GLenum internal, GLenum format, GLenum type, int width, int height, const char* label) {
     gl::Texture t = gl::make_texture(GL_TEXTURE_2D, label);
@@ -22,16 +26,23 @@ gl::Texture make_texture_2d(GLenum internal, GLenum format, GLenum type, int wid
     return t;
 }
 
-void bind_texture(GLuint unit, const gl::Texture& t) {
+void bind_texture(GLuint unit, GLuint t) {
     glActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, t.get());
+    glBindTexture(GL_TEXTURE_2D, t);
 }
 
-void draw_viewport_triangle(const gl::Program& program, const gl::VertexArray& empty) {
-    glUseProgram(program.get());
-    glBindVertexArray(empty.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
+// What is attached at `attachment` of the bound framebuffer: its type
+// (GL_TEXTURE, GL_RENDERBUFFER, GL_NONE...) and name.
+void attachment_of(GLenum attachment, GLint* type, GLint* name) {
+    *type = GL_NONE;
+    *name = 0;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, type);
+    if (*type == GL_TEXTURE || *type == GL_RENDERBUFFER)
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, name);
+}
+
+void push_rect(float x0, float y0, float x1, float y1, std::vector<float>* v) {
+    for (float c : {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1}) v->push_back(c);
 }
 
 } // namespace
@@ -54,8 +65,20 @@ bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     glUniform1i(gl::uniform(composite_, "u_fur"), kFurUnit);
     glUniform1i(gl::uniform(composite_, "u_fur_depth"), kFurDepthUnit);
     glUseProgram(0);
-    empty_ = gl::make_vertex_array("fur target (no attributes)");
+    quads_ = gl::make_vertex_array("fur target rectangles");
+    quad_vertices_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur target rectangles");
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    // The scene's own depth texture may carry any filter (mipmapped: then
+    // incomplete for texelFetch); this sampler reads its level 0 as it is.
+    GLuint sampler = 0;
+    glGenSamplers(1, &sampler);
+    depth_sampler_ = gl::Handle<delete_sampler>(sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     return true;
 }
 
@@ -110,14 +133,64 @@ bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
     return true;
 }
 
-bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* shells) {
+bool FurTarget::alias_scene_color(GLuint scene_framebuffer) {
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer);
+    GLint type = GL_NONE, name = 0;
+    attachment_of(GL_COLOR_ATTACHMENT0, &type, &name);
+    if (type != GL_TEXTURE && type != GL_RENDERBUFFER) return false;
+    if (!scene_color_fbo_) scene_color_fbo_ = gl::make_framebuffer("fur target: the scene's colour alone");
+    // Attached again every frame: a name may come back for a new texture.
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_color_fbo_.get());
+    if (type == GL_TEXTURE) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, GLuint(name), 0);
+    else glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, GLuint(name));
+    return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+bool FurTarget::find_source(const gl::PassState& scene, Source* source) {
+    // The scene's own depth texture, read while the composite draws into a
+    // framebuffer of its colour alone (no copy, no feedback loop); where
+    // the stencil marks, the composite needs the scene's own framebuffer.
+    if (scene.framebuffer != 0 && scene.stencil_mark < 0) {
+        glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer);
+        GLint type = GL_NONE, name = 0;
+        attachment_of(GL_DEPTH_ATTACHMENT, &type, &name);
+        if (type == GL_TEXTURE && alias_scene_color(scene.framebuffer)) {
+            *source = Source{GLuint(name), {scene.viewport[0], scene.viewport[1]}, scene_color_fbo_.get()};
+            return true;
+        }
+    }
     if (!copy_scene_depth(scene)) return false;
+    *source = Source{scene_depth_.get(), {0, 0}, scene.framebuffer};
+    return true;
+}
+
+void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects) {
     const int w = scene.viewport[2], h = scene.viewport[3];
-    int lw = 0, lh = 0;
-    scaled_size(w, h, scale, &lw, &lh);
-    make_storage(lw, lh);
+    const float rx = float(w) / float(width_), ry = float(h) / float(height_);
+    vertices_.clear();
+    const PixelRect all{0, 0, w, h};
+    const std::vector<PixelRect> one(1, all);
+    const std::vector<PixelRect>& list = rects.empty() ? one : rects;
+    for (const PixelRect& r : list) push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
+    composite_vertices_ = int(vertices_.size() / 2);
+    // The reduction under each rectangle and the texels its taps reach
+    // (overlaps only write the same depth twice).
+    for (const PixelRect& r : list) {
+        const float x0 = std::max(0.0f, std::floor(float(r.x0) / rx) - kReduceMargin);
+        const float y0 = std::max(0.0f, std::floor(float(r.y0) / ry) - kReduceMargin);
+        const float x1 = std::min(float(width_), std::ceil(float(r.x1) / rx) + kReduceMargin);
+        const float y1 = std::min(float(height_), std::ceil(float(r.y1) / ry) + kReduceMargin);
+        push_rect(x0, y0, x1, y1, &vertices_);
+    }
+    reduce_vertices_ = int(vertices_.size() / 2) - composite_vertices_;
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vertices_.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void FurTarget::reduce(const gl::PassState& scene) {
     // The nearest scene depth under each pixel, and a transparent colour.
-    gl::PassState reduce = gl::target_state(fbo_.get(), lw, lh);
+    gl::PassState reduce = gl::target_state(fbo_.get(), width_, height_);
     reduce.depth_test = gl::DepthTest::Off; // still writes depth (GL: depth writes need the test enabled)
     gl::apply(reduce);
     glEnable(GL_DEPTH_TEST);
@@ -125,10 +198,29 @@ bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* sh
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
     glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    bind_texture(kSceneDepthUnit, scene_depth_);
+    bind_texture(kSceneDepthUnit, source_.depth);
+    glBindSampler(kSceneDepthUnit, depth_sampler_.get());
     glUseProgram(reduce_.get());
-    glUniform2f(gl::uniform(reduce_, "u_ratio"), float(w) / float(lw), float(h) / float(lh));
-    draw_viewport_triangle(reduce_, empty_);
+    const float rx = float(scene.viewport[2]) / float(width_), ry = float(scene.viewport[3]) / float(height_);
+    glUniform2f(gl::uniform(reduce_, "u_ratio"), rx, ry);
+    glUniform2f(gl::uniform(reduce_, "u_size"), float(width_), float(height_));
+    glUniform2i(gl::uniform(reduce_, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glUniform2i(gl::uniform(reduce_, "u_last"), scene.viewport[2] - 1, scene.viewport[3] - 1);
+    glUniform1i(gl::uniform(reduce_, "u_span"), int(std::ceil(std::max(rx, ry))));
+    glBindVertexArray(quads_.get());
+    glDrawArrays(GL_TRIANGLES, composite_vertices_, reduce_vertices_);
+    glBindVertexArray(0);
+    glBindSampler(kSceneDepthUnit, 0);
+}
+
+bool FurTarget::begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects,
+                      gl::PassState* shells) {
+    if (!find_source(scene, &source_)) return false;
+    int lw = 0, lh = 0;
+    scaled_size(scene.viewport[2], scene.viewport[3], scale, &lw, &lh);
+    make_storage(lw, lh);
+    upload_rects(scene, rects);
+    reduce(scene);
 
     *shells = scene;
     shells->framebuffer = fbo_.get();
@@ -150,19 +242,28 @@ gl::PassState FurTarget::color_only(const gl::PassState& shells) const {
 
 void FurTarget::composite(const gl::PassState& scene) {
     gl::PassState s = scene;
+    s.framebuffer = source_.draw;
     s.depth_test = gl::DepthTest::Off;
     s.depth_write = false;
     s.cull = gl::Cull::Off;
     s.blend = gl::Blend::Premultiplied;
     gl::apply(s);
-    bind_texture(kSceneDepthUnit, scene_depth_);
-    bind_texture(kFurUnit, color_);
-    bind_texture(kFurDepthUnit, depth_);
+    bind_texture(kSceneDepthUnit, source_.depth);
+    glBindSampler(kSceneDepthUnit, depth_sampler_.get());
+    bind_texture(kFurUnit, color_.get());
+    bind_texture(kFurDepthUnit, depth_.get());
     glUseProgram(composite_.get());
     glUniform2f(gl::uniform(composite_, "u_ratio"), float(scene.viewport[2]) / float(width_),
                 float(scene.viewport[3]) / float(height_));
-    draw_viewport_triangle(composite_, empty_);
-    for (GLuint unit : {kFurDepthUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, gl::Texture());
+    glUniform2f(gl::uniform(composite_, "u_size"), float(scene.viewport[2]), float(scene.viewport[3]));
+    glUniform2f(gl::uniform(composite_, "u_origin"), float(scene.viewport[0]), float(scene.viewport[1]));
+    glUniform2i(gl::uniform(composite_, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glBindVertexArray(quads_.get());
+    glDrawArrays(GL_TRIANGLES, 0, composite_vertices_);
+    glBindVertexArray(0);
+    glBindSampler(kSceneDepthUnit, 0);
+    for (GLuint unit : {kFurDepthUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer); // whatever draws next draws there
 }
 
 } // namespace tribbles

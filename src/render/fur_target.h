@@ -1,10 +1,14 @@
-// The fur shells at a fraction of the frame's resolution (fur.scale). llvmpipe
-// pays per shell fragment and per touched 4x4 block, so at half resolution the
-// shells cost about a quarter; the shell and mesh LOD see the larger pixels too.
-//   begin():     copies the scene's depth, reduces it to the target's size
-//                (the NEAREST surface under each low-resolution pixel, so a
-//                core hides the fur behind it there) and clears the colour.
-//   (the shells draw "over" into it: premultiplied colour and coverage)
+// The fur at a fraction of the frame's resolution (fur.scale). llvmpipe pays
+// per fragment and per touched 4x4 block, so at half resolution the coat
+// costs about a quarter; the shell and mesh LOD see the larger pixels too.
+// Only the rectangles the tribbles' bounds cover (fur/fur_screen_tiles.h)
+// are reduced and composited, and nothing at all when none is in view.
+//   begin():     reduces the scene's depth to the target's size (the NEAREST
+//                surface under each low-resolution pixel, so a core hides the
+//                fur behind it there) and clears the colour. The scene's own
+//                depth texture is read where it has one and no stencil is
+//                marked; else a copy of it.
+//   (the coat draws "over" into it: premultiplied colour and coverage)
 //   composite(): blends it onto the frame, colour + (1 - coverage) * frame,
 //                upsampled bilinearly but depth-aware: a low-resolution
 //                texel counts at a full-resolution pixel only where the
@@ -12,7 +16,9 @@
 //                so a core's edge stays crisp in front of fur behind it.
 #pragma once
 #include <string>
+#include <vector>
 
+#include "fur/fur_screen_tiles.h"
 #include "gfx/gl_handles.h"
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
@@ -23,23 +29,27 @@ namespace tribbles {
 // never below `min_height` pixels (nor above the frame).
 float fur_target_scale(int height, float scale, int min_height);
 
+inline void delete_sampler(GLuint n) { glDeleteSamplers(1, &n); }
+
 class FurTarget {
 public:
     bool init(const std::string& shader_dir, std::string* error);
-    // Starts drawing at `scale` of `scene`'s viewport: false (nothing done)
-    // where the scene's depth cannot be copied (another depth format, e.g. a
-    // window's own framebuffer); draw at full resolution then.
+    // Starts drawing at `scale` of `scene`'s viewport over `rects` (disjoint,
+    // in the viewport's pixels; empty: all of it): false (nothing done) where
+    // the scene's depth can be neither read nor copied (another depth format,
+    // e.g. a window's own framebuffer); draw at full resolution then.
     // `shells` is the state to draw the shells with.
-    bool begin(const gl::PassState& scene, float scale, gl::PassState* shells);
-    // Blends the shells onto `scene` (its stencil marks with them).
+    bool begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, gl::PassState* shells);
+    // Blends the coat onto `scene` over begin()'s rectangles (its stencil
+    // marks with them).
     void composite(const gl::PassState& scene);
     int width() const { return width_; }
     int height() const { return height_; }
 
     // For the ray-marched coat (render/fur_march.h), which tests its samples
     // against a depth texture instead of the depth buffer:
-    // copies `scene`'s depth into scene_depth() (what begin() does first);
-    // false where it cannot (as begin()).
+    // copies `scene`'s depth into scene_depth(); false where it cannot (as
+    // begin()).
     bool copy_scene_depth(const gl::PassState& scene);
     GLuint scene_depth() const { return scene_depth_.get(); }
     // After begin(): the reduced target's nearest scene depth, and the state
@@ -49,15 +59,31 @@ public:
     gl::PassState color_only(const gl::PassState& shells) const;
 
 private:
+    // Where the composite reads the full-resolution depth and draws.
+    struct Source {
+        GLuint depth = 0;       // a depth texture
+        GLint origin[2] = {0, 0}; // its texel under the viewport's first pixel
+        GLuint draw = 0;        // the framebuffer the composite blends into
+    };
+    bool find_source(const gl::PassState& scene, Source* source);
+    bool alias_scene_color(GLuint scene_framebuffer);
     void make_scene_depth(int width, int height);
     void make_storage(int width, int height);
+    void upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects);
+    void reduce(const gl::PassState& scene);
 
     gl::Program reduce_, composite_;
-    gl::VertexArray empty_;
-    gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_;
+    gl::VertexArray quads_;
+    gl::Buffer quad_vertices_;
+    gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_, scene_color_fbo_;
     gl::Texture scene_depth_, color_, depth_;
+    GLint scene_color_[2] = {0, 0}; // the attachment scene_color_fbo_ aliases: type, name
     int scene_width_ = 0, scene_height_ = 0, width_ = 0, height_ = 0;
+    int composite_vertices_ = 0, reduce_vertices_ = 0; // composite's first, then reduce's
+    Source source_;
+    gl::Handle<delete_sampler> depth_sampler_; // nearest, level 0: reads any depth texture
     bool copy_failed_ = false;
+    std::vector<float> vertices_; // reused frame to frame
 };
 
 } // namespace tribbles

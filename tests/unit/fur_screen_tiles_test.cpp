@@ -61,7 +61,8 @@ TEST(FurScreenTiles, SphereRectHoldsEveryProjectedPointAndLittleMore) {
 TEST(FurScreenTiles, RectsCoverTheMarkedTilesEachPixelOnce) {
     Rng rng(11);
     for (int trial = 0; trial < 50; ++trial) {
-        ScreenTiles tiles(kWidth, kHeight, 16);
+        ScreenTiles tiles;
+        tiles.reset(kWidth, kHeight, 16);
         std::vector<PixelRect> marked;
         const int n = int(rng.uniform(0, 12));
         for (int i = 0; i < n; ++i) {
@@ -69,7 +70,8 @@ TEST(FurScreenTiles, RectsCoverTheMarkedTilesEachPixelOnce) {
             marked.push_back({x, y, x + int(rng.uniform(1, 90)), y + int(rng.uniform(1, 90))});
             tiles.mark(marked.back());
         }
-        const std::vector<PixelRect> rects = tiles.rects();
+        std::vector<PixelRect> rects;
+        tiles.rects(&rects);
         EXPECT_EQ(tiles.any(), !rects.empty());
         for (int y = 0; y < kHeight; ++y)
             for (int x = 0; x < kWidth; ++x) {
@@ -92,12 +94,15 @@ TEST(FurScreenTiles, RectsCoverTheMarkedTilesEachPixelOnce) {
 }
 
 TEST(FurScreenTiles, OneRectangleMarksOneRectangle) {
-    ScreenTiles tiles(kWidth, kHeight, 16);
+    ScreenTiles tiles;
+    tiles.reset(kWidth, kHeight, 16);
     tiles.mark({20, 30, 100, 120});
-    const std::vector<PixelRect> rects = tiles.rects();
+    std::vector<PixelRect> rects;
+    tiles.rects(&rects);
     ASSERT_EQ(rects.size(), 1u);
     EXPECT_EQ(rects[0], (PixelRect{16, 16, 112, 128}));
-    ScreenTiles none(kWidth, kHeight, 16);
-    EXPECT_FALSE(none.any());
-    EXPECT_TRUE(none.rects().empty());
+    tiles.reset(kWidth, kHeight, 16);
+    EXPECT_FALSE(tiles.any());
+    tiles.rects(&rects);
+    EXPECT_TRUE(rects.empty());
 }
