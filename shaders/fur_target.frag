@@ -6,7 +6,9 @@
 uniform sampler2D u_scene_depth; // full resolution: the scene's own or a copy
 uniform ivec2 u_depth_origin;    // its texel under the viewport's first pixel
 uniform vec2 u_ratio;            // full-resolution pixels per low-resolution pixel
+#include "frame.glsl"
 #ifdef FUR_REDUCE
+out vec4 o_near; // the nearest window depth, and its view distance
 uniform int u_span;              // most full-resolution pixel centres under a low-resolution pixel, per axis
 uniform ivec2 u_last;            // the viewport's last full-resolution pixel
 void main() {
@@ -21,12 +23,14 @@ void main() {
             ivec2 p = min(first + ivec2(x, y), last);
             nearest = min(nearest, texelFetch(u_scene_depth, u_depth_origin + p, 0).r);
         }
+    o_near = vec4(nearest, view_distance(nearest), 0.0, 0.0);
+#ifdef FUR_REDUCE_DEPTH // the shells' depth test
     gl_FragDepth = nearest;
+#endif
 }
 #else
-#include "frame.glsl"
 uniform sampler2D u_fur;       // premultiplied colour, coverage in alpha
-uniform sampler2D u_fur_depth; // what the shells were tested against
+uniform sampler2D u_fur_near;  // what the shells were tested against: its view distance in g
 out vec4 o_color;
 
 // Surfaces within this share of their distance are one (a sloped floor seen
@@ -52,7 +56,7 @@ void main() {
         // Fur tested against a surface nearer than (or level with) this
         // pixel's lies in front of it; fur tested against one behind it may
         // be what this pixel's nearer surface hides.
-        if (view_distance(texelFetch(u_fur_depth, p, 0).r) > here) w = 0.0;
+        if (texelFetch(u_fur_near, p, 0).g > here) w = 0.0;
         sum += texelFetch(u_fur, p, 0) * w;
         weight += w;
     }

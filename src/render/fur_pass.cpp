@@ -229,7 +229,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     if (main_.count == 0) return; // nothing in view: no depth copy, no composite
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
-    const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), &s);
+    const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), !want_march, &s);
     // The march tests against a copy of the depth (in the reduced target
     // its own); where the frame's can be neither read nor copied (a
     // window's own framebuffer), the shells draw at full resolution.

@@ -10,7 +10,7 @@
 namespace tribbles {
 namespace {
 
-constexpr GLuint kSceneDepthUnit = 0, kFurUnit = 1, kFurDepthUnit = 2;
+constexpr GLuint kSceneDepthUnit = 0, kFurUnit = 1, kFurNearUnit = 2;
 // Low-resolution texels each side of a composited rectangle that the
 // bilinear taps reach (one) and a margin for rounding.
 constexpr int kReduceMargin = 2;
@@ -55,15 +55,17 @@ float fur_target_scale(int height, float scale, int min_height) {
 bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     reduce_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1"}}, error);
     if (!reduce_) return false;
+    reduce_depth_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1", "FUR_REDUCE_DEPTH 1"}}, error);
+    if (!reduce_depth_) return false;
     composite_ = gl::build_program({shader_dir, "fur_target", {}}, error);
     if (!composite_) return false;
-    FrameUniforms::attach(composite_);
-    for (const gl::Program* p : {&reduce_, &composite_}) {
+    for (const gl::Program* p : {&reduce_, &reduce_depth_, &composite_}) {
+        FrameUniforms::attach(*p);
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_scene_depth"), kSceneDepthUnit);
     }
     glUniform1i(gl::uniform(composite_, "u_fur"), kFurUnit);
-    glUniform1i(gl::uniform(composite_, "u_fur_depth"), kFurDepthUnit);
+    glUniform1i(gl::uniform(composite_, "u_fur_near"), kFurNearUnit);
     glUseProgram(0);
     quads_ = gl::make_vertex_array("fur target rectangles");
     quad_vertices_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur target rectangles");
@@ -103,13 +105,17 @@ void FurTarget::make_storage(int width, int height) {
     color_ = make_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, "fur target colour");
     depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, width, height,
                              "fur target depth");
-    fbo_ = gl::make_framebuffer("fur target");
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_.get(), 0);
-    color_fbo_ = gl::make_framebuffer("fur target colour only");
-    glBindFramebuffer(GL_FRAMEBUFFER, color_fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
+    near_ = make_texture_2d(GL_RG32F, GL_RG, GL_FLOAT, width, height, "fur target nearest depth");
+    const auto attach = [](gl::Framebuffer* fbo, const char* label, GLuint color, GLuint depth) {
+        *fbo = gl::make_framebuffer(label);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo->get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
+        if (depth) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+    };
+    attach(&fbo_, "fur target", color_.get(), depth_.get());
+    attach(&color_fbo_, "fur target colour only", color_.get(), 0);
+    attach(&near_fbo_, "fur target: nearest depth", near_.get(), 0);
+    attach(&near_depth_fbo_, "fur target: nearest depth, and for the shells' test", near_.get(), depth_.get());
 }
 
 bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
@@ -188,39 +194,46 @@ void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<Pixel
     glBindBuffer(GL_ARRAY_BUFFER, 0);
 }
 
-void FurTarget::reduce(const gl::PassState& scene) {
-    // The nearest scene depth under each pixel, and a transparent colour.
-    gl::PassState reduce = gl::target_state(fbo_.get(), width_, height_);
-    reduce.depth_test = gl::DepthTest::Off; // still writes depth (GL: depth writes need the test enabled)
-    gl::apply(reduce);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
+void FurTarget::reduce(const gl::PassState& scene, bool shells) {
+    // A transparent colour; the nearest scene depth under each pixel, as a
+    // colour the march and the composite read (floats, no depth unpacking)
+    // and, for the shells' depth test, as depth.
+    gl::apply(gl::target_state(color_fbo_.get(), width_, height_));
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
+    gl::PassState reduce = gl::target_state(shells ? near_depth_fbo_.get() : near_fbo_.get(), width_, height_);
+    reduce.depth_test = gl::DepthTest::Off;
+    reduce.depth_write = false;
+    gl::apply(reduce);
+    if (shells) { // GL writes depth only with the test on
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glDepthMask(GL_TRUE);
+    }
     bind_texture(kSceneDepthUnit, source_.depth);
     glBindSampler(kSceneDepthUnit, depth_sampler_.get());
-    glUseProgram(reduce_.get());
+    const gl::Program& program = shells ? reduce_depth_ : reduce_;
+    glUseProgram(program.get());
     const float rx = float(scene.viewport[2]) / float(width_), ry = float(scene.viewport[3]) / float(height_);
-    glUniform2f(gl::uniform(reduce_, "u_ratio"), rx, ry);
-    glUniform2f(gl::uniform(reduce_, "u_size"), float(width_), float(height_));
-    glUniform2i(gl::uniform(reduce_, "u_depth_origin"), source_.origin[0], source_.origin[1]);
-    glUniform2i(gl::uniform(reduce_, "u_last"), scene.viewport[2] - 1, scene.viewport[3] - 1);
-    glUniform1i(gl::uniform(reduce_, "u_span"), int(std::ceil(std::max(rx, ry))));
+    glUniform2f(gl::uniform(program, "u_ratio"), rx, ry);
+    glUniform2f(gl::uniform(program, "u_size"), float(width_), float(height_));
+    glUniform2i(gl::uniform(program, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glUniform2i(gl::uniform(program, "u_last"), scene.viewport[2] - 1, scene.viewport[3] - 1);
+    glUniform1i(gl::uniform(program, "u_span"), int(std::ceil(std::max(rx, ry))));
     glBindVertexArray(quads_.get());
     glDrawArrays(GL_TRIANGLES, composite_vertices_, reduce_vertices_);
     glBindVertexArray(0);
     glBindSampler(kSceneDepthUnit, 0);
 }
 
-bool FurTarget::begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects,
+bool FurTarget::begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, bool depth_test,
                       gl::PassState* shells) {
     if (!find_source(scene, &source_)) return false;
     int lw = 0, lh = 0;
     scaled_size(scene.viewport[2], scene.viewport[3], scale, &lw, &lh);
     make_storage(lw, lh);
     upload_rects(scene, rects);
-    reduce(scene);
+    reduce(scene, depth_test);
 
     *shells = scene;
     shells->framebuffer = fbo_.get();
@@ -251,7 +264,7 @@ void FurTarget::composite(const gl::PassState& scene) {
     bind_texture(kSceneDepthUnit, source_.depth);
     glBindSampler(kSceneDepthUnit, depth_sampler_.get());
     bind_texture(kFurUnit, color_.get());
-    bind_texture(kFurDepthUnit, depth_.get());
+    bind_texture(kFurNearUnit, near_.get());
     glUseProgram(composite_.get());
     glUniform2f(gl::uniform(composite_, "u_ratio"), float(scene.viewport[2]) / float(width_),
                 float(scene.viewport[3]) / float(height_));
@@ -262,7 +275,7 @@ void FurTarget::composite(const gl::PassState& scene) {
     glDrawArrays(GL_TRIANGLES, 0, composite_vertices_);
     glBindVertexArray(0);
     glBindSampler(kSceneDepthUnit, 0);
-    for (GLuint unit : {kFurDepthUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, 0);
+    for (GLuint unit : {kFurNearUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, 0);
     glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer); // whatever draws next draws there
 }
 

@@ -38,8 +38,11 @@ public:
     // in the viewport's pixels; empty: all of it): false (nothing done) where
     // the scene's depth can be neither read nor copied (another depth format,
     // e.g. a window's own framebuffer); draw at full resolution then.
-    // `shells` is the state to draw the shells with.
-    bool begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, gl::PassState* shells);
+    // `shells` is the state to draw the shells with; `depth_test`: they test
+    // against the target's depth buffer (else only the march reads
+    // reduced_depth()).
+    bool begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, bool depth_test,
+               gl::PassState* shells);
     // Blends the coat onto `scene` over begin()'s rectangles (its stencil
     // marks with them).
     void composite(const gl::PassState& scene);
@@ -52,10 +55,9 @@ public:
     // begin()).
     bool copy_scene_depth(const gl::PassState& scene);
     GLuint scene_depth() const { return scene_depth_.get(); }
-    // After begin(): the reduced target's nearest scene depth, and the state
-    // to draw into its colour alone (no depth attached, so that depth can be
-    // read while drawing).
-    GLuint reduced_depth() const { return depth_.get(); }
+    // After begin(): the reduced target's nearest scene depth (its red is
+    // the window depth), and the state to draw into its colour alone.
+    GLuint reduced_depth() const { return near_.get(); }
     gl::PassState color_only(const gl::PassState& shells) const;
 
 private:
@@ -70,13 +72,13 @@ private:
     void make_scene_depth(int width, int height);
     void make_storage(int width, int height);
     void upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects);
-    void reduce(const gl::PassState& scene);
+    void reduce(const gl::PassState& scene, bool shells);
 
-    gl::Program reduce_, composite_;
+    gl::Program reduce_, reduce_depth_, composite_;
     gl::VertexArray quads_;
     gl::Buffer quad_vertices_;
-    gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_, scene_color_fbo_;
-    gl::Texture scene_depth_, color_, depth_;
+    gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_, near_fbo_, near_depth_fbo_, scene_color_fbo_;
+    gl::Texture scene_depth_, color_, depth_, near_;
     GLint scene_color_[2] = {0, 0}; // the attachment scene_color_fbo_ aliases: type, name
     int scene_width_ = 0, scene_height_ = 0, width_ = 0, height_ = 0;
     int composite_vertices_ = 0, reduce_vertices_ = 0; // composite's first, then reduce's

@@ -106,7 +106,7 @@ TEST(FurTarget, NearSurfaceEdgeStaysCrispInFrontOfFurBehindIt) {
     glClearDepth(1.0);
 
     gl::PassState shells;
-    ASSERT_TRUE(target.begin(scene, 0.5f, {}, &shells));
+    ASSERT_TRUE(target.begin(scene, 0.5f, {}, true, &shells));
     shells.depth_test = gl::DepthTest::LessEqual;
     shells.depth_write = false;
     shells.cull = gl::Cull::Off;
