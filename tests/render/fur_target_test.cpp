@@ -63,66 +63,109 @@ TEST(FurTarget, HalfResolutionFurCompositesCloseToFullResolution) {
     EXPECT_GE(e.fur.psnr, 34.0);
 }
 
+namespace {
+
 // A flat stand-in for shells: one triangle over the viewport at depth 0.5.
 const char* kQuadVert = "#version 330 core\nvoid main() { vec2 p = vec2(float((gl_VertexID & 1) << 2) - 1.0,"
                         " float((gl_VertexID & 2) << 1) - 1.0); gl_Position = vec4(p, 0.0, 1.0); }\n";
 const char* kQuadFrag = "#version 330 core\nout vec4 o;\nvoid main() { o = vec4(1.0, 1.0, 1.0, 0.8); }\n";
 
-TEST(FurTarget, NearSurfaceEdgeStaysCrispInFrontOfFurBehindIt) {
-    RenderHarness h(64, 64);
-    ASSERT_TRUE(h.ok()) << h.error();
-    h.render(h.view(glm::vec3(0.0f, 0.5f, 2.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f))); // frame uniforms
-    const std::string dir = ::testing::TempDir();
-    std::ofstream(dir + "/flat.vert") << kQuadVert;
-    std::ofstream(dir + "/flat.frag") << kQuadFrag;
+// A 64 x 64 scene (black; depth 0.9, columns below `near_columns` at 0.2)
+// with "fur" at depth 0.5 drawn through a FurTarget at half resolution over
+// `rects`; `stencil` marks with the composite (the scene's depth is then
+// copied, not read in place). The red channel of every pixel.
+struct FlatScene {
+    RenderHarness h{64, 64};
     std::string error;
-    gl::Program flat = gl::build_program({dir, "flat", {}}, &error);
-    ASSERT_TRUE(flat) << error;
-    FurTarget target;
-    ASSERT_TRUE(target.init(std::string(TRIBBLES_SOURCE_DIR) + "/shaders", &error)) << error;
+    gl::Program flat;
+    gl::VertexArray empty;
+    gl::Framebuffer fbo;
+    gl::Texture color, depth;
 
-    // The scene: black; columns 0..29 a near surface (depth 0.2), the rest
-    // far (0.9); "fur" at depth 0.5 lies between them. Column 30 starts a
-    // low-resolution texel, so its fur is one bilinear tap of column 29.
-    gl::Framebuffer fbo = gl::make_framebuffer("scene");
-    gl::Texture color = gl::make_texture(GL_TEXTURE_2D, "scene colour"), depth = gl::make_texture(GL_TEXTURE_2D, "d");
-    glBindTexture(GL_TEXTURE_2D, color.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-    glBindTexture(GL_TEXTURE_2D, depth.get());
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 64, 64, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, nullptr);
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color.get(), 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth.get(), 0);
-    const gl::PassState scene = gl::target_state(fbo.get(), 64, 64);
-    gl::apply(scene);
-    glClearColor(0, 0, 0, 1);
-    glClearDepth(0.9);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(0, 0, 30, 64);
-    glClearDepth(0.2);
-    glClear(GL_DEPTH_BUFFER_BIT);
-    glDisable(GL_SCISSOR_TEST);
-    glClearDepth(1.0);
+    FlatScene() {
+        if (!h.ok()) return;
+        h.render(h.view(glm::vec3(0.0f, 0.5f, 2.0f), glm::vec3(0.0f), glm::vec3(0.0f, 1.0f, 0.0f))); // frame uniforms
+        const std::string dir = ::testing::TempDir();
+        std::ofstream(dir + "/flat.vert") << kQuadVert;
+        std::ofstream(dir + "/flat.frag") << kQuadFrag;
+        flat = gl::build_program({dir, "flat", {}}, &error);
+        empty = gl::make_vertex_array("flat");
+        fbo = gl::make_framebuffer("scene");
+        color = gl::make_texture(GL_TEXTURE_2D, "scene colour");
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, 64, 64, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
+        depth = gl::make_texture(GL_TEXTURE_2D, "scene depth");
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_DEPTH24_STENCIL8, 64, 64, 0, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, nullptr);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo.get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color.get(), 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth.get(), 0);
+    }
+    bool ok() const { return h.ok() && flat; }
 
-    gl::PassState shells;
-    ASSERT_TRUE(target.begin(scene, 0.5f, {}, true, &shells));
-    shells.depth_test = gl::DepthTest::LessEqual;
-    shells.depth_write = false;
-    shells.cull = gl::Cull::Off;
-    gl::apply(shells);
-    glUseProgram(flat.get());
-    gl::VertexArray empty = gl::make_vertex_array("flat");
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    target.composite(scene);
+    std::vector<int> draw(int near_columns, const std::vector<PixelRect>& rects, bool stencil) {
+        gl::PassState scene = gl::target_state(fbo.get(), 64, 64);
+        gl::apply(scene);
+        glClearColor(0, 0, 0, 1);
+        glClearDepth(0.9);
+        glClearStencil(0);
+        glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
+        glEnable(GL_SCISSOR_TEST);
+        glScissor(0, 0, near_columns, 64);
+        glClearDepth(0.2);
+        glClear(GL_DEPTH_BUFFER_BIT);
+        glDisable(GL_SCISSOR_TEST);
+        glClearDepth(1.0);
+        if (stencil) scene.stencil_mark = 1;
+        FurTarget target;
+        EXPECT_TRUE(target.init(std::string(TRIBBLES_SOURCE_DIR) + "/shaders", &error)) << error;
+        gl::PassState shells;
+        EXPECT_TRUE(target.begin(scene, 0.5f, rects, true, &shells));
+        shells.depth_test = gl::DepthTest::LessEqual;
+        shells.depth_write = false;
+        shells.cull = gl::Cull::Off;
+        gl::apply(shells);
+        glUseProgram(flat.get());
+        glBindVertexArray(empty.get());
+        glDrawArrays(GL_TRIANGLES, 0, 3);
+        target.composite(scene);
+        std::vector<std::uint8_t> px(64 * 64 * 4);
+        glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.get());
+        glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
+        std::vector<int> red(64 * 64);
+        for (std::size_t i = 0; i < red.size(); ++i) red[i] = px[i * 4];
+        return red;
+    }
+};
 
-    std::vector<std::uint8_t> px(64 * 64 * 4);
-    glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.get());
-    glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
-    const auto red = [&](int x, int y) { return int(px[(std::size_t(y) * 64 + std::size_t(x)) * 4]); };
-    for (int y = 0; y < 64; ++y) {
-        for (int x = 0; x < 30; ++x) ASSERT_EQ(red(x, y), 0) << "fur over the near surface at " << x << "," << y;
-        // 0.8 white over black: 204; the column at the edge may lose a tap.
-        for (int x = 32; x < 64; ++x) ASSERT_NEAR(red(x, y), 204, 1) << "fur behind at " << x << "," << y;
+} // namespace
+
+TEST(FurTarget, NearSurfaceEdgeStaysCrispInFrontOfFurBehindIt) {
+    FlatScene f;
+    ASSERT_TRUE(f.ok()) << f.error;
+    // Column 30 starts a low-resolution texel, so its fur is one bilinear
+    // tap of column 29. Read in place and copied alike.
+    for (bool stencil : {false, true}) {
+        const std::vector<int> red = f.draw(30, {}, stencil);
+        for (int y = 0; y < 64; ++y) {
+            for (int x = 0; x < 30; ++x) ASSERT_EQ(red[y * 64 + x], 0) << "fur over the near surface at " << x << "," << y;
+            // 0.8 white over black: 204; the column at the edge may lose a tap.
+            for (int x = 32; x < 64; ++x) ASSERT_NEAR(red[y * 64 + x], 204, 1) << "fur behind at " << x << "," << y;
+        }
+    }
+}
+
+TEST(FurTarget, CompositesOnlyInsideItsRectangles) {
+    FlatScene f;
+    ASSERT_TRUE(f.ok()) << f.error;
+    const std::vector<PixelRect> rects = {{0, 0, 16, 64}, {16, 32, 48, 48}};
+    const auto inside = [&](int x, int y) {
+        for (const PixelRect& r : rects)
+            if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) return true;
+        return false;
+    };
+    for (bool stencil : {false, true}) {
+        const std::vector<int> red = f.draw(0, rects, stencil);
+        for (int y = 0; y < 64; ++y)
+            for (int x = 0; x < 64; ++x)
+                ASSERT_NEAR(red[y * 64 + x], inside(x, y) ? 204 : 0, 1) << x << "," << y << (stencil ? " (copied depth)" : "");
     }
 }
