@@ -114,7 +114,6 @@ void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout&
     glUniform1f(gl::uniform(program, "u_hair_hue"), t.hair_hue * 0.017453293f);
     glUniform1f(gl::uniform(program, "u_hair_saturation"), kHairSaturationSpread);
     glUniform1f(gl::uniform(program, "u_rim"), t.rim);
-    glUniform1f(gl::uniform(program, "u_hair_lod_bias"), t.scale < 1 ? t.scale_sharpen * std::log2(t.scale) : 0.0f);
     CoatMedium medium;
     medium.reference_shells = desc_.reference_shells;
     glUniform1f(gl::uniform(program, "u_extinction"), medium.light_loss * medium.reference_shells);
@@ -227,6 +226,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     const bool want_march = bool(march_);
     fill_instances(view, nullptr, 0, float(reduced_height) / float(height), want_march, &main_);
     if (main_.count == 0) return; // nothing in view: no depth copy, no composite
+    set_hair_lod_bias(float(reduced_height) / float(height));
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
     const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), !want_march, &s);
@@ -234,7 +234,10 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     // its own); where the frame's can be neither read nor copied (a
     // window's own framebuffer), the shells draw at full resolution.
     const bool march = want_march && (reduced || reduced_.copy_scene_depth(target));
-    if (march != want_march || reduced != (scale < 1)) fill_instances(view, nullptr, 0, 1.0f, march, &main_);
+    if (march != want_march || reduced != (scale < 1)) {
+        fill_instances(view, nullptr, 0, 1.0f, march, &main_);
+        set_hair_lod_bias(1.0f);
+    }
     counters->shells_drawn += main_.shells;
     s.depth_test = gl::DepthTest::LessEqual;
     s.depth_write = false; // shells blend; they never hide each other by depth
@@ -249,6 +252,20 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
         draw_instances(program_, main_, counters);
     }
     if (reduced) reduced_.composite(target);
+}
+
+void FurPass::set_hair_lod_bias(float scale) {
+    // The frame's own share, not fur.scale: a frame below
+    // fur.scale_min_height draws at full resolution and needs no bias.
+    const float bias = scale < 1 ? desc_.tunables.scale_sharpen * std::log2(scale) : 0.0f;
+    if (bias == hair_lod_bias_) return;
+    hair_lod_bias_ = bias;
+    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? &march_.program() : nullptr};
+    for (const gl::Program* p : lit) {
+        if (!p) continue;
+        glUseProgram(p->get());
+        glUniform1f(gl::uniform(*p, "u_hair_lod_bias"), bias);
+    }
 }
 
 const std::vector<PixelRect>& FurPass::screen_rects(const FrameView& view, const gl::PassState& target) {

@@ -92,6 +92,9 @@ private:
     // The pixels of `target`'s viewport the visible tribbles (fill_instances)
     // may cover, as disjoint rectangles.
     const std::vector<PixelRect>& screen_rects(const FrameView& view, const gl::PassState& target);
+    // The hair texture's mip bias for a target at `scale` of the frame
+    // (fur.scale_sharpen), in every lit program.
+    void set_hair_lod_bias(float scale);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
     void set_shading_uniforms(const gl::Program& program, const HairLayout& layout);
 
@@ -107,6 +110,7 @@ private:
     FurTarget reduced_; // with fur.scale < 1
     ScreenTiles tiles_;              // where reduced_ works, reused frame to frame
     std::vector<PixelRect> rects_;
+    float hair_lod_bias_ = 0; // set in the lit programs (a uniform starts at 0)
     GLint face_vertices_uniform_[2] = {-1, -1}; // u_face_vertices in program_, depth_program_
     std::vector<Visible> visible_;
     InstanceList main_, shadow_;
