@@ -37,6 +37,9 @@ void append_frame_cost_rows(std::vector<BenchRowSpec>* rows) {
     // at half the frame's size; high's hair detail needs the full size.
     rows->push_back({"low, fur at full resolution", RowGroup::Saving, Quality::Low, [](T& t) { t.fur.scale = 1; },
                      "low's shells at the frame's resolution (fur.scale 1)"});
+    rows->push_back({"low, hair mip of its reduced pixels", RowGroup::Saving, Quality::Low,
+                     [](T& t) { t.fur.scale_sharpen = 0; },
+                     "low's half-resolution coat reading the hair texture as coarse as its pixels (fur.scale_sharpen 0)"});
     for (float scale : {0.5f, 0.71f})
         rows->push_back({"high, fur at " + std::to_string(scale).substr(0, 4) + " scale", RowGroup::Sweep,
                          Quality::High, [scale](T& t) { t.fur.scale = scale; },

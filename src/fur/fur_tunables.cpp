@@ -54,7 +54,9 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.scale < 1: the shells' target is never shorter than this (or the frame): small frames keep full resolution"},
         {&T::shadow_pcf,           "fur.shadow_pcf",         0,   7,   {0,    0,    0},
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
-        {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0,    1,    1},
+        // low 0.5: its half-resolution coat at 720p scores 0.913 against the
+        // reference (0: 0.906, 0.25: 0.911, 0.75: 0.913), at no cost.
+        {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0.5,  1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
          "the hair texture blends two mip levels (trilinear, 8 texels) or reads the nearest (4)"},
