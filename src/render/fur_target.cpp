@@ -175,13 +175,17 @@ void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<Pixel
     const float rx = float(w) / float(width_), ry = float(h) / float(height_);
     vertices_.clear();
     const PixelRect all{0, 0, w, h};
-    const std::vector<PixelRect> one(1, all);
-    const std::vector<PixelRect>& list = rects.empty() ? one : rects;
-    for (const PixelRect& r : list) push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
+    const PixelRect* list = rects.empty() ? &all : rects.data();
+    const std::size_t count = rects.empty() ? 1 : rects.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const PixelRect& r = list[i];
+        push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
+    }
     composite_vertices_ = int(vertices_.size() / 2);
     // The reduction under each rectangle and the texels its taps reach
     // (overlaps only write the same depth twice).
-    for (const PixelRect& r : list) {
+    for (std::size_t i = 0; i < count; ++i) {
+        const PixelRect& r = list[i];
         const float x0 = std::max(0.0f, std::floor(float(r.x0) / rx) - kReduceMargin);
         const float y0 = std::max(0.0f, std::floor(float(r.y0) / ry) - kReduceMargin);
         const float x1 = std::min(float(width_), std::ceil(float(r.x1) / rx) + kReduceMargin);
