@@ -27,9 +27,9 @@ struct Shot {
 };
 
 // Two tribbles, the nearer one overlapping the farther.
-Shot still(const char* scale) {
+Shot still(const char* scale, const char* min_height = "fur.scale_min_height=1", const char* sharpen = "fur.scale_sharpen=1") {
     const std::string set = std::string("fur.scale=") + scale;
-    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", "fur.scale_min_height=1", set.c_str()});
+    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", min_height, sharpen, set.c_str()});
     EXPECT_TRUE(h.ok()) << h.error();
     FrameView v = h.view(glm::vec3(0.0f, 0.5f, 1.6f), glm::vec3(0.0f, 0.2f, 0.0f), glm::vec3(0.5f, 0.8f, 0.35f));
     v.bodies.push_back(tribble(glm::vec3(0.3f, 0.25f, -0.8f), 0.25f, glm::vec3(0.5f, 0.35f, 0.15f), 2));
@@ -50,6 +50,16 @@ TEST(FurTarget, ScaleKeepsSmallFramesAtFullResolution) {
     EXPECT_EQ(fur_target_scale(360, 0.5f, 360), 1.0f);
     EXPECT_EQ(fur_target_scale(180, 0.5f, 360), 1.0f);
     EXPECT_EQ(fur_target_scale(720, 1.0f, 1), 1.0f);
+}
+
+TEST(FurTarget, AFrameKeptAtFullResolutionReadsTheHairAsFullResolution) {
+    // 240 rows, below fur.scale_min_height: drawn at full resolution, so
+    // fur.scale_sharpen must not sharpen its hair either.
+    const Shot full = still("1"), kept = still("0.5", "fur.scale_min_height=360", "fur.scale_sharpen=1");
+    ASSERT_EQ(full.image.rgba.size(), kept.image.rgba.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < full.image.rgba.size(); ++i) differ += full.image.rgba[i] != kept.image.rgba[i];
+    EXPECT_EQ(differ, 0u) << "channels that differ from full resolution's";
 }
 
 TEST(FurTarget, HalfResolutionFurCompositesCloseToFullResolution) {
