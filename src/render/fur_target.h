@@ -79,7 +79,6 @@ private:
     gl::Buffer quad_vertices_;
     gl::Framebuffer scene_depth_fbo_, fbo_, color_fbo_, near_fbo_, near_depth_fbo_, scene_color_fbo_;
     gl::Texture scene_depth_, color_, depth_, near_;
-    GLint scene_color_[2] = {0, 0}; // the attachment scene_color_fbo_ aliases: type, name
     int scene_width_ = 0, scene_height_ = 0, width_ = 0, height_ = 0;
     int composite_vertices_ = 0, reduce_vertices_ = 0; // composite's first, then reduce's
     Source source_;
