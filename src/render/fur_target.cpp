@@ -1,6 +1,7 @@
 #include "render/fur_target.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "gfx/gl_debug.h"
 #include "render/frame_uniforms.h"
@@ -9,7 +10,10 @@
 namespace tribbles {
 namespace {
 
-constexpr GLuint kSceneDepthUnit = 0, kFurUnit = 1, kFurDepthUnit = 2;
+constexpr GLuint kSceneDepthUnit = 0, kFurUnit = 1, kFurNearUnit = 2;
+// Low-resolution texels each side of a composited rectangle that the
+// bilinear taps reach (one) and a margin for rounding.
+constexpr int kReduceMargin = 2;
 
 gl::Texture make_texture_2d(GLenum internal, GLenum format, GLenum type, int width, int height, const char* label) {
     gl::Texture t = gl::make_texture(GL_TEXTURE_2D, label);
@@ -22,16 +26,23 @@ gl::Texture make_texture_2d(GLenum internal, GLenum format, GLenum type, int wid
     return t;
 }
 
-void bind_texture(GLuint unit, const gl::Texture& t) {
+void bind_texture(GLuint unit, GLuint t) {
     glActiveTexture(GL_TEXTURE0 + unit);
-    glBindTexture(GL_TEXTURE_2D, t.get());
+    glBindTexture(GL_TEXTURE_2D, t);
 }
 
-void draw_viewport_triangle(const gl::Program& program, const gl::VertexArray& empty) {
-    glUseProgram(program.get());
-    glBindVertexArray(empty.get());
-    glDrawArrays(GL_TRIANGLES, 0, 3);
-    glBindVertexArray(0);
+// What is attached at `attachment` of the bound framebuffer: its type
+// (GL_TEXTURE, GL_RENDERBUFFER, GL_NONE...) and name.
+void attachment_of(GLenum attachment, GLint* type, GLint* name) {
+    *type = GL_NONE;
+    *name = 0;
+    glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_TYPE, type);
+    if (*type == GL_TEXTURE || *type == GL_RENDERBUFFER)
+        glGetFramebufferAttachmentParameteriv(GL_FRAMEBUFFER, attachment, GL_FRAMEBUFFER_ATTACHMENT_OBJECT_NAME, name);
+}
+
+void push_rect(float x0, float y0, float x1, float y1, std::vector<float>* v) {
+    for (float c : {x0, y0, x1, y0, x1, y1, x0, y0, x1, y1, x0, y1}) v->push_back(c);
 }
 
 } // namespace
@@ -44,18 +55,32 @@ float fur_target_scale(int height, float scale, int min_height) {
 bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     reduce_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1"}}, error);
     if (!reduce_) return false;
+    reduce_depth_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1", "FUR_REDUCE_DEPTH 1"}}, error);
+    if (!reduce_depth_) return false;
     composite_ = gl::build_program({shader_dir, "fur_target", {}}, error);
     if (!composite_) return false;
-    FrameUniforms::attach(composite_);
-    for (const gl::Program* p : {&reduce_, &composite_}) {
+    for (const gl::Program* p : {&reduce_, &reduce_depth_, &composite_}) {
+        FrameUniforms::attach(*p);
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_scene_depth"), kSceneDepthUnit);
     }
     glUniform1i(gl::uniform(composite_, "u_fur"), kFurUnit);
-    glUniform1i(gl::uniform(composite_, "u_fur_depth"), kFurDepthUnit);
+    glUniform1i(gl::uniform(composite_, "u_fur_near"), kFurNearUnit);
     glUseProgram(0);
-    empty_ = gl::make_vertex_array("fur target (no attributes)");
+    quads_ = gl::make_vertex_array("fur target rectangles");
+    quad_vertices_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur target rectangles");
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, nullptr);
     glBindVertexArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+    // The scene's own depth texture may carry any filter (mipmapped: then
+    // incomplete for texelFetch); this sampler reads its level 0 as it is.
+    GLuint sampler = 0;
+    glGenSamplers(1, &sampler);
+    depth_sampler_ = gl::Handle<delete_sampler>(sampler);
+    glSamplerParameteri(sampler, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    glSamplerParameteri(sampler, GL_TEXTURE_COMPARE_MODE, GL_NONE);
     return true;
 }
 
@@ -80,13 +105,17 @@ void FurTarget::make_storage(int width, int height) {
     color_ = make_texture_2d(GL_RGBA8, GL_RGBA, GL_UNSIGNED_BYTE, width, height, "fur target colour");
     depth_ = make_texture_2d(GL_DEPTH24_STENCIL8, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, width, height,
                              "fur target depth");
-    fbo_ = gl::make_framebuffer("fur target");
-    glBindFramebuffer(GL_FRAMEBUFFER, fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth_.get(), 0);
-    color_fbo_ = gl::make_framebuffer("fur target colour only");
-    glBindFramebuffer(GL_FRAMEBUFFER, color_fbo_.get());
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color_.get(), 0);
+    near_ = make_texture_2d(GL_RG32F, GL_RG, GL_FLOAT, width, height, "fur target nearest depth");
+    const auto attach = [](gl::Framebuffer* fbo, const char* label, GLuint color, GLuint depth) {
+        *fbo = gl::make_framebuffer(label);
+        glBindFramebuffer(GL_FRAMEBUFFER, fbo->get());
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, color, 0);
+        if (depth) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_TEXTURE_2D, depth, 0);
+    };
+    attach(&fbo_, "fur target", color_.get(), depth_.get());
+    attach(&color_fbo_, "fur target colour only", color_.get(), 0);
+    attach(&near_fbo_, "fur target: nearest depth", near_.get(), 0);
+    attach(&near_depth_fbo_, "fur target: nearest depth, and for the shells' test", near_.get(), depth_.get());
 }
 
 bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
@@ -110,25 +139,105 @@ bool FurTarget::copy_scene_depth(const gl::PassState& scene) {
     return true;
 }
 
-bool FurTarget::begin(const gl::PassState& scene, float scale, gl::PassState* shells) {
+bool FurTarget::alias_scene_color(GLuint scene_framebuffer) {
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_framebuffer);
+    GLint type = GL_NONE, name = 0;
+    attachment_of(GL_COLOR_ATTACHMENT0, &type, &name);
+    if (type != GL_TEXTURE && type != GL_RENDERBUFFER) return false;
+    if (!scene_color_fbo_) scene_color_fbo_ = gl::make_framebuffer("fur target: the scene's colour alone");
+    // Attached again every frame: a name may come back for a new texture.
+    glBindFramebuffer(GL_FRAMEBUFFER, scene_color_fbo_.get());
+    if (type == GL_TEXTURE) glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, GLuint(name), 0);
+    else glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, GLuint(name));
+    return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
+}
+
+bool FurTarget::find_source(const gl::PassState& scene, Source* source) {
+    // The scene's own depth texture, read while the composite draws into a
+    // framebuffer of its colour alone (no copy, no feedback loop); where
+    // the stencil marks, the composite needs the scene's own framebuffer.
+    if (scene.framebuffer != 0 && scene.stencil_mark < 0) {
+        glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer);
+        GLint type = GL_NONE, name = 0;
+        attachment_of(GL_DEPTH_ATTACHMENT, &type, &name);
+        if (type == GL_TEXTURE && alias_scene_color(scene.framebuffer)) {
+            *source = Source{GLuint(name), {scene.viewport[0], scene.viewport[1]}, scene_color_fbo_.get()};
+            return true;
+        }
+    }
     if (!copy_scene_depth(scene)) return false;
+    *source = Source{scene_depth_.get(), {0, 0}, scene.framebuffer};
+    return true;
+}
+
+void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects) {
     const int w = scene.viewport[2], h = scene.viewport[3];
-    int lw = 0, lh = 0;
-    scaled_size(w, h, scale, &lw, &lh);
-    make_storage(lw, lh);
-    // The nearest scene depth under each pixel, and a transparent colour.
-    gl::PassState reduce = gl::target_state(fbo_.get(), lw, lh);
-    reduce.depth_test = gl::DepthTest::Off; // still writes depth (GL: depth writes need the test enabled)
-    gl::apply(reduce);
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(GL_ALWAYS);
+    const float rx = float(w) / float(width_), ry = float(h) / float(height_);
+    vertices_.clear();
+    const PixelRect all{0, 0, w, h};
+    const PixelRect* list = rects.empty() ? &all : rects.data();
+    const std::size_t count = rects.empty() ? 1 : rects.size();
+    for (std::size_t i = 0; i < count; ++i) {
+        const PixelRect& r = list[i];
+        push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
+    }
+    composite_vertices_ = int(vertices_.size() / 2);
+    // The reduction under each rectangle and the texels its taps reach
+    // (overlaps only write the same depth twice).
+    for (std::size_t i = 0; i < count; ++i) {
+        const PixelRect& r = list[i];
+        const float x0 = std::max(0.0f, std::floor(float(r.x0) / rx) - kReduceMargin);
+        const float y0 = std::max(0.0f, std::floor(float(r.y0) / ry) - kReduceMargin);
+        const float x1 = std::min(float(width_), std::ceil(float(r.x1) / rx) + kReduceMargin);
+        const float y1 = std::min(float(height_), std::ceil(float(r.y1) / ry) + kReduceMargin);
+        push_rect(x0, y0, x1, y1, &vertices_);
+    }
+    reduce_vertices_ = int(vertices_.size() / 2) - composite_vertices_;
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vertices_.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void FurTarget::reduce(const gl::PassState& scene, bool shells) {
+    // A transparent colour; the nearest scene depth under each pixel, as a
+    // colour the march and the composite read (floats, no depth unpacking)
+    // and, for the shells' depth test, as depth.
+    gl::apply(gl::target_state(color_fbo_.get(), width_, height_));
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
-    glColorMask(GL_FALSE, GL_FALSE, GL_FALSE, GL_FALSE);
-    bind_texture(kSceneDepthUnit, scene_depth_);
-    glUseProgram(reduce_.get());
-    glUniform2f(gl::uniform(reduce_, "u_ratio"), float(w) / float(lw), float(h) / float(lh));
-    draw_viewport_triangle(reduce_, empty_);
+    gl::PassState reduce = gl::target_state(shells ? near_depth_fbo_.get() : near_fbo_.get(), width_, height_);
+    reduce.depth_test = gl::DepthTest::Off;
+    reduce.depth_write = false;
+    gl::apply(reduce);
+    if (shells) { // GL writes depth only with the test on
+        glEnable(GL_DEPTH_TEST);
+        glDepthFunc(GL_ALWAYS);
+        glDepthMask(GL_TRUE);
+    }
+    bind_texture(kSceneDepthUnit, source_.depth);
+    glBindSampler(kSceneDepthUnit, depth_sampler_.get());
+    const gl::Program& program = shells ? reduce_depth_ : reduce_;
+    glUseProgram(program.get());
+    const float rx = float(scene.viewport[2]) / float(width_), ry = float(scene.viewport[3]) / float(height_);
+    glUniform2f(gl::uniform(program, "u_ratio"), rx, ry);
+    glUniform2f(gl::uniform(program, "u_size"), float(width_), float(height_));
+    glUniform2i(gl::uniform(program, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glUniform2i(gl::uniform(program, "u_last"), scene.viewport[2] - 1, scene.viewport[3] - 1);
+    glUniform1i(gl::uniform(program, "u_span"), int(std::ceil(std::max(rx, ry))));
+    glBindVertexArray(quads_.get());
+    glDrawArrays(GL_TRIANGLES, composite_vertices_, reduce_vertices_);
+    glBindVertexArray(0);
+    glBindSampler(kSceneDepthUnit, 0);
+}
+
+bool FurTarget::begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, bool depth_test,
+                      gl::PassState* shells) {
+    if (!find_source(scene, &source_)) return false;
+    int lw = 0, lh = 0;
+    scaled_size(scene.viewport[2], scene.viewport[3], scale, &lw, &lh);
+    make_storage(lw, lh);
+    upload_rects(scene, rects);
+    reduce(scene, depth_test);
 
     *shells = scene;
     shells->framebuffer = fbo_.get();
@@ -150,19 +259,28 @@ gl::PassState FurTarget::color_only(const gl::PassState& shells) const {
 
 void FurTarget::composite(const gl::PassState& scene) {
     gl::PassState s = scene;
+    s.framebuffer = source_.draw;
     s.depth_test = gl::DepthTest::Off;
     s.depth_write = false;
     s.cull = gl::Cull::Off;
     s.blend = gl::Blend::Premultiplied;
     gl::apply(s);
-    bind_texture(kSceneDepthUnit, scene_depth_);
-    bind_texture(kFurUnit, color_);
-    bind_texture(kFurDepthUnit, depth_);
+    bind_texture(kSceneDepthUnit, source_.depth);
+    glBindSampler(kSceneDepthUnit, depth_sampler_.get());
+    bind_texture(kFurUnit, color_.get());
+    bind_texture(kFurNearUnit, near_.get());
     glUseProgram(composite_.get());
     glUniform2f(gl::uniform(composite_, "u_ratio"), float(scene.viewport[2]) / float(width_),
                 float(scene.viewport[3]) / float(height_));
-    draw_viewport_triangle(composite_, empty_);
-    for (GLuint unit : {kFurDepthUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, gl::Texture());
+    glUniform2f(gl::uniform(composite_, "u_size"), float(scene.viewport[2]), float(scene.viewport[3]));
+    glUniform2f(gl::uniform(composite_, "u_origin"), float(scene.viewport[0]), float(scene.viewport[1]));
+    glUniform2i(gl::uniform(composite_, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glBindVertexArray(quads_.get());
+    glDrawArrays(GL_TRIANGLES, 0, composite_vertices_);
+    glBindVertexArray(0);
+    glBindSampler(kSceneDepthUnit, 0);
+    for (GLuint unit : {kFurNearUnit, kFurUnit, kSceneDepthUnit}) bind_texture(unit, 0);
+    glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer); // whatever draws next draws there
 }
 
 } // namespace tribbles
