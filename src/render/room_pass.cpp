@@ -1,5 +1,7 @@
 #include "render/room_pass.h"
 
+#include <algorithm>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "material/sine_relief.h"
@@ -14,12 +16,49 @@ constexpr float kUvPerMetre = 1.0f;
 constexpr int kReliefSize = 512;
 constexpr GLint kReliefUnit = 0;
 
+namespace {
+
+// The relief as bricks: two courses of one brick each, the second shifted by
+// half a brick (texels [0, size) of row r + size are row r's, moved by
+// size / 2), so wall coordinates run on across courses with nothing
+// staggered in the shader. Its mip levels are those of the tile staggered
+// likewise down to one texel per half brick.
+Image brick_courses(const Image& tile) {
+    Image bricks(tile.width, 2 * tile.height);
+    for (int y = 0; y < tile.height; ++y)
+        for (int x = 0; x < tile.width; ++x) {
+            const std::uint8_t* p = tile.pixel(x, y);
+            std::copy(p, p + 4, bricks.pixel(x, y));
+            std::copy(p, p + 4, bricks.pixel((x + tile.width / 2) % tile.width, y + tile.height));
+        }
+    return bricks;
+}
+
+gl::Texture upload_relief(const Image& image, const char* label) {
+    gl::Texture t = gl::make_texture(GL_TEXTURE_2D, label);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.rgba.data());
+    gl::finish_mipmapped_texture(GL_TEXTURE_2D, GL_REPEAT);
+    return t;
+}
+
+// The box's face in append_box's order that is the floor's top (+y).
+constexpr int kTopFace = 2;
+constexpr int kIndicesPerFace = 6;
+
+} // namespace
+
 bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
-    program_ = gl::build_program({desc.shader_dir, "room", desc.receiver_defines}, error);
-    if (!program_) return false;
-    FrameUniforms::attach(program_);
-    glUseProgram(program_.get());
-    glUniform1i(gl::uniform(program_, "u_relief"), kReliefUnit);
+    for (int m = 0; m < kMaterialCount; ++m) {
+        std::vector<std::string> defines = desc.receiver_defines;
+        if (m == kFloor) defines.push_back("ROOM_FLOOR 1");
+        materials_[m].program = gl::build_program({desc.shader_dir, "room", defines}, error);
+        if (!materials_[m].program) return false;
+        FrameUniforms::attach(materials_[m].program);
+        glUseProgram(materials_[m].program.get());
+        glUniform1i(gl::uniform(materials_[m].program, "u_relief"), kReliefUnit);
+    }
     glUseProgram(0);
     depth_program_ = gl::build_program({desc.shader_dir, "shadow_room", {}}, error);
     if (!depth_program_) return false;
@@ -31,25 +70,33 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
         append_box(data, b, kUvPerMetre);
         if (&b == &boxes.front()) wall_first_index_ = GLsizei(data.indices.size());
     }
+    // The floor's top first, drawn with the floor's program; the rest of the
+    // slab and the walls after it, with the walls'.
+    std::rotate(data.indices.begin(), data.indices.begin() + kTopFace * kIndicesPerFace,
+                data.indices.begin() + (kTopFace + 1) * kIndicesPerFace);
+    materials_[kFloor].first = 0;
+    materials_[kFloor].count = kIndicesPerFace;
+    materials_[kWalls].first = kIndicesPerFace;
+    materials_[kWalls].count = GLsizei(data.indices.size()) - kIndicesPerFace;
     mesh_ = gl::upload_mesh(data, "room");
 
-    const Image image = make_sine_relief_image(SineRelief{}, kReliefSize);
-    relief_ = gl::make_texture(GL_TEXTURE_2D, "room relief (sine normal map)");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.rgba.data());
-    gl::finish_mipmapped_texture(GL_TEXTURE_2D, GL_REPEAT);
+    const Image tile = make_sine_relief_image(SineRelief{}, kReliefSize);
+    materials_[kFloor].relief = upload_relief(tile, "room floor relief (sine normal map)");
+    materials_[kWalls].relief = upload_relief(brick_courses(tile), "room wall relief (two brick courses)");
     return true;
 }
 
 void RoomPass::draw(const gl::PassState& target, RenderCounters* counters) const {
     gl::apply(target);
-    glUseProgram(program_.get());
     glActiveTexture(GL_TEXTURE0 + kReliefUnit);
-    glBindTexture(GL_TEXTURE_2D, relief_.get());
     glBindVertexArray(mesh_.vao.get());
-    glDrawElements(GL_TRIANGLES, mesh_.index_count, GL_UNSIGNED_INT, nullptr);
-    counters->draw_calls += 1;
+    for (const Material& m : materials_) {
+        glUseProgram(m.program.get());
+        glBindTexture(GL_TEXTURE_2D, m.relief.get());
+        glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT,
+                       reinterpret_cast<void*>(std::size_t(m.first) * sizeof(std::uint32_t)));
+        counters->draw_calls += 1;
+    }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
 }

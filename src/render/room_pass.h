@@ -1,5 +1,6 @@
 // Draws the room's floor and walls, normal-mapped with the sine relief
-// generated at start-up (material/sine_relief.h, mipmapped), lit per pixel
+// generated at start-up (material/sine_relief.h, mipmapped; the walls' copy
+// laid out as staggered bricks), one program per material, lit per pixel
 // under the shadow-mapped light; and draws the walls depth-only into the shadow map.
 #pragma once
 #include <string>
@@ -31,9 +32,15 @@ public:
                     RenderCounters* counters) const;
 
 private:
-    gl::Program program_, depth_program_;
+    enum { kFloor, kWalls, kMaterialCount };
+    struct Material {
+        gl::Program program;          // room.frag, with ROOM_FLOOR for the floor
+        gl::Texture relief;           // rgb: tangent-space normal, a: height
+        GLsizei first = 0, count = 0; // its range of mesh_'s indices
+    };
+    Material materials_[kMaterialCount];
+    gl::Program depth_program_;
     gl::GpuMesh mesh_;
-    gl::Texture relief_;              // rgb: tangent-space normal, a: height
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
     GLsizei wall_first_index_ = 0;    // the floor's indices come first; the walls cast
 };
