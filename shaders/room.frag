@@ -3,7 +3,13 @@
 // and lit per pixel under the shadow-mapped light. Built twice (RoomPass): with
 // ROOM_FLOOR for the floor's top, one relief tile per metre, and without it
 // for the rest, the walls' staggered bricks; so neither pays for the other's
-// material (llvmpipe runs both sides of every branch).
+// material (llvmpipe runs both sides of every branch). ROOM_LIGHT says how
+// the faces drawn meet the light, so that only those a shadow can reach pay
+// for the lookup: 0 turned away from it (no direct light at all), 1 toward
+// it where no caster's shadow reaches, 2 toward it, shadow looked up.
+#ifndef ROOM_LIGHT
+#define ROOM_LIGHT 2
+#endif
 #include "frame.glsl"
 #include "lighting.glsl"
 #include "shadow.glsl"
@@ -73,10 +79,20 @@ void main() {
     // Light only on faces toward it (room.vert); grooves get less sky (the
     // relief's height as a cavity term).
     float facing = v_face.y;
+#if ROOM_LIGHT == 0
+    float lit = 0.0;
+#elif ROOM_LIGHT == 1
+    float lit = facing;
+#else
     float lit = shadow_visibility(v_shadow, v_face.zw) * facing;
+#endif
     vec3 color = shade_blinn_phong(albedo * mix(0.7, 1.0, height), n, v_world, specular, shininess, lit);
     o_color = vec4(encode_display(color), 1.0);
 #ifdef OUTPUT_SHADOW_TERM // the benchmark's shadow region (render/renderer.h)
+#if ROOM_LIGHT == 2
     o_color = vec4(vec3(facing > 0.0 ? shadow_visibility(v_shadow, v_face.zw) : 1.0), 1.0);
+#else
+    o_color = vec4(1.0); // nothing shades these faces
+#endif
 #endif
 }

@@ -89,7 +89,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
     if (cores_first_) bodies_.draw(view, tribble, counters);
-    room_.draw(other, counters);
+    room_.draw(view.light_direction, other, counters);
     if (!cores_first_) bodies_.draw(view, tribble, counters);
     if (!shadow_term_) {
         sky_.draw(other, counters); // where nothing opaque was drawn

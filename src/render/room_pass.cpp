@@ -50,15 +50,18 @@ constexpr int kIndicesPerFace = 6;
 } // namespace
 
 bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
-    for (int m = 0; m < kMaterialCount; ++m) {
-        std::vector<std::string> defines = desc.receiver_defines;
-        if (m == kFloor) defines.push_back("ROOM_FLOOR 1");
-        materials_[m].program = gl::build_program({desc.shader_dir, "room", defines}, error);
-        if (!materials_[m].program) return false;
-        FrameUniforms::attach(materials_[m].program);
-        glUseProgram(materials_[m].program.get());
-        glUniform1i(gl::uniform(materials_[m].program, "u_relief"), kReliefUnit);
-    }
+    for (int m = 0; m < kMaterialCount; ++m)
+        for (int light = 0; light < kLightCount; ++light) {
+            std::vector<std::string> defines = desc.receiver_defines;
+            if (m == kFloor) defines.push_back("ROOM_FLOOR 1");
+            defines.push_back("ROOM_LIGHT " + std::to_string(light));
+            gl::Program& p = programs_[m][light];
+            p = gl::build_program({desc.shader_dir, "room", defines}, error);
+            if (!p) return false;
+            FrameUniforms::attach(p);
+            glUseProgram(p.get());
+            glUniform1i(gl::uniform(p, "u_relief"), kReliefUnit);
+        }
     glUseProgram(0);
     depth_program_ = gl::build_program({desc.shader_dir, "shadow_room", {}}, error);
     if (!depth_program_) return false;
@@ -70,32 +73,48 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
         append_box(data, b, kUvPerMetre);
         if (&b == &boxes.front()) wall_first_index_ = GLsizei(data.indices.size());
     }
-    // The floor's top first, drawn with the floor's program; the rest of the
-    // slab and the walls after it, with the walls'.
+    // The floor's top first; the rest of the slab and the walls are brick.
     std::rotate(data.indices.begin(), data.indices.begin() + kTopFace * kIndicesPerFace,
                 data.indices.begin() + (kTopFace + 1) * kIndicesPerFace);
-    materials_[kFloor].first = 0;
-    materials_[kFloor].count = kIndicesPerFace;
-    materials_[kWalls].first = kIndicesPerFace;
-    materials_[kWalls].count = GLsizei(data.indices.size()) - kIndicesPerFace;
+    for (GLsizei first = 0; first < GLsizei(data.indices.size()); first += kIndicesPerFace)
+        faces_.push_back({data.vertices[data.indices[std::size_t(first)]].normal, first == 0 ? kFloor : kWalls, first});
+    for (auto& per_material : batches_)
+        for (Batch& b : per_material) {
+            b.counts.reserve(faces_.size());
+            b.offsets.reserve(faces_.size());
+        }
     mesh_ = gl::upload_mesh(data, "room");
 
     const Image tile = make_sine_relief_image(SineRelief{}, kReliefSize);
-    materials_[kFloor].relief = upload_relief(tile, "room floor relief (sine normal map)");
-    materials_[kWalls].relief = upload_relief(brick_courses(tile), "room wall relief (two brick courses)");
+    relief_[kFloor] = upload_relief(tile, "room floor relief (sine normal map)");
+    relief_[kWalls] = upload_relief(brick_courses(tile), "room wall relief (two brick courses)");
     return true;
 }
 
-void RoomPass::draw(const gl::PassState& target, RenderCounters* counters) const {
+void RoomPass::draw(const glm::vec3& light_direction, const gl::PassState& target, RenderCounters* counters) {
+    for (auto& per_material : batches_)
+        for (Batch& b : per_material) b.counts.clear(), b.offsets.clear();
+    for (const Face& f : faces_) {
+        // room.vert's facing is 0 exactly where this is not positive: no
+        // direct light whatever the shadow map says.
+        const Light light = glm::dot(f.normal, light_direction) > 0.0f ? kShadowed : kAway;
+        Batch& b = batches_[f.material][light];
+        b.counts.push_back(kIndicesPerFace);
+        b.offsets.push_back(reinterpret_cast<const void*>(std::size_t(f.first) * sizeof(std::uint32_t)));
+    }
     gl::apply(target);
     glActiveTexture(GL_TEXTURE0 + kReliefUnit);
     glBindVertexArray(mesh_.vao.get());
-    for (const Material& m : materials_) {
-        glUseProgram(m.program.get());
-        glBindTexture(GL_TEXTURE_2D, m.relief.get());
-        glDrawElements(GL_TRIANGLES, m.count, GL_UNSIGNED_INT,
-                       reinterpret_cast<void*>(std::size_t(m.first) * sizeof(std::uint32_t)));
-        counters->draw_calls += 1;
+    for (int m = 0; m < kMaterialCount; ++m) {
+        glBindTexture(GL_TEXTURE_2D, relief_[m].get());
+        for (int light = 0; light < kLightCount; ++light) {
+            const Batch& b = batches_[m][light];
+            if (b.counts.empty()) continue;
+            glUseProgram(programs_[m][light].get());
+            glMultiDrawElements(GL_TRIANGLES, b.counts.data(), GL_UNSIGNED_INT, b.offsets.data(),
+                                GLsizei(b.counts.size()));
+            counters->draw_calls += 1;
+        }
     }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);

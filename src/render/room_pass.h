@@ -25,20 +25,33 @@ struct RoomPassDesc {
 class RoomPass {
 public:
     bool init(const RoomPassDesc& desc, std::string* error);
-    // Main pass into `target`, drawn with it as it is.
-    void draw(const gl::PassState& target, RenderCounters* counters) const;
+    // Main pass into `target`, drawn with it as it is. `light_direction`
+    // (unit, toward the light) sorts the faces by how they meet the light:
+    // those turned away are drawn without direct light and its shadow lookup.
+    void draw(const glm::vec3& light_direction, const gl::PassState& target, RenderCounters* counters);
     // Into the shadow map with the caster state `target`: the walls, depth only.
     void draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,
                     RenderCounters* counters) const;
 
 private:
-    enum { kFloor, kWalls, kMaterialCount };
-    struct Material {
-        gl::Program program;          // room.frag, with ROOM_FLOOR for the floor
-        gl::Texture relief;           // rgb: tangent-space normal, a: height
-        GLsizei first = 0, count = 0; // its range of mesh_'s indices
+    enum Material { kFloor, kWalls, kMaterialCount };
+    // How a face meets the light: room.frag's ROOM_LIGHT.
+    enum Light { kAway, kUnshadowed, kShadowed, kLightCount };
+    struct Face {
+        glm::vec3 normal;
+        Material material;
+        GLsizei first; // its kIndicesPerFace indices in mesh_
     };
-    Material materials_[kMaterialCount];
+    // One glMultiDrawElements: refilled each frame within the capacity for every face.
+    struct Batch {
+        std::vector<GLsizei> counts;
+        std::vector<const void*> offsets;
+    };
+
+    gl::Program programs_[kMaterialCount][kLightCount]; // room.frag, ROOM_FLOOR for the floor
+    gl::Texture relief_[kMaterialCount];  // rgb: tangent-space normal, a: height
+    std::vector<Face> faces_;
+    Batch batches_[kMaterialCount][kLightCount];
     gl::Program depth_program_;
     gl::GpuMesh mesh_;
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
