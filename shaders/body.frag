@@ -1,6 +1,12 @@
 #version 330 core
 // Tribble bodies: per-pixel Blinn-Phong under the shadow-mapped light.
 #include "frame.glsl"
+// x^30 (the shininess below) by squaring instead of pow.
+float power30(float x) {
+    float x2 = x * x, x4 = x2 * x2, x8 = x4 * x4;
+    return x8 * x8 * x8 * x4 * x2;
+}
+#define BLINN_PHONG_POWER(x, s) power30(x)
 #include "lighting.glsl"
 #include "shadow.glsl"
 

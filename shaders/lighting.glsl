@@ -3,6 +3,13 @@
 // everywhere, so the shaders encode gamma themselves).
 #include "sky_light.glsl"
 
+// The highlight's n.h to the shininess: pow, a log2 and an exp2 polynomial
+// per pixel on llvmpipe, unless the includer knows its power and defines
+// BLINN_PHONG_POWER(x, s) as products (body.frag).
+#ifndef BLINN_PHONG_POWER
+#define BLINN_PHONG_POWER(x, s) pow(x, s)
+#endif
+
 // `lit` is 1 where the light reaches the surface, 0 in full shadow.
 vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, float shininess, float lit) {
     vec3 l = u_light_direction.xyz;
@@ -10,7 +17,7 @@ vec3 shade_blinn_phong(vec3 albedo, vec3 n, vec3 world_pos, float specular, floa
     vec3 h = normalize(l + v);
     float n_dot_l = max(dot(n, l), 0.0);
     // Normalised Blinn-Phong: the highlight keeps its energy as it narrows.
-    float spec = n_dot_l > 0.0 ? specular * (shininess + 8.0) / 25.13 * pow(max(dot(n, h), 0.0), shininess) : 0.0;
+    float spec = n_dot_l > 0.0 ? specular * (shininess + 8.0) / 25.13 * BLINN_PHONG_POWER(max(dot(n, h), 0.0), shininess) : 0.0;
     vec3 direct = (albedo * n_dot_l + vec3(spec) * n_dot_l) * u_light_color.rgb * lit;
     vec3 ambient = albedo * sky_light(n);
     return direct + ambient;
