@@ -7,6 +7,8 @@ add_library(tribbles_render STATIC
   render_tunables.cpp
   frame_uniforms.cpp
   room_pass.cpp
+  room_mesh.cpp
+  room_shadow_reach.cpp
   body_pass.cpp
   fur_pass.cpp
   fin_pass.cpp

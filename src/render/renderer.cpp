@@ -24,7 +24,7 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     shadow_term_ = desc.shadow_term;
     if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
     coverage_.set_enabled(desc.mark_coverage);
-    if (!room_.init({desc.shader_dir, desc.room, receiver}, error)) return false;
+    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_shadow_reach}, error)) return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;
     fur.tunables = desc.fur;
@@ -89,7 +89,7 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     // Bodies before the room: they stand in front of it, so the room's
     // fragments behind them fail the depth test instead of being shaded.
     if (cores_first_) bodies_.draw(view, tribble, counters);
-    room_.draw(view.light_direction, other, counters);
+    room_.draw(view, shadow_, shadow_tunables_, other, counters);
     if (!cores_first_) bodies_.draw(view, tribble, counters);
     if (!shadow_term_) {
         sky_.draw(other, counters); // where nothing opaque was drawn

@@ -6,6 +6,7 @@
 
 #include "material/sine_relief.h"
 #include "render/frame_uniforms.h"
+#include "render/shadow_pass.h"
 
 namespace tribbles {
 
@@ -43,9 +44,14 @@ gl::Texture upload_relief(const Image& image, const char* label) {
     return t;
 }
 
-// The box's face in append_box's order that is the floor's top (+y).
-constexpr int kTopFace = 2;
-constexpr int kIndicesPerFace = 6;
+// Patches at most this long on a side: a tribble's shadow covers a dozen, a
+// wall's a strip along it; with 25 tribbles about 40% of the floor is out of
+// reach (1 m patches: 30%).
+constexpr float kPatchMetres = 0.5f;
+// A tribble's shadow casters (core and fur, bent and trembling) stay within
+// this many times its physics radius: core 0.70 and fur depth 0.34 of it,
+// plus the tips' bend (at most 1.2 fur depths) and tremble (at most 0.5).
+constexpr float kCasterRadius = 1.65f;
 
 } // namespace
 
@@ -67,23 +73,18 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
     if (!depth_program_) return false;
     depth_matrix_ = gl::uniform(depth_program_, "u_caster_view_projection");
 
-    MeshData data;
     const std::vector<Box> boxes = desc.room->boxes();
-    for (const Box& b : boxes) {
-        append_box(data, b, kUvPerMetre);
-        if (&b == &boxes.front()) wall_first_index_ = GLsizei(data.indices.size());
-    }
-    // The floor's top first; the rest of the slab and the walls are brick.
-    std::rotate(data.indices.begin(), data.indices.begin() + kTopFace * kIndicesPerFace,
-                data.indices.begin() + (kTopFace + 1) * kIndicesPerFace);
-    for (GLsizei first = 0; first < GLsizei(data.indices.size()); first += kIndicesPerFace)
-        faces_.push_back({data.vertices[data.indices[std::size_t(first)]].normal, first == 0 ? kFloor : kWalls, first});
+    RoomMesh room = make_room_mesh(boxes, kUvPerMetre, kPatchMetres);
+    wall_first_index_ = GLsizei(room.wall_first_index);
+    patches_ = room.patches;
     for (auto& per_material : batches_)
         for (Batch& b : per_material) {
-            b.counts.reserve(faces_.size());
-            b.offsets.reserve(faces_.size());
+            b.counts.reserve(patches_.size());
+            b.offsets.reserve(patches_.size());
         }
-    mesh_ = gl::upload_mesh(data, "room");
+    casters_.boxes.assign(boxes.begin() + 1, boxes.end()); // the walls: the floor casts on nothing
+    shadow_reach_ = desc.shadow_reach;
+    mesh_ = gl::upload_mesh(room.mesh, "room");
 
     const Image tile = make_sine_relief_image(SineRelief{}, kReliefSize);
     relief_[kFloor] = upload_relief(tile, "room floor relief (sine normal map)");
@@ -91,17 +92,36 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
     return true;
 }
 
-void RoomPass::draw(const glm::vec3& light_direction, const gl::PassState& target, RenderCounters* counters) {
+void RoomPass::Batch::add(std::uint32_t first) {
+    const auto* offset = reinterpret_cast<const void*>(std::size_t(first) * sizeof(std::uint32_t));
+    if (!counts.empty() && static_cast<const std::uint32_t*>(offsets.back()) + counts.back() == offset)
+        counts.back() += kIndicesPerPatch;
+    else
+        counts.push_back(kIndicesPerPatch), offsets.push_back(offset);
+}
+
+void RoomPass::sort_patches(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables) {
     for (auto& per_material : batches_)
         for (Batch& b : per_material) b.counts.clear(), b.offsets.clear();
-    for (const Face& f : faces_) {
+    casters_.light_direction = view.light_direction;
+    casters_.reach = shadow_filter_reach(shadow.light_view_projection(), shadow.map_size(), tunables.pcf,
+                                         tunables.normal_bias);
+    casters_.spheres.clear();
+    for (const BodyInstance& b : view.bodies) casters_.spheres.push_back({b.position, b.radius * kCasterRadius});
+    if (shadow_reach_) reach_.begin(casters_);
+    for (const RoomMeshPatch& p : patches_) {
         // room.vert's facing is 0 exactly where this is not positive: no
         // direct light whatever the shadow map says.
-        const Light light = glm::dot(f.normal, light_direction) > 0.0f ? kShadowed : kAway;
-        Batch& b = batches_[f.material][light];
-        b.counts.push_back(kIndicesPerFace);
-        b.offsets.push_back(reinterpret_cast<const void*>(std::size_t(f.first) * sizeof(std::uint32_t)));
+        Light light = kAway;
+        if (glm::dot(p.normal, view.light_direction) > 0.0f)
+            light = !shadow_reach_ || reach_.may_shade(p.corners, p.box - 1) ? kShadowed : kUnshadowed;
+        batches_[p.floor_top ? kFloor : kWalls][light].add(p.first);
     }
+}
+
+void RoomPass::draw(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables,
+                    const gl::PassState& target, RenderCounters* counters) {
+    sort_patches(view, shadow, tunables);
     gl::apply(target);
     glActiveTexture(GL_TEXTURE0 + kReliefUnit);
     glBindVertexArray(mesh_.vao.get());

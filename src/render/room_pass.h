@@ -12,6 +12,8 @@
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/render_tunables.h"
+#include "render/room_mesh.h"
 #include "scene/room.h"
 
 namespace tribbles {
@@ -20,38 +22,44 @@ struct RoomPassDesc {
     std::string shader_dir;
     const Room* room = nullptr;
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
+    bool shadow_reach = true; // render.room_shadow_reach: patches no shadow reaches skip the lookup
 };
+
+class ShadowPass;
 
 class RoomPass {
 public:
     bool init(const RoomPassDesc& desc, std::string* error);
-    // Main pass into `target`, drawn with it as it is. `light_direction`
-    // (unit, toward the light) sorts the faces by how they meet the light:
-    // those turned away are drawn without direct light and its shadow lookup.
-    void draw(const glm::vec3& light_direction, const gl::PassState& target, RenderCounters* counters);
+    // Main pass into `target`, drawn with it as it is. Each patch of the room
+    // is drawn by how it meets the light: turned away (no direct light, no
+    // shadow lookup), toward it where no caster's shadow in `shadow`'s map
+    // can reach (no lookup), or toward it with the lookup.
+    void draw(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables,
+              const gl::PassState& target, RenderCounters* counters);
     // Into the shadow map with the caster state `target`: the walls, depth only.
     void draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,
                     RenderCounters* counters) const;
 
 private:
     enum Material { kFloor, kWalls, kMaterialCount };
-    // How a face meets the light: room.frag's ROOM_LIGHT.
+    // How a patch meets the light: room.frag's ROOM_LIGHT.
     enum Light { kAway, kUnshadowed, kShadowed, kLightCount };
-    struct Face {
-        glm::vec3 normal;
-        Material material;
-        GLsizei first; // its kIndicesPerFace indices in mesh_
-    };
-    // One glMultiDrawElements: refilled each frame within the capacity for every face.
+    // One glMultiDrawElements: refilled each frame within the capacity for every patch.
     struct Batch {
         std::vector<GLsizei> counts;
         std::vector<const void*> offsets;
+        void add(std::uint32_t first); // a patch's indices, joined to the last run when they follow it
     };
+    // Fills batches_ for this frame's light and casters.
+    void sort_patches(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables);
 
+    bool shadow_reach_ = true;
     gl::Program programs_[kMaterialCount][kLightCount]; // room.frag, ROOM_FLOOR for the floor
     gl::Texture relief_[kMaterialCount];  // rgb: tangent-space normal, a: height
-    std::vector<Face> faces_;
+    std::vector<RoomMeshPatch> patches_;
     Batch batches_[kMaterialCount][kLightCount];
+    ShadowCasters casters_;               // boxes: the walls; spheres: refilled each frame
+    ShadowReach reach_;
     gl::Program depth_program_;
     gl::GpuMesh mesh_;
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
