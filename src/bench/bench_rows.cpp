@@ -126,6 +126,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "the shadow pass at the full shell count"},
         {"high, room first", RowGroup::Saving, Q::High, [](T& t) { t.render.cores_first = false; },
          "walls shaded before the cores hide them"},
+        {"high, room lookups everywhere", RowGroup::Saving, Q::High, [](T& t) { t.render.room_shadow_reach = false; },
+         "every room patch toward the light looks the shadow map up, also where no shadow reaches"},
         {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },
          "what shadows cost and give"},
         {"high, no fur", RowGroup::Saving, Q::High, [](T& t) { t.fur.enabled = false; },
