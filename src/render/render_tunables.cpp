@@ -45,8 +45,10 @@ const TunableTable<RenderTunables>& render_tunable_table() {
          "skip tribbles outside the view frustum"},
         {&T::cores_first,      "render.cores_first", 0, 1, {1, 1, 1},
          "draw the opaque cores before the room, so the walls behind them fail the depth test unshaded"},
-        // Exact: the test is conservative (render/room_shadow_reach.h).
-        {&T::room_shadow_reach, "render.room_shadow_reach", 0, 1, {1, 1, 1},
+        // Exact (the test is conservative, render/room_shadow_reach.h) but
+        // off: the patches' triangle edges cut 13% more 4x4 blocks of the
+        // room, which cost more than the taps skipped (docs/bench.md).
+        {&T::room_shadow_reach, "render.room_shadow_reach", 0, 1, {0, 0, 0},
          "draw the room's patches that no caster's shadow can reach without the shadow lookup (set at start-up; exact)"},
         // The reference's 128 faint shells need it: in 8 bits each blend
         // rounds their shares away (render/float_target.h).

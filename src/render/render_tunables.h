@@ -24,7 +24,7 @@ struct RenderTunables {
     bool cull = true;             // cull.enabled: skip tribbles outside the view frustum
     bool cores_first = true;      // render.cores_first: opaque cores before the room
     bool float_color = false;     // render.float_color: compose in float colour (render/float_target.h)
-    bool room_shadow_reach = true; // render.room_shadow_reach: room patches no shadow reaches skip the lookup
+    bool room_shadow_reach = false; // render.room_shadow_reach: room patches no shadow reaches skip the lookup
     bool overlay = true;          // overlay.enabled: in a window
     bool overlay_headless = false; // overlay.headless
 };

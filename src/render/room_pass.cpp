@@ -1,6 +1,7 @@
 #include "render/room_pass.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include <glm/gtc/type_ptr.hpp>
 
@@ -74,7 +75,9 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
     depth_matrix_ = gl::uniform(depth_program_, "u_caster_view_projection");
 
     const std::vector<Box> boxes = desc.room->boxes();
-    RoomMesh room = make_room_mesh(boxes, kUvPerMetre, kPatchMetres);
+    // Without the reach test a face is one patch: smaller triangles cost
+    // llvmpipe the 4x4 blocks their edges cut (+13% of the room's fragments).
+    RoomMesh room = make_room_mesh(boxes, kUvPerMetre, desc.shadow_reach ? kPatchMetres : INFINITY);
     wall_first_index_ = GLsizei(room.wall_first_index);
     patches_ = room.patches;
     for (auto& per_material : batches_)

@@ -22,7 +22,7 @@ struct RoomPassDesc {
     std::string shader_dir;
     const Room* room = nullptr;
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
-    bool shadow_reach = true; // render.room_shadow_reach: patches no shadow reaches skip the lookup
+    bool shadow_reach = false; // render.room_shadow_reach: patches no shadow reaches skip the lookup
 };
 
 class ShadowPass;
