@@ -11,9 +11,9 @@
 
 namespace tribbles {
 
-// Texture coordinates per metre: one relief_ tile per metre of floor.
+// Texture coordinates per metre: one relief tile per metre of floor.
 constexpr float kUvPerMetre = 1.0f;
-// Texels per relief_ period: 2 mm on the floor, enough for the bevels to stay
+// Texels per relief period: 2 mm on the floor, enough for the bevels to stay
 // crisp at the closest the camera gets.
 constexpr int kReliefSize = 512;
 constexpr GLint kReliefUnit = 0;
@@ -23,8 +23,9 @@ namespace {
 // The relief as bricks: two courses of one brick each, the second shifted by
 // half a brick (texels [0, size) of row r + size are row r's, moved by
 // size / 2), so wall coordinates run on across courses with nothing
-// staggered in the shader. Its mip levels are those of the tile staggered
-// likewise down to one texel per half brick.
+// staggered in the shader. Where the filter reaches over a course's edge it
+// reads the course above as the bricks lie (the single tile wrapped onto
+// itself).
 Image brick_courses(const Image& tile) {
     Image bricks(tile.width, 2 * tile.height);
     for (int y = 0; y < tile.height; ++y)

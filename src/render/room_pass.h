@@ -33,7 +33,8 @@ public:
     // Main pass into `target`, drawn with it as it is. Each patch of the room
     // is drawn by how it meets the light: turned away (no direct light, no
     // shadow lookup), toward it where no caster's shadow in `shadow`'s map
-    // can reach (no lookup), or toward it with the lookup.
+    // can reach (no lookup; only with render.room_shadow_reach, else a face
+    // is one patch), or toward it with the lookup.
     void draw(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables,
               const gl::PassState& target, RenderCounters* counters);
     // Into the shadow map with the caster state `target`: the walls, depth only.
