@@ -132,6 +132,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "every fur shadow shell drawn whole with its hair test: no solid coat, no rims"},
         {"high, room first", RowGroup::Saving, Q::High, [](T& t) { t.render.cores_first = false; },
          "walls shaded before the cores hide them"},
+        {"high, room shadow reach", RowGroup::Saving, Q::High, [](T& t) { t.render.room_shadow_reach = true; },
+         "the room in half-metre patches, those no shadow reaches drawn without the lookup (a saving not taken)"},
         {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },
          "what shadows cost and give"},
         {"high, no fur", RowGroup::Saving, Q::High, [](T& t) { t.fur.enabled = false; },

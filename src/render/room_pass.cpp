@@ -1,55 +1,145 @@
 #include "render/room_pass.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "material/sine_relief.h"
 #include "render/frame_uniforms.h"
+#include "render/shadow_pass.h"
 
 namespace tribbles {
 
-// Texture coordinates per metre: one relief_ tile per metre of floor.
+// Texture coordinates per metre: one relief tile per metre of floor.
 constexpr float kUvPerMetre = 1.0f;
-// Texels per relief_ period: 2 mm on the floor, enough for the bevels to stay
+// Texels per relief period: 2 mm on the floor, enough for the bevels to stay
 // crisp at the closest the camera gets.
 constexpr int kReliefSize = 512;
 constexpr GLint kReliefUnit = 0;
 
+namespace {
+
+// The relief as bricks: two courses of one brick each, the second shifted by
+// half a brick (texels [0, size) of row r + size are row r's, moved by
+// size / 2), so wall coordinates run on across courses with nothing
+// staggered in the shader. Where the filter reaches over a course's edge it
+// reads the course above as the bricks lie (the single tile wrapped onto
+// itself).
+Image brick_courses(const Image& tile) {
+    Image bricks(tile.width, 2 * tile.height);
+    for (int y = 0; y < tile.height; ++y)
+        for (int x = 0; x < tile.width; ++x) {
+            const std::uint8_t* p = tile.pixel(x, y);
+            std::copy(p, p + 4, bricks.pixel(x, y));
+            std::copy(p, p + 4, bricks.pixel((x + tile.width / 2) % tile.width, y + tile.height));
+        }
+    return bricks;
+}
+
+gl::Texture upload_relief(const Image& image, const char* label) {
+    gl::Texture t = gl::make_texture(GL_TEXTURE_2D, label);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
+                 image.rgba.data());
+    gl::finish_mipmapped_texture(GL_TEXTURE_2D, GL_REPEAT);
+    return t;
+}
+
+// Patches at most this long on a side: a tribble's shadow covers a dozen, a
+// wall's a strip along it; with 25 tribbles about 40% of the floor is out of
+// reach (1 m patches: 30%).
+constexpr float kPatchMetres = 0.5f;
+// A tribble's shadow casters (core and fur, bent and trembling) stay within
+// this many times its physics radius: core 0.70 and fur depth 0.34 of it,
+// plus the tips' bend (at most 1.2 fur depths) and tremble (at most 0.5).
+constexpr float kCasterRadius = 1.65f;
+
+} // namespace
+
 bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
-    program_ = gl::build_program({desc.shader_dir, "room", desc.receiver_defines}, error);
-    if (!program_) return false;
-    FrameUniforms::attach(program_);
-    glUseProgram(program_.get());
-    glUniform1i(gl::uniform(program_, "u_relief"), kReliefUnit);
+    for (int m = 0; m < kMaterialCount; ++m)
+        for (int light = 0; light < kLightCount; ++light) {
+            std::vector<std::string> defines = desc.receiver_defines;
+            if (m == kFloor) defines.push_back("ROOM_FLOOR 1");
+            defines.push_back("ROOM_LIGHT " + std::to_string(light));
+            gl::Program& p = programs_[m][light];
+            p = gl::build_program({desc.shader_dir, "room", defines}, error);
+            if (!p) return false;
+            FrameUniforms::attach(p);
+            glUseProgram(p.get());
+            glUniform1i(gl::uniform(p, "u_relief"), kReliefUnit);
+        }
     glUseProgram(0);
     depth_program_ = gl::build_program({desc.shader_dir, "shadow_room", {}}, error);
     if (!depth_program_) return false;
     depth_matrix_ = gl::uniform(depth_program_, "u_caster_view_projection");
 
-    MeshData data;
     const std::vector<Box> boxes = desc.room->boxes();
-    for (const Box& b : boxes) {
-        append_box(data, b, kUvPerMetre);
-        if (&b == &boxes.front()) wall_first_index_ = GLsizei(data.indices.size());
-    }
-    mesh_ = gl::upload_mesh(data, "room");
+    // Without the reach test a face is one patch: smaller triangles cost
+    // llvmpipe the 4x4 blocks their edges cut (+13% of the room's fragments).
+    RoomMesh room = make_room_mesh(boxes, kUvPerMetre, desc.shadow_reach ? kPatchMetres : INFINITY);
+    wall_first_index_ = GLsizei(room.wall_first_index);
+    patches_ = room.patches;
+    for (auto& per_material : batches_)
+        for (Batch& b : per_material) {
+            b.counts.reserve(patches_.size());
+            b.offsets.reserve(patches_.size());
+        }
+    casters_.boxes.assign(boxes.begin() + 1, boxes.end()); // the walls: the floor casts on nothing
+    shadow_reach_ = desc.shadow_reach;
+    mesh_ = gl::upload_mesh(room.mesh, "room");
 
-    const Image image = make_sine_relief_image(SineRelief{}, kReliefSize);
-    relief_ = gl::make_texture(GL_TEXTURE_2D, "room relief (sine normal map)");
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, image.width, image.height, 0, GL_RGBA, GL_UNSIGNED_BYTE,
-                 image.rgba.data());
-    gl::finish_mipmapped_texture(GL_TEXTURE_2D, GL_REPEAT);
+    const Image tile = make_sine_relief_image(SineRelief{}, kReliefSize);
+    relief_[kFloor] = upload_relief(tile, "room floor relief (sine normal map)");
+    relief_[kWalls] = upload_relief(brick_courses(tile), "room wall relief (two brick courses)");
     return true;
 }
 
-void RoomPass::draw(const gl::PassState& target, RenderCounters* counters) const {
+void RoomPass::Batch::add(std::uint32_t first) {
+    const auto* offset = reinterpret_cast<const void*>(std::size_t(first) * sizeof(std::uint32_t));
+    if (!counts.empty() && static_cast<const std::uint32_t*>(offsets.back()) + counts.back() == offset)
+        counts.back() += kIndicesPerPatch;
+    else
+        counts.push_back(kIndicesPerPatch), offsets.push_back(offset);
+}
+
+void RoomPass::sort_patches(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables) {
+    for (auto& per_material : batches_)
+        for (Batch& b : per_material) b.counts.clear(), b.offsets.clear();
+    casters_.light_direction = view.light_direction;
+    casters_.reach = shadow_filter_reach(shadow.light_view_projection(), shadow.map_size(), tunables.pcf,
+                                         tunables.normal_bias);
+    casters_.spheres.clear();
+    for (const BodyInstance& b : view.bodies) casters_.spheres.push_back({b.position, b.radius * kCasterRadius});
+    if (shadow_reach_) reach_.begin(casters_);
+    for (const RoomMeshPatch& p : patches_) {
+        // room.vert's facing is 0 exactly where this is not positive: no
+        // direct light whatever the shadow map says.
+        Light light = kAway;
+        if (glm::dot(p.normal, view.light_direction) > 0.0f)
+            light = !shadow_reach_ || reach_.may_shade(p.corners, p.box - 1) ? kShadowed : kUnshadowed;
+        batches_[p.floor_top ? kFloor : kWalls][light].add(p.first);
+    }
+}
+
+void RoomPass::draw(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables,
+                    const gl::PassState& target, RenderCounters* counters) {
+    sort_patches(view, shadow, tunables);
     gl::apply(target);
-    glUseProgram(program_.get());
     glActiveTexture(GL_TEXTURE0 + kReliefUnit);
-    glBindTexture(GL_TEXTURE_2D, relief_.get());
     glBindVertexArray(mesh_.vao.get());
-    glDrawElements(GL_TRIANGLES, mesh_.index_count, GL_UNSIGNED_INT, nullptr);
-    counters->draw_calls += 1;
+    for (int m = 0; m < kMaterialCount; ++m) {
+        glBindTexture(GL_TEXTURE_2D, relief_[m].get());
+        for (int light = 0; light < kLightCount; ++light) {
+            const Batch& b = batches_[m][light];
+            if (b.counts.empty()) continue;
+            glUseProgram(programs_[m][light].get());
+            glMultiDrawElements(GL_TRIANGLES, b.counts.data(), GL_UNSIGNED_INT, b.offsets.data(),
+                                GLsizei(b.counts.size()));
+            counters->draw_calls += 1;
+        }
+    }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
 }

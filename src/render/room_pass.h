@@ -1,5 +1,6 @@
 // Draws the room's floor and walls, normal-mapped with the sine relief
-// generated at start-up (material/sine_relief.h, mipmapped), lit per pixel
+// generated at start-up (material/sine_relief.h, mipmapped; the walls' copy
+// laid out as staggered bricks), one program per material, lit per pixel
 // under the shadow-mapped light; and draws the walls depth-only into the shadow map.
 #pragma once
 #include <string>
@@ -11,6 +12,8 @@
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/render_tunables.h"
+#include "render/room_mesh.h"
 #include "scene/room.h"
 
 namespace tribbles {
@@ -19,21 +22,47 @@ struct RoomPassDesc {
     std::string shader_dir;
     const Room* room = nullptr;
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
+    bool shadow_reach = false; // render.room_shadow_reach: patches no shadow reaches skip the lookup
 };
+
+class ShadowPass;
 
 class RoomPass {
 public:
     bool init(const RoomPassDesc& desc, std::string* error);
-    // Main pass into `target`, drawn with it as it is.
-    void draw(const gl::PassState& target, RenderCounters* counters) const;
+    // Main pass into `target`, drawn with it as it is. Each patch of the room
+    // is drawn by how it meets the light: turned away (no direct light, no
+    // shadow lookup), toward it where no caster's shadow in `shadow`'s map
+    // can reach (no lookup; only with render.room_shadow_reach, else a face
+    // is one patch), or toward it with the lookup.
+    void draw(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables,
+              const gl::PassState& target, RenderCounters* counters);
     // Into the shadow map with the caster state `target`: the walls, depth only.
     void draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,
                     RenderCounters* counters) const;
 
 private:
-    gl::Program program_, depth_program_;
+    enum Material { kFloor, kWalls, kMaterialCount };
+    // How a patch meets the light: room.frag's ROOM_LIGHT.
+    enum Light { kAway, kUnshadowed, kShadowed, kLightCount };
+    // One glMultiDrawElements: refilled each frame within the capacity for every patch.
+    struct Batch {
+        std::vector<GLsizei> counts;
+        std::vector<const void*> offsets;
+        void add(std::uint32_t first); // a patch's indices, joined to the last run when they follow it
+    };
+    // Fills batches_ for this frame's light and casters.
+    void sort_patches(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables);
+
+    bool shadow_reach_ = true;
+    gl::Program programs_[kMaterialCount][kLightCount]; // room.frag, ROOM_FLOOR for the floor
+    gl::Texture relief_[kMaterialCount];  // rgb: tangent-space normal, a: height
+    std::vector<RoomMeshPatch> patches_;
+    Batch batches_[kMaterialCount][kLightCount];
+    ShadowCasters casters_;               // boxes: the walls; spheres: refilled each frame
+    ShadowReach reach_;
+    gl::Program depth_program_;
     gl::GpuMesh mesh_;
-    gl::Texture relief_;              // rgb: tangent-space normal, a: height
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
     GLsizei wall_first_index_ = 0;    // the floor's indices come first; the walls cast
 };
