@@ -36,35 +36,64 @@ out vec4 o_color;
 
 const float kOpaque = 0.998; // past this the shells further in change nothing visible
 
+// FUR_MARCH_PIXEL_LIGHT: the samples' sums weighted by their shares of the
+// composite, lit once at their mean.
+struct MeanSample {
+    float h, t;
+    vec4 hair;
+    vec3 n, b;
+};
+
 // Where the ray o + t d (model space, radius 1) crosses the shell at height h:
-// t, the root direction n under the crossing and its bend b there. The shell
-// is n (core + depth h) + b(n) h^2 depth (fur_bend.glsl), and as the tremble
-// is tangential and the inward clamp radial, that is the surface at radius
+// t, and the crossing's point about the bend point. The shell is
+// n (core + depth h) + b(n) h^2 depth (fur_bend.glsl), and as the tremble is
+// tangential and the inward clamp radial, that is the surface at radius
 // core + depth h + clamp(n) h^2 depth about the point bend h^2 depth, each of
 // its points slid along it by the tremble. Its crossing: spheres about that
 // point, from the largest the clamp makes, at the radius under the last
-// crossing; then the root the tremble slid there, one fixed-point step.
-bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b) {
+// crossing.
+bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p) {
     float k = h * h * u_depth, r = u_core + u_depth * h;
     vec3 bend = v_bend_count.xyz;
     vec3 oc = o - bend * k;
     float radius = r + k * max(length(bend) - u_max_inward, 0.0);
     for (int j = 0; j < 2; ++j) {
         if (!sphere_near_hit(oc, d, radius, t)) return false;
-        n = normalize(oc + t * d);
+        vec3 n = normalize(oc + t * d);
         radius = r + k * max(-u_max_inward - dot(bend, n), 0.0);
     }
     if (!sphere_near_hit(oc, d, radius, t)) return false;
-    vec3 p = oc + t * d;
-    vec3 tremble = tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y);
-    n = normalize(p - tremble * k);
-    // fur_bend(n) with the tremble from the point above: the same to first order
-    b = bend + tremble;
-    b += n * max(-u_max_inward - dot(b, n), 0.0);
+    p = oc + t * d;
     return true;
 }
 
-#ifndef FUR_MARCH_EXACT
+// The tremble at crossing point p (fur_bend.glsl), in fur depths.
+vec3 tremble_at(vec3 p) { return tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y); }
+
+// The root direction n under crossing point p of height h, one fixed-point
+// step back along `tremble`, and its bend b there: fur_bend(n) with the
+// tremble from the point above, the same to first order.
+void shell_root(vec3 p, float h, vec3 tremble, out vec3 n, out vec3 b) {
+    n = normalize(p - tremble * (h * h * u_depth));
+    b = v_bend_count.xyz + tremble;
+    b += n * max(-u_max_inward - dot(b, n), 0.0);
+}
+
+// The crossing of height h: t, the root n under it and its bend b.
+bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b) {
+    vec3 p;
+    if (!shell_point(o, d, h, t, p)) return false;
+    shell_root(p, h, tremble_at(p), n, b);
+    return true;
+}
+
+// Lit once per pixel, the samples' mean is lit as a shell fragment there:
+// one light for one point, no smooth terms to interpolate.
+#if defined(FUR_MARCH_EXACT) || defined(FUR_MARCH_PIXEL_LIGHT)
+#define FUR_MARCH_LIT_AS_SHELL 1
+#endif
+
+#ifndef FUR_MARCH_LIT_AS_SHELL
 #include "fur_march_light.glsl"
 #else
 // A sample lit exactly as a shell fragment there (fur.frag, fur.vert).
@@ -94,34 +123,53 @@ void main() {
     float lod_scale = exp2(u_hair_lod_bias);
     float count = v_bend_count.w;
     int shells = int(count + 0.999); // shell_instances()
+    vec3 tremble; // FUR_MARCH_PIXEL_TREMBLE: the outermost crossing's for every sample
     {
         float t;
-        vec3 n, b;
+        vec3 n, b, p;
         float top = float(shells) / count;
-        if (!shell_crossing(o, d, top, t, n, b) || t > scene) discard; // outside the coat, or hidden
-#ifndef FUR_MARCH_EXACT
+        if (!shell_point(o, d, top, t, p) || t > scene) discard; // outside the coat, or hidden
+        tremble = tremble_at(p);
+        shell_root(p, top, tremble, n, b);
+#ifndef FUR_MARCH_LIT_AS_SHELL
         light_coat(o, d, scene, top, o + t * d, n, b);
 #endif
     }
     vec4 sum = vec4(0.0);
+    MeanSample mean = MeanSample(0.0, 0.0, vec4(0.0), vec3(0.0), vec3(0.0)); // FUR_MARCH_PIXEL_LIGHT
+    vec3 uvw = vec3(0.0);
     // Outer to inner is front to back: the shells are nested.
     for (int i = shells - 1; i >= 0; --i) {
         float h = float(i + 1) / count; // shell_height()
         float t;
-        vec3 n, b;
-        if (!shell_crossing(o, d, h, t, n, b)) break; // the ray passes outside: it misses those inside too
-        if (t > scene) break;                         // hidden, and so is every shell further in
+        vec3 n, b, p;
+        if (!shell_point(o, d, h, t, p)) break; // the ray passes outside: it misses those inside too
+        if (t > scene) break;                   // hidden, and so is every shell further in
+#ifndef FUR_MARCH_PIXEL_TREMBLE
+        tremble = tremble_at(p);
+#endif
+        shell_root(p, h, tremble, n, b);
         float r = u_core + u_depth * h;
         vec2 duv_x, duv_y;
-        vec3 uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
+        uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
         vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
         float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
         float a = hair_alpha(hair, h, v_exponent, fade);
+#ifdef FUR_MARCH_PIXEL_LIGHT
+        float w = (a < 1.0 / 255.0 ? 0.0 : a) * (1.0 - sum.a); // as the shells discard
+        sum.a += w;
+        mean = MeanSample(mean.h + w * h, mean.t + w * t, mean.hair + w * hair, mean.n + w * n, mean.b + w * b);
+#else
         if (a < 1.0 / 255.0) continue; // as the shells discard
         vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
         sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
+#endif
         if (sum.a > kOpaque) break;
     }
     if (sum.a < 1.0 / 255.0) discard;
+#ifdef FUR_MARCH_PIXEL_LIGHT
+    float w = 1.0 / sum.a; // the samples' weights are their shares of the composite
+    sum.rgb = sum.a * shade_sample(mean.hair * w, uvw, mean.h * w, o + (mean.t * w) * d, normalize(mean.n), mean.b * w);
+#endif
     o_color = vec4(sum.rgb / sum.a, sum.a);
 }

@@ -67,6 +67,14 @@ TunableTable<FurTunables> fur_tunable_table() {
         // 720p, high's fur pass 30% cheaper for 0.002 of fur-region SSIM.
         {&T::march,                "fur.march",              0,   2,   {1,    1,    0},
          "the coat as shells (0), or ray-marched through the same shells in one draw per tribble (1), lit per sample (2: exact, slow); shells with fins or a marched self-shadow"},
+        // The march's per-sample work, done once per pixel (docs/fur.md, Ray
+        // march): the hair's own light at the mean of the samples weighted
+        // by their shares of the composite, and the tremble of the outermost
+        // crossing for every sample.
+        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {1,    1,    0},
+         "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
+        {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {1,    1,    0},
+         "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
     };
 }
 

@@ -6,8 +6,12 @@ constexpr GLuint kHairUnit = 0;       // the hair layout, where render/fur_pass.
 constexpr GLuint kSceneDepthUnit = 1;
 } // namespace
 
-bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defines, bool exact, std::string* error) {
-    if (exact) defines.push_back("FUR_MARCH_EXACT 1");
+bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
+                    std::string* error) {
+    // Compiled in or out: llvmpipe runs both sides of a branch.
+    if (fur.march == 2) defines.push_back("FUR_MARCH_EXACT 1");
+    if (fur.march_pixel_light) defines.push_back("FUR_MARCH_PIXEL_LIGHT 1");
+    if (fur.march_pixel_tremble) defines.push_back("FUR_MARCH_PIXEL_TREMBLE 1");
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur march instances");

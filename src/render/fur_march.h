@@ -12,6 +12,7 @@
 
 #include "gfx/gl_handles.h"
 #include "gfx/pass_state.h"
+#include "fur/fur_tunables.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
 #include "render/instance_records.h"
@@ -20,9 +21,11 @@ namespace tribbles {
 
 class FurMarch {
 public:
-    // `defines`: the shells' lit program's; `exact` lights every sample as
-    // a shell fragment is lit (fur.march 2) instead of once per pixel.
-    bool init(const std::string& shader_dir, std::vector<std::string> defines, bool exact, std::string* error);
+    // `defines`: the shells' lit program's; `fur`: fur.march 2 lights every
+    // sample as a shell fragment is lit instead of once per pixel, and
+    // fur.march_pixel_* what else is done once per pixel.
+    bool init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
+              std::string* error);
     explicit operator bool() const { return bool(program_); }
     const gl::Program& program() const { return program_; }
     // `tribbles`: one record a tribble in draw order, its bend_height.w the

@@ -81,7 +81,7 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     // marched self-shadow reads a shell's screen derivatives, and fins are
     // drawn with the shells.
     const bool march = desc.tunables.march > 0 && desc.tunables.self_shadow <= 1 && !fins_;
-    if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables.march == 2, error)) return false;
+    if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables, error)) return false;
 
     std::vector<const gl::Program*> programs = {&program_, &depth_program_};
     if (fins_) programs.push_back(&fins_.program());
