@@ -112,6 +112,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
     for (Q q : {Q::High, Q::Low})
         rows.push_back({std::string(q == Q::High ? "high" : "low") + ", shells", RowGroup::Saving, q,
                         [](T& t) { t.fur.march = 0; }, "the coat as blended shells (fur.march=0): what the march saves"});
+    rows.push_back({"high, march lit per sample", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_pixel_light = false; },
+                    "the march's hair lit at every sample (fur.march_pixel_light=0): what lighting it once per pixel saves"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

@@ -69,11 +69,14 @@ TunableTable<FurTunables> fur_tunable_table() {
          "the coat as shells (0), or ray-marched through the same shells in one draw per tribble (1), lit per sample (2: exact, slow); shells with fins or a marched self-shadow"},
         // The march's per-sample work, done once per pixel (docs/fur.md, Ray
         // march): the hair's own light at the mean of the samples weighted
-        // by their shares of the composite, and the tremble of the outermost
-        // crossing for every sample.
-        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {1,    1,    0},
+        // by their shares of the composite (720p high: fur pass 10-25%
+        // cheaper, fur SSIM 0.9776 -> 0.9729; low keeps per sample: 0.9058 ->
+        // 0.9035 was too near its 0.90 for ~8%), and the tremble of the
+        // outermost crossing for every sample (~10%, off: on a beat it moves
+        // the near hairs' strands, a close-up's SSIM 0.91 against per sample).
+        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {0,    1,    0},
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
-        {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {1,    1,    0},
+        {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
     };
 }

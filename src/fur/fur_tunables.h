@@ -30,7 +30,7 @@ struct FurTunables {
     bool vertex_light = true;         // fur.vertex_light: the light smooth across a shell per vertex (0: per fragment)
     int march = 1;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
     bool march_pixel_light = true;    // fur.march_pixel_light: the march's hair lit once per pixel, at its samples' mean
-    bool march_pixel_tremble = true;  // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
+    bool march_pixel_tremble = false; // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

@@ -10,8 +10,8 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
                     std::string* error) {
     // Compiled in or out: llvmpipe runs both sides of a branch.
     if (fur.march == 2) defines.push_back("FUR_MARCH_EXACT 1");
-    if (fur.march_pixel_light) defines.push_back("FUR_MARCH_PIXEL_LIGHT 1");
-    if (fur.march_pixel_tremble) defines.push_back("FUR_MARCH_PIXEL_TREMBLE 1");
+    if (fur.march == 1 && fur.march_pixel_light) defines.push_back("FUR_MARCH_PIXEL_LIGHT 1");
+    if (fur.march == 1 && fur.march_pixel_tremble) defines.push_back("FUR_MARCH_PIXEL_TREMBLE 1");
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur march instances");

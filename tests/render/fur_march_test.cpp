@@ -62,9 +62,11 @@ FrameView crowd_scene(const RenderHarness& h) {
     return v;
 }
 
-Shot render(FrameView (*scene)(const RenderHarness&), const std::string& march, const std::string& scale) {
+// `extra`: one more setting.
+Shot render(FrameView (*scene)(const RenderHarness&), const std::string& march, const std::string& scale,
+            const char* extra = "fur.enabled=1") {
     const std::string m = "fur.march=" + march, s = "fur.scale=" + scale;
-    RenderHarness h(kWidth, kHeight, {m.c_str(), s.c_str(), "fur.scale_min_height=1"});
+    RenderHarness h(kWidth, kHeight, {m.c_str(), s.c_str(), "fur.scale_min_height=1", extra});
     EXPECT_TRUE(h.ok()) << h.error();
     if (!h.ok()) return {Image(kWidth, kHeight), none()};
     const Image image = h.render(scene(h));
@@ -100,8 +102,9 @@ TEST(FurMarch, LitPerSampleMatchesTheShells) {
 TEST(FurMarch, LitPerPixelStaysCloseToTheShells) {
     for (auto scene : {close_scene, crowd_scene}) {
         const RegionError e = against_shells(scene, scene == close_scene ? "close" : "crowd", "1", "1");
-        EXPECT_GE(e.ssim, scene == close_scene ? 0.95 : 0.975); // measured 0.9575, 0.981
-        EXPECT_GE(e.psnr, scene == close_scene ? 36.0 : 34.0);  // 39.0, 36.3 dB
+        // measured 0.944, 0.978 (0.9575, 0.981 with the hair lit per sample)
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.935 : 0.975);
+        EXPECT_GE(e.psnr, 34.0); // 34.5, 34.4 dB (39.0, 36.3)
     }
 }
 
@@ -113,14 +116,16 @@ TEST(FurMarch, MarchesIntoTheReducedTarget) {
 
 // The variants no preset draws today still build: lit per sample or per
 // pixel, with the benchmark's shadow term, the marched self-shadow
-// (reference), every shading term, and without shadows.
+// (reference), every shading term, without shadows, and with each of the
+// per-pixel savings.
 TEST(FurMarch, EveryVariantCompiles) {
     RenderHarness h(16, 16); // for its GL context
     ASSERT_TRUE(h.ok()) << h.error();
     const std::string dir = std::string(TRIBBLES_SOURCE_DIR) + "/shaders";
     const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
-        for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0"}) {
+        for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
+                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -128,4 +133,18 @@ TEST(FurMarch, EveryVariantCompiles) {
             std::string error;
             EXPECT_TRUE(gl::build_program({dir, "fur_march", defines}, &error)) << exact << " " << extra << ": " << error;
         }
+}
+
+// The hair's own light once per pixel at its samples' coverage-weighted mean
+// (fur.march_pixel_light, the presets') against the march lighting every
+// sample, on the close tribble on a beat and the crowd.
+TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const Shot once = render(scene, "1", "1"), each = render(scene, "1", "1", "fur.march_pixel_light=0");
+        const RegionError e = frame_error(each.image, once.image, each.fur, none()).fur;
+        std::printf("%s, lit once per pixel against per sample: fur-region SSIM %.4f, PSNR %.1f dB\n",
+                    scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.98 : 0.99); // measured 0.9864, 0.9926
+        EXPECT_GE(e.psnr, 35.0);                               // 36.6, 36.6 dB
+    }
 }
