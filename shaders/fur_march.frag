@@ -7,7 +7,10 @@
 // depth test hides shell fragments. FUR_MARCH_EXACT lights every sample
 // as a shell fragment (fur_shade, shadow lookup and all); otherwise one
 // shadow lookup and the smooth light terms at three heights serve the whole
-// pixel (fur_march_light.glsl) and each sample pays only for its hair.
+// pixel (fur_march_light.glsl) and each sample pays only for its hair;
+// FUR_MARCH_PIXEL_LIGHT lights the hair once, as a shell fragment at the
+// samples' coverage-weighted mean, and FUR_MARCH_PIXEL_TREMBLE takes the
+// outermost crossing's tremble for every sample.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
