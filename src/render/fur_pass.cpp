@@ -97,6 +97,13 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     const bool march = desc.tunables.march > 0 && desc.tunables.self_shadow <= 1 && !fins_;
     if (march && !march_.init(desc.shader_dir, lit_defines, desc.tunables, error)) return false;
 
+    set_constant_uniforms(layout);
+    return reduced_.init(desc.shader_dir, error); // also when fur.scale is 1: a panel may lower it
+}
+
+// The uniforms every program of the pass keeps for its lifetime.
+void FurPass::set_constant_uniforms(const HairLayout& layout) {
+    const FurPassDesc& desc = desc_;
     std::vector<const gl::Program*> programs = {&program_};
     const gl::Program* depth_programs[] = {&depth_program_, &depth_solid_program_, &rim_.program()};
     for (const gl::Program* p : depth_programs)
@@ -119,7 +126,6 @@ bool FurPass::init(const FurPassDesc& desc, std::string* error) {
     if (fins_) set_shading_uniforms(fins_.program(), layout);
     if (march_) set_shading_uniforms(march_.program(), layout);
     glUseProgram(0);
-    return reduced_.init(desc.shader_dir, error); // also when fur.scale is 1: a panel may lower it
 }
 
 void FurPass::set_shading_uniforms(const gl::Program& program, const HairLayout& layout) {

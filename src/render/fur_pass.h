@@ -99,6 +99,7 @@ private:
     // (fur.scale_sharpen), in every lit program.
     void set_hair_lod_bias(float scale);
     // Hair hue, rim strength and the coat's optical depth (fur.* look knobs).
+    void set_constant_uniforms(const HairLayout& layout);
     void set_shading_uniforms(const gl::Program& program, const HairLayout& layout);
 
     FurPassDesc desc_;
