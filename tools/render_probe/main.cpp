@@ -7,7 +7,8 @@
 // regions) against the first row; a row with render.scale < 1 is
 // drawn that much smaller and upsampled, as in a window ("--music PATH": the world moves
 // to that track, as the benchmark's does, so frame f is the benchmark's frame
-// f; "--from F": draw from frame F on; "--per-frame": each frame's
+// f; "--seconds S": the frames spread over the flight's first S seconds
+// (default 36; 1 is the headless run's first 60 frames at 60 fps); "--from F": draw from frame F on; "--per-frame": each frame's
 // fur-region SSIM; "--save DIR": every row's frames as DIR/row<k>_<f>.png). Not a benchmark of record:
 // tribbles --bench is (docs/bench.md).
 #include <cstdio>
@@ -119,6 +120,7 @@ void draw_row(Row& r, const FrameView& view, RenderCounters* counters) {
 
 struct Args {
     int width = 640, height = 360, frames = 6, first = 0;
+    double seconds = 36; // the span of the flight the frames are spread over
     std::string quality = "high", shaders = TRIBBLES_SHADER_DIR, music, save_dir;
     bool per_frame = false;
     std::vector<std::string> rows_sets;
@@ -137,6 +139,7 @@ Args parse_args(int argc, char** argv) {
         if (a == "--size") std::sscanf(v.c_str(), "%dx%d", &r.width, &r.height);
         else if (a == "--frames") r.frames = std::atoi(v.c_str());
         else if (a == "--from") r.first = std::atoi(v.c_str());
+        else if (a == "--seconds") r.seconds = std::atof(v.c_str());
         else if (a == "--quality") r.quality = v;
         else if (a == "--row") r.rows_sets.push_back(v);
         else if (a == "--music") r.music = v;
@@ -169,7 +172,7 @@ int main(int argc, char** argv) {
     Tunables setup = Settings().values();
     setup.physics.max_steps = 100;
     if (!world.init(setup, &error)) return std::fprintf(stderr, "%s\n", error.c_str()), 1;
-    const double dt = 36.0 / frames;
+    const double dt = args.seconds / frames;
     PixelMask covered{width, height, {}};
     FrameView view;
     const InputFrame no_input;
