@@ -20,8 +20,6 @@ bool AutoHost::set_on(bool on) {
     return apply_level();
 }
 
-float AutoHost::scale() const { return settings_->values().auto_quality.scale; }
-
 // Puts `level_value` (0: the preset's) into a knob not pinned by --set or
 // the panel. True when the value changed.
 static bool set_level_knob(Settings* settings, const Settings::Entry& e, float level_value, Quality preset) {
@@ -50,24 +48,11 @@ bool AutoHost::apply_level() {
 }
 
 void AutoHost::draw(Renderer& renderer, FrameView& view, RenderCounters* counters) {
-    const int width = view.width, height = view.height;
-    int w = width, h = height;
-    scaled_size(width, height, scale(), &w, &h);
-    if (w == width && h == height) {
-        renderer.draw(view, counters);
-        return;
-    }
-    const bool overlay = view.overlay.visible;
-    target_.begin(w, h);
-    view.width = w;
-    view.height = h;
-    view.overlay.visible = false;
-    renderer.draw(view, counters);
-    view.width = width;
-    view.height = height;
-    view.overlay.visible = overlay;
-    target_.resolve(width, height);
-    renderer.draw_overlay(view, counters);
+    // Auto's levels are its own scales; without it render.scale keeps the
+    // scene at render.scale_min_height lines or more.
+    const AutoTunables& t = settings_->values().auto_quality;
+    drawn_scale_ = on() ? t.scale : scene_scale(view.height, t.scale, t.scale_min_height);
+    if (draw_scene_scaled(renderer, target_, view, drawn_scale_, counters)) renderer.draw_overlay(view, counters);
 }
 
 bool AutoHost::add_frame(double frame_ms, double dt_s, const gl::GpuFrameResult& gpu) {
@@ -83,11 +68,11 @@ bool AutoHost::add_frame(double frame_ms, double dt_s, const gl::GpuFrameResult&
 void AutoHost::fill_overlay(OverlayView* o) const {
     o->auto_quality = on();
     o->preset = quality_name(settings_->quality());
-    o->render_scale = scale();
+    o->render_scale = drawn_scale_;
 }
 
 void AutoHost::write_stats(JsonWriter& j) const {
-    j.value("enabled", on()).value("scale", double(scale())).value("preset", quality_name(settings_->quality()));
+    j.value("enabled", on()).value("scale", double(drawn_scale_)).value("preset", quality_name(settings_->quality()));
     if (!controller_) return;
     const AutoQuality::Report& r = controller_->report();
     j.value("cost", headless_ ? "fragments" : "wall_clock")

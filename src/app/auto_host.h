@@ -16,7 +16,7 @@
 #include "gfx/gpu_counters.h"
 #include "render/frame_view.h"
 #include "render/renderer.h"
-#include "render/scaled_target.h"
+#include "render/scaled_scene.h"
 
 namespace tribbles {
 
@@ -30,7 +30,8 @@ public:
     // panel set stays). True when the settings changed (rebuild the renderer).
     bool set_on(bool on);
 
-    // Draws the frame's scene (and overlay) at the current scale.
+    // Draws the frame's scene (and overlay) at the current scale (without
+    // auto, raised to keep render.scale_min_height lines).
     void draw(Renderer& renderer, FrameView& view, RenderCounters* counters);
     // After the frame: true when a knob read at the renderer's build changed
     // (the preset, or the fur's meshes below half scale): rebuild it.
@@ -41,7 +42,6 @@ public:
     void write_stats(JsonWriter& j) const;
 
 private:
-    float scale() const;
     bool apply_level(); // the controller's level into the settings
 
     Settings* settings_ = nullptr;
@@ -50,6 +50,7 @@ private:
     std::optional<AutoQuality> controller_;
     AutoLevel start_{Quality::High, 1.0f};
     ScaledTarget target_;
+    float drawn_scale_ = 1; // the last frame's (render.scale_min_height may have raised it)
 };
 
 } // namespace tribbles

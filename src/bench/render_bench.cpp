@@ -10,6 +10,7 @@
 #include "bench/perceptual.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
+#include "render/scaled_scene.h"
 
 namespace tribbles {
 namespace {
@@ -18,6 +19,7 @@ namespace {
 struct Contestant {
     Tunables tunables, preset;                  // the row's, and its preset's
     Renderer renderer;
+    ScaledTarget scaled;                        // the scene at the row's render.scale
     Image image;
     bool overlay = false;                       // shows the overlay (pass timing only)
     std::vector<double> ms, gpu_ms, fragments;
@@ -58,7 +60,9 @@ void draw_timed(Contestant& c, FrameView& view, Platform& platform, bool read_ba
     view.overlay.visible = c.overlay;
     RenderCounters counters;
     const auto t0 = std::chrono::steady_clock::now();
-    c.renderer.draw(view, &counters);
+    const AutoTunables& a = c.tunables.auto_quality; // low draws its scene smaller, as the app does
+    if (draw_scene_scaled(c.renderer, c.scaled, view, scene_scale(view.height, a.scale, a.scale_min_height), &counters))
+        c.renderer.draw_overlay(view, &counters);
     glFinish();
     c.ms.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
     view.overlay.visible = false;

@@ -57,7 +57,10 @@ TunableTable<FurTunables> fur_tunable_table() {
         // they give (docs/fur.md, Fins).
         {&T::fins,                 "fur.fins",               0,   2,   {0,    0,    0},
          "fins at silhouettes (Lengyel et al. 2001): side views of the hair on the edges there, this opaque (0: none)"},
-        {&T::scale,                "fur.scale",              0.25, 1,  {0.5,  1,    1},
+        // Low 1: it draws the whole scene smaller instead (render.scale 0.6);
+        // at 720p its fur alone at half resolution and composited cost more
+        // (the composite's full-size pass) for the same error (docs/auto.md).
+        {&T::scale,                "fur.scale",              0.25, 1,  {1,    1,    1},
          "shells drawn at this share of the frame's resolution, composited with a depth-aware upsample (1: full)"},
         {&T::scale_min_height,     "fur.scale_min_height",   1,   4320, {360, 360,  360},
          "with fur.scale < 1: the shells' target is never shorter than this (or the frame): small frames keep full resolution"},
@@ -81,11 +84,11 @@ TunableTable<FurTunables> fur_tunable_table() {
         // The march's per-sample work, done once per pixel (docs/fur.md, Ray
         // march): the hair's own light at the mean of the samples weighted
         // by their shares of the composite (720p high: fur pass 10-25%
-        // cheaper, fur SSIM 0.9776 -> 0.9729; low keeps per sample: 0.9058 ->
-        // 0.9035 was too near its 0.90 for ~8%), and the tremble of the
+        // cheaper, fur SSIM 0.9776 -> 0.9729; low at its 0.6 render scale:
+        // frame 79 -> 71 ms, fur SSIM 0.9082 -> 0.9052), and the tremble of the
         // outermost crossing for every sample (~10%, off: on a beat it moves
         // the near hairs' strands, a close-up's SSIM 0.91 against per sample).
-        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {0,    1,    0},
+        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {1,    1,    0},
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},

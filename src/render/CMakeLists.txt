@@ -18,6 +18,7 @@ add_library(tribbles_render STATIC
   overlay_layout.cpp
   overlay_pass.cpp
   scaled_target.cpp
+  scaled_scene.cpp
   shadow_pass.cpp
   light_marker_pass.cpp
   sky_pass.cpp)

@@ -177,6 +177,18 @@ add_test(NAME golden.auto_headless_stats COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${T
   "-DEXPECT=quality=^auto$;auto.cost=^fragments$;auto.downs>0;auto.scale<1;auto.preset=^low$;shadow.size=^512$;shadow.map_size<200;gl_errors=^0$"
   -P ${GOLDEN_DIR}/check_stats.cmake)
 set_tests_properties(golden.auto_headless_stats PROPERTIES LABELS golden)
+# Low draws its scene at render.scale 0.6 in a 720p view (auto off: the
+# stats' auto.scale is the scale drawn), and at full size where that would
+# be under render.scale_min_height (quality_low's 320x180 frame above).
+add_test(NAME golden.low_scene_scale COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--quality;low;--size;1280x720;--frames;2" -DOUT=${GOLDEN_OUT}/low_720.json
+  "-DEXPECT=auto.enabled=^(false|OFF)$;auto.scale>0.59;auto.scale<0.61;auto.preset=^low$;gl_errors=^0$"
+  -P ${GOLDEN_DIR}/check_stats.cmake)
+add_test(NAME golden.low_small_scene_full_size COMMAND ${CMAKE_COMMAND} -DTRIBBLES=${TRIBBLES_EXE}
+  "-DARGS=--quality;low;--size;320x180;--frames;2" -DOUT=${GOLDEN_OUT}/low_180.json
+  "-DEXPECT=auto.scale>0.99;auto.preset=^low$;gl_errors=^0$"
+  -P ${GOLDEN_DIR}/check_stats.cmake)
+set_tests_properties(golden.low_scene_scale golden.low_small_scene_full_size PROPERTIES LABELS golden)
 
 # Follow with many, one and no tribbles: runs clean, the eye ends in the room.
 foreach(count 24 1 0)

@@ -27,6 +27,17 @@ int walk_to_the_bottom(AutoHost& host, Settings& s) {
     return frames;
 }
 
+// Without auto the scene keeps render.scale_min_height lines: low's 0.6
+// draws a 720p view at 432 lines, a 540p one at 360, a 360p one whole.
+TEST(SceneScale, KeepsTheMinimumHeightWithoutAuto) {
+    EXPECT_FLOAT_EQ(scene_scale(720, 0.6f, 360), 0.6f);
+    EXPECT_FLOAT_EQ(scene_scale(540, 0.6f, 360), 360.0f / 540.0f);
+    EXPECT_FLOAT_EQ(scene_scale(360, 0.6f, 360), 1.0f);
+    EXPECT_FLOAT_EQ(scene_scale(180, 0.6f, 360), 1.0f);
+    EXPECT_FLOAT_EQ(scene_scale(180, 0.5f, 1), 0.5f);
+    EXPECT_FLOAT_EQ(scene_scale(720, 1.0f, 1), 1.0f);
+}
+
 TEST(AutoHost, TheRungsBelowHalfScaleReachTheShadowAndFurSettings) {
     Settings s;
     AutoHost host;

@@ -27,7 +27,7 @@
 #include "demo/tunables.h"
 #include "platform/platform.h"
 #include "render/renderer.h"
-#include "render/scaled_target.h"
+#include "render/scaled_scene.h"
 
 using namespace tribbles;
 
@@ -36,7 +36,7 @@ namespace {
 struct Row {
     std::string sets;
     Renderer renderer;
-    float scale = 1;     // render.scale: drawn at this share of the size, upsampled as the app does
+    AutoTunables scaling; // render.scale (and its min height): drawn that much smaller, upsampled as the app does
     ScaledTarget target; // for scale < 1
     Image image;
     std::vector<double> cpu, shadow, opaque, fur, fragments, psnr, fur_ssim, shadow_ssim;
@@ -75,7 +75,7 @@ int add_row(const std::string& sets, const std::string& quality, const std::stri
     row.sets = sets;
     RendererDesc rd = renderer_desc(s.values(), dir, room);
     rd.wait_for_counters = true;
-    row.scale = s.values().auto_quality.scale;
+    row.scaling = s.values().auto_quality;
     rd.mark_coverage = rows->size() == 1; // the first row marks the fur region
     if (!row.renderer.init(rd, error)) return 1;
     row.renderer.set_pass_timing(true);
@@ -105,17 +105,9 @@ void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
 }
 
 // The row's frame, at its render.scale upsampled to the view's size (the
-// app's AutoHost::draw without the overlay).
-void draw_row(Row& r, const FrameView& view, RenderCounters* counters) {
-    int w = view.width, h = view.height;
-    scaled_size(view.width, view.height, r.scale, &w, &h);
-    if (w == view.width && h == view.height) return r.renderer.draw(view, counters);
-    FrameView scaled = view;
-    scaled.width = w;
-    scaled.height = h;
-    r.target.begin(w, h);
-    r.renderer.draw(scaled, counters);
-    r.target.resolve(view.width, view.height);
+// app's AutoHost::draw without the overlay, auto off).
+void draw_row(Row& r, FrameView view, RenderCounters* counters) {
+    draw_scene_scaled(r.renderer, r.target, view, scene_scale(view.height, r.scaling.scale, r.scaling.scale_min_height), counters);
 }
 
 struct Args {

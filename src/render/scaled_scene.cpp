@@ -1,0 +1,34 @@
+#include "render/scaled_scene.h"
+
+#include <algorithm>
+
+namespace tribbles {
+
+float scene_scale(int height, float scale, int min_height) {
+    if (!(scale < 1) || height <= min_height) return 1.0f;
+    return std::max(scale, float(min_height) / float(height));
+}
+
+bool draw_scene_scaled(Renderer& renderer, ScaledTarget& target, FrameView& view, float scale,
+                       RenderCounters* counters) {
+    const int width = view.width, height = view.height;
+    int w = width, h = height;
+    scaled_size(width, height, scale, &w, &h);
+    if (w == width && h == height) {
+        renderer.draw(view, counters);
+        return false;
+    }
+    const bool overlay = view.overlay.visible;
+    target.begin(w, h);
+    view.width = w;
+    view.height = h;
+    view.overlay.visible = false;
+    renderer.draw(view, counters);
+    view.width = width;
+    view.height = height;
+    view.overlay.visible = overlay;
+    target.resolve(width, height);
+    return true;
+}
+
+} // namespace tribbles
