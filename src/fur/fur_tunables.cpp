@@ -8,8 +8,9 @@ TunableTable<FurTunables> fur_tunable_table() {
         // member                  name                      min  max   low   med   ref
         {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
-        // low 12: drawn at half resolution at 720p (fur.scale), its 8 shells
-        // scored 0.88 against the reference there, 12 shells 0.906.
+        // low 12: drawn at half resolution at 720p (then fur.scale, now
+        // render.scale), its 8 shells scored 0.88 against the reference there,
+        // 12 shells 0.906.
         {&T::shells,               "fur.shells",             1,   128, {12,   16,   128},
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {&T::lod,                  "fur.lod",                0,   1,   {1,    1,    0},
@@ -19,7 +20,9 @@ TunableTable<FurTunables> fur_tunable_table() {
         // more than shells per pixel.
         {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {8,    8,    3},
+        // Low 10: at its 0.6 render scale at 720p fur SSIM 0.9052 -> 0.9070
+        // for 0.5% of the yardstick frames (docs/auto.md, Low's render scale).
+        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {10,   8,    3},
          "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
         {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
@@ -66,8 +69,9 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.scale < 1: the shells' target is never shorter than this (or the frame): small frames keep full resolution"},
         {&T::shadow_pcf,           "fur.shadow_pcf",         0,   7,   {0,    0,    0},
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
-        // low 0.5: its half-resolution coat at 720p scores 0.913 against the
-        // reference (0: 0.906, 0.25: 0.911, 0.75: 0.913), at no cost.
+        // low 0.5: with fur.scale 0.5 (low's until it drew its whole scene
+        // smaller) the coat at 720p scored 0.913 against the reference (0:
+        // 0.906, 0.25: 0.911, 0.75: 0.913), at no cost.
         {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0.5,  1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
