@@ -33,13 +33,18 @@ void append_frame_cost_rows(std::vector<BenchRowSpec>* rows) {
                              t.fur.mesh_error_px = px;
                          },
                          "high with this shell silhouette error (fur.mesh_error_px)"});
-    // Fur at reduced resolution (render/fur_target.h): low draws its shells
-    // at half the frame's size; high's hair detail needs the full size.
-    rows->push_back({"low, fur at full resolution", RowGroup::Saving, Quality::Low, [](T& t) { t.fur.scale = 1; },
-                     "low's shells at the frame's resolution (fur.scale 1)"});
-    rows->push_back({"low, hair mip of its reduced pixels", RowGroup::Saving, Quality::Low,
-                     [](T& t) { t.fur.scale_sharpen = 0; },
-                     "low's half-resolution coat reading the hair texture as coarse as its pixels (fur.scale_sharpen 0)"});
+    // Low draws its whole scene at render.scale 0.6 (docs/auto.md): what
+    // that buys against its scene whole with the fur alone at half size (its
+    // way before), and what its march's light once per pixel buys.
+    rows->push_back({"low, scene at full size", RowGroup::Saving, Quality::Low,
+                     [](T& t) {
+                         t.auto_quality.scale = 1;
+                         t.fur.scale = 0.5f;
+                     },
+                     "low's scene at the view's size, its shells alone at half (render.scale 1, fur.scale 0.5)"});
+    rows->push_back({"low, march lit per sample", RowGroup::Saving, Quality::Low,
+                     [](T& t) { t.fur.march_pixel_light = false; },
+                     "low's march lighting every sample (fur.march_pixel_light 0)"});
     for (float scale : {0.5f, 0.71f})
         rows->push_back({"high, fur at " + std::to_string(scale).substr(0, 4) + " scale", RowGroup::Sweep,
                          Quality::High, [scale](T& t) { t.fur.scale = scale; },
