@@ -30,12 +30,17 @@ int walk_to_the_bottom(AutoHost& host, Settings& s) {
 // Without auto the scene keeps render.scale_min_height lines: low's 0.6
 // draws a 720p view at 432 lines, a 540p one at 360, a 360p one whole.
 TEST(SceneScale, KeepsTheMinimumHeightWithoutAuto) {
-    EXPECT_FLOAT_EQ(scene_scale(720, 0.6f, 360), 0.6f);
-    EXPECT_FLOAT_EQ(scene_scale(540, 0.6f, 360), 360.0f / 540.0f);
-    EXPECT_FLOAT_EQ(scene_scale(360, 0.6f, 360), 1.0f);
-    EXPECT_FLOAT_EQ(scene_scale(180, 0.6f, 360), 1.0f);
-    EXPECT_FLOAT_EQ(scene_scale(180, 0.5f, 1), 0.5f);
-    EXPECT_FLOAT_EQ(scene_scale(720, 1.0f, 1), 1.0f);
+    struct Case {
+        int height;
+        float scale;
+        int min_height, lines; // the scene's lines drawn
+    };
+    for (const Case c : {Case{720, 0.6f, 360, 432}, Case{540, 0.6f, 360, 360}, Case{360, 0.6f, 360, 360},
+                         Case{180, 0.6f, 360, 180}, Case{180, 0.5f, 1, 90}, Case{720, 1.0f, 1, 720}}) {
+        const float s = scene_scale(c.height, c.scale, c.min_height);
+        EXPECT_LE(s, 1.0f);
+        EXPECT_NEAR(s * float(c.height), float(c.lines), 0.01f) << c.height << " at " << c.scale;
+    }
 }
 
 TEST(AutoHost, TheRungsBelowHalfScaleReachTheShadowAndFurSettings) {
