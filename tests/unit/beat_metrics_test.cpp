@@ -190,6 +190,25 @@ TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
+TEST(TempoPath, NoBeatIsPutOnTheFilesEndForABeatAfterIt) {
+    // 120 BPM, an onset of 3 on every beat up to 20 s and one of 2 between
+    // the beats at 20.35 s (a note on the beat's last sixteenth), the file
+    // cut at 20.45 s, just before the next beat. The path ends within half
+    // a beat of the last onset; clamped to the file, its last beat landed
+    // on the last frame (20.43 s, for the beat at 20.5 that the file does
+    // not hold). Run on past the end, that beat falls after the cut and is
+    // dropped.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 40);
+    std::vector<float> onsets(std::size_t(20.45 * rate), 0.0f);
+    for (double t : beats) put(onsets, t, rate, 3.0f);
+    put(onsets, 20.35, rate, 2.0f);
+    const std::vector<double> found = tracked_seconds(onsets, 0.5 * rate, rate);
+    ASSERT_FALSE(found.empty());
+    EXPECT_NEAR(found.back(), 20.0, 0.03);
+    EXPECT_EQ(score_beats(found, beats).f, 1.0);
+}
+
 TEST(TempoPath, AnEvenPulseIsNotGroupedInThrees) {
     // Equal clicks at 375 BPM for a minute: two of them (187.5) or four
     // (93.75) make a beat; three (125, nearest the tempo prior) do not.

@@ -163,12 +163,18 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, double t
     for (float p : periods) longest = std::max(longest, double(p));
     std::vector<double> log_d(std::size_t(std::ceil(2 * longest)) + 1, 0.0);
     for (std::size_t d = 1; d < log_d.size(); ++d) log_d[d] = std::log(double(d));
-    std::vector<double> score(std::size_t(n), 0.0);
-    std::vector<int> back(std::size_t(n), -1);
+    // The path runs on past the file's end, over frames with no onsets, up
+    // to half a beat after the last onset: a beat that belongs after the
+    // cut is placed there, and dropped, rather than pulled onto the last
+    // frame (where a file cut just before a beat had one for nothing).
     const int start = std::max(0, first - int(period / 2));
-    const int stop = std::min(n - 1, last + int(period / 2));
+    const int stop = last + int(period / 2);
+    std::vector<double> score(std::size_t(stop + 1), 0.0);
+    std::vector<int> back(std::size_t(stop + 1), -1);
+    const std::vector<float>& on = scored ? *scored : o;
     for (int i = start; i <= stop; ++i) {
-        const double p = periods.empty() ? period : double(periods[std::size_t(i)]), log_p = std::log(p);
+        const int k = std::min(i, n - 1);
+        const double p = periods.empty() ? period : double(periods[std::size_t(k)]), log_p = std::log(p);
         const int lo = std::max(1, int(std::floor(p / 2))), hi = int(std::ceil(2 * p));
         double best = 0; // a path may start at any frame
         int arg = -1;
@@ -177,14 +183,15 @@ std::vector<double> dp_path(const std::vector<float>& o, double period, double t
             const double v = score[std::size_t(i - d)] - tightness * x * x;
             if (v > best) best = v, arg = i - d;
         }
-        score[std::size_t(i)] = (scored ? *scored : o)[std::size_t(i)] + best;
+        score[std::size_t(i)] = (i < n ? on[std::size_t(i)] : 0.0f) + best;
         back[std::size_t(i)] = arg;
     }
     // The path ends on the best-scoring frame within half a beat of the last onset.
     int end = stop;
     for (int i = std::max(start, last - int(period / 2)); i <= stop; ++i)
         if (score[std::size_t(i)] > score[std::size_t(end)]) end = i;
-    for (int i = end; i >= 0; i = back[std::size_t(i)]) beats.push_back(i);
+    for (int i = end; i >= 0; i = back[std::size_t(i)])
+        if (i < n) beats.push_back(i);
     std::reverse(beats.begin(), beats.end());
     return beats;
 }
