@@ -152,6 +152,48 @@ TEST(TempoPath, BeatsGoWhereMostBeatsAreNotASixteenthOff) {
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
+TEST(TempoPath, BeatsComeOffASwungOffBeat) {
+    // 120 BPM with triplet swing: a bass note of 2.5 on every swung
+    // off-beat (two thirds into the beat) throughout, alone for the first
+    // 12 s, and from there a drum hit of 3 on every beat. The path starts
+    // on the bass and holds it (F 0); on the beat the onsets are stronger,
+    // but a quarter beat from the path is a twelfth of a beat (42 ms) short
+    // of it. The quarter-beat moves are judged by the strongest onset in
+    // each sixteenth's slot and go where it lies (quarter_phase): F 1.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> onsets = silent_minute(rate);
+    for (double t : beats) {
+        put(onsets, t + 2.0 / 3.0 * 0.5, rate, 2.5f);
+        if (t >= 12) put(onsets, t, rate, 3.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
+TEST(TempoPath, TheBackbeatIsFoundBehindASwungOffBeat) {
+    // 120 BPM with triplet swing: a bass note of 3 on every swung off-beat
+    // (two thirds into the beat), a kick of 2 on beats 1 and 3 and a snare
+    // of 2 on beats 2 and 4. The path sits on the bass, and a quarter beat
+    // later is weaker, so it stays; half a beat from it is a sixth of a
+    // beat (83 ms) past the drums, where no backbeat shows (F 0). The
+    // off-beat tried for the backbeat lies where the onsets within a sixth
+    // of a beat of half a beat are (off_beat): there the snare marks 2 and 4.
+    const double rate = 86.13;
+    const std::vector<double> beats = grid(0.5, 0.5, 118);
+    std::vector<float> all = silent_minute(rate), snare = all, low = all, level(all.size(), -20.0f);
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        put(all, beats[k] + 2.0 / 3.0 * 0.5, rate, 3.0f);
+        put(low, beats[k] + 2.0 / 3.0 * 0.5, rate, 3.0f);
+        put(all, beats[k], rate, 2.0f);
+        put(k % 2 ? snare : low, beats[k], rate, 4.0f);
+    }
+    const Meter m = estimate_meter(OnsetSet{&all, &snare, &low, &level, rate});
+    EXPECT_GT(m.backbeat, 0);
+    std::vector<double> found;
+    for (double f : track_beats(all, m.period, m.phase, rate)) found.push_back(f / rate);
+    EXPECT_GE(score_beats(found, beats).f, 0.97) << m.bpm << " BPM, phase " << m.phase;
+}
+
 TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
     // 120 BPM: an onset of 2 on every beat, 1 on the off-beat and one a
     // sixteenth late, of 1 for 30 s, then 2.5 (a bass line on the second

@@ -340,19 +340,55 @@ std::vector<double> follow_where_lost(const std::vector<float>& scored, const st
     return out;
 }
 
-// The quarter of a beat (0, 1/4 or 3/4) by which moving the path puts its
-// typical beat on the strongest onsets (compressed: `scored`). The path sums
-// the onsets it meets, so a few loud syncopations a sixteenth before or
-// after the beat can hold it there though most beats are weaker there: the
-// median says where most beats are. Half a beat is not tried here: on and
-// off the beat both carry the eighth-note pulse, and the backbeat decides.
+// The strongest onset within `reach` frames of each beat: the median of
+// those peaks, and the median of where they lie against the beats (frames).
+std::pair<double, double> slot_peaks(const std::vector<float>& x, const std::vector<double>& beats, int reach) {
+    std::vector<float> peaks;
+    std::vector<double> offsets;
+    for (double b : beats) {
+        const int c = int(std::lround(b));
+        int arg = -1;
+        for (int i = std::max(0, c - reach); i <= c + reach && i < int(x.size()); ++i)
+            if (arg < 0 || x[std::size_t(i)] > x[std::size_t(arg)]) arg = i;
+        if (arg < 0) continue;
+        peaks.push_back(x[std::size_t(arg)]);
+        offsets.push_back(arg - b);
+    }
+    if (peaks.empty()) return {0, 0};
+    const std::size_t mid = peaks.size() / 2;
+    std::nth_element(peaks.begin(), peaks.begin() + std::ptrdiff_t(mid), peaks.end());
+    std::nth_element(offsets.begin(), offsets.begin() + std::ptrdiff_t(mid), offsets.end());
+    return {peaks[mid], offsets[mid]};
+}
+
+// The fraction of a beat (0, or near 1/4 or 3/4) by which moving the path
+// puts its typical beat on the strongest onsets (compressed: `scored`). The
+// path sums the onsets it meets, so a few loud syncopations a sixteenth
+// before or after the beat can hold it there though most beats are weaker
+// there: the median says where most beats are. Each candidate is judged by
+// the strongest onset in its sixteenth slot, and a move goes to where those
+// onsets lie: swing puts the off-beat eighth a sixth of a beat late, and a
+// path held there by an off-beat bass has the beat a third of a beat later,
+// not a quarter. Half a beat is not tried here: on and off the beat both
+// carry the eighth-note pulse, and the backbeat decides.
 double quarter_phase(const std::vector<float>& scored, const std::vector<double>& path, double period) {
-    double best = 0, best_median = median_peak(scored, path);
+    const int reach = std::max(1, int(period / 8)); // a sixteenth's slot
+    double best = 0, best_median = slot_peaks(scored, path, reach).first;
     for (double fraction : {0.25, 0.75}) {
-        const double m = median_peak(scored, shift_beats(path, period, fraction));
-        if (m > best_median) best = fraction, best_median = m;
+        const auto [m, offset] = slot_peaks(scored, shift_beats(path, period, fraction), reach);
+        if (m > best_median) best = fraction + offset / period, best_median = m;
     }
     return best;
+}
+
+// Where the other eighth of the beat lies after the path, as a fraction of
+// a beat: half a beat, moved to where the strongest onsets within a sixth
+// of a beat of it lie. Triplet swing puts the off-beat a sixth of a beat
+// late, so from a path held on a swung off-beat the beat comes a sixth of
+// a beat before half a beat on.
+double off_beat(const std::vector<float>& scored, const std::vector<double>& path, double period) {
+    const double offset = slot_peaks(scored, shift_beats(path, period, 0.5), std::max(1, int(period / 6))).second;
+    return 0.5 + offset / period;
 }
 
 // Backbeat of one bar (4 beats from `first`): how far the weaker of the two
@@ -450,7 +486,7 @@ std::vector<std::pair<double, double>> tempo_peaks(const std::vector<double>& r,
     return peaks;
 }
 
-// A metrical level tried in step 2: its period, phase (0 or half a beat) and
+// A metrical level tried in step 2: its period, phase (0 or the off-beat) and
 // how clear a backbeat its beats show.
 struct Level {
     double period, phase, backbeat;
@@ -493,7 +529,7 @@ std::vector<Level> backbeat_levels(const OnsetSet& env, const std::vector<std::p
         // The path may sit on the off-beat when off-beat parts outweigh the
         // beats: try both. (Quarter-beat shifts found "backbeats" in real
         // music's syncopations and put the beats between the rows.)
-        for (double phase : {0.0, 0.5}) {
+        for (double phase : {0.0, off_beat(scored, path, period)}) {
             const double b = backbeat_strength(env, shift_beats(path, period, phase));
             if (b > 0) levels.push_back({period, phase, b});
         }
