@@ -1,6 +1,7 @@
 // The MIR beat metrics (beat_eval.h) on beat lists whose scores are known by
 // construction, the tempo-varying grid (tempo_path.h) following a tempo
-// change that a single period cannot, and where the beats are placed.
+// change that a single period cannot, and where the beats are placed (swing
+// and the file's end included).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -172,12 +173,13 @@ TEST(TempoPath, BeatsComeOffASwungOffBeat) {
 
 TEST(TempoPath, TheBackbeatIsFoundBehindASwungOffBeat) {
     // 120 BPM with triplet swing: a bass note of 3 on every swung off-beat
-    // (two thirds into the beat), a kick of 2 on beats 1 and 3 and a snare
-    // of 2 on beats 2 and 4. The path sits on the bass, and a quarter beat
-    // later is weaker, so it stays; half a beat from it is a sixth of a
-    // beat (83 ms) past the drums, where no backbeat shows (F 0). The
-    // off-beat tried for the backbeat lies where the onsets within a sixth
-    // of a beat of half a beat are (off_beat): there the snare marks 2 and 4.
+    // (two thirds into the beat), a kick on beats 1 and 3 and a snare on 2
+    // and 4 (2 in all bands, 4 in their own). The path sits on the bass,
+    // and a quarter beat later is weaker, so it stays; half a beat from it
+    // is a sixth of a beat (83 ms) past the drums, where no backbeat shows
+    // (F 0). The off-beat tried for the backbeat lies where the onsets
+    // within a sixth of a beat of half a beat are (off_beat): there the
+    // snare marks 2 and 4.
     const double rate = 86.13;
     const std::vector<double> beats = grid(0.5, 0.5, 118);
     std::vector<float> all = silent_minute(rate), snare = all, low = all, level(all.size(), -20.0f);
