@@ -10,7 +10,9 @@
 // pixel (fur_march_light.glsl) and each sample pays only for its hair;
 // FUR_MARCH_PIXEL_LIGHT lights the hair once, as a shell fragment at the
 // samples' coverage-weighted mean, and FUR_MARCH_PIXEL_TREMBLE takes the
-// outermost crossing's tremble for every sample.
+// outermost crossing's tremble for every sample. FUR_MARCH_SCREEN_LOD takes
+// the hair's mip level from the quad's screen derivatives of its layout
+// coordinate instead of working each sample's out from the ray's.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
@@ -152,9 +154,14 @@ void main() {
         tremble = tremble_at(p);
 #endif
         shell_root(p, h, tremble, n, b);
-        float r = u_core + u_depth * h;
         vec2 duv_x, duv_y;
+#ifdef FUR_MARCH_SCREEN_LOD
+        uvw = hair_coordinate(n);
+        hair_screen_derivatives(uvw, n, duv_x, duv_y);
+#else
+        float r = u_core + u_depth * h;
         uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
+#endif
         vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
         float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
         float a = hair_alpha(hair, h, v_exponent, fade);

@@ -44,7 +44,8 @@ vec2 unwarp_cube(vec2 p) {
 }
 
 // The layout coordinate (uv, layer) under unit direction n and its
-// derivatives along the sphere offsets dn_x, dn_y (one pixel each).
+// derivatives along the sphere offsets dn_x, dn_y (one pixel each), worked
+// out by differencing the warp.
 vec3 hair_coordinate(vec3 n, vec3 dn_x, vec3 dn_y, out vec2 duv_x, out vec2 duv_y) {
     vec3 u, v, f;
     float layer = cube_face(n, u, v, f);
@@ -53,6 +54,33 @@ vec3 hair_coordinate(vec3 n, vec3 dn_x, vec3 dn_y, out vec2 duv_x, out vec2 duv_
     duv_x = 0.5 * (unwarp_cube(vec2(dot(nx, u), dot(nx, v))) - uv);
     duv_y = 0.5 * (unwarp_cube(vec2(dot(ny, u), dot(ny, v))) - uv);
     return vec3(uv * 0.5 + 0.5, layer);
+}
+
+// The layout coordinate (uv, layer) under unit direction n: cube_face's
+// choice and axes as selects rather than branches (llvmpipe runs every
+// branch of an `if`).
+vec3 hair_coordinate(vec3 n) {
+    vec3 a = abs(n);
+    vec3 s = vec3(n.x >= 0.0 ? 1.0 : -1.0, n.y >= 0.0 ? 1.0 : -1.0, n.z >= 0.0 ? 1.0 : -1.0);
+    bool x = a.x >= a.y && a.x >= a.z, y = a.y >= a.z;
+    vec2 p = x ? vec2(-s.x * n.z, n.y) : y ? vec2(s.y * n.x, -n.z) : vec2(s.z * n.x, n.y);
+    float layer = x ? 0.5 - 0.5 * s.x : y ? 2.5 - 0.5 * s.y : 4.5 - 0.5 * s.z;
+    return vec3(unwarp_cube(p) * 0.5 + 0.5, layer);
+}
+
+// The layout coordinate's derivatives across this pixel's quad (one pixel
+// each; every lane computes its crossing of the same shell, so these are
+// the shell's own, as a shell fragment's texture() takes them). Where the
+// quad straddles a face seam the uv jump is no derivative: there, the
+// root's turn times 0.75, the layout's scale at a face edge (0.505 along
+// the edge to 0.862 across it, texture units per radian; the larger side
+// errs towards blur).
+void hair_screen_derivatives(vec3 uvw, vec3 n, out vec2 duv_x, out vec2 duv_y) {
+    const float kEdgeScale = 0.75;
+    duv_x = dFdx(uvw.xy);
+    duv_y = dFdy(uvw.xy);
+    if (dFdx(uvw.z) != 0.0) duv_x = vec2(kEdgeScale * length(dFdx(n)), 0.0);
+    if (dFdy(uvw.z) != 0.0) duv_y = vec2(kEdgeScale * length(dFdy(n)), 0.0);
 }
 
 // A pixel's footprint on a sphere of radius r at the hit o + t d with unit

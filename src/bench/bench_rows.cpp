@@ -118,6 +118,9 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         [](T& t) { t.fur.march = 0; }, "the coat as blended shells (fur.march=0): what the march saves"});
     rows.push_back({"high, march lit per sample", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_pixel_light = false; },
                     "the march's hair lit at every sample (fur.march_pixel_light=0): what lighting it once per pixel saves"});
+    rows.push_back({"high, march hair lod per sample", RowGroup::Saving, Q::High,
+                    [](T& t) { t.fur.march_screen_lod = false; },
+                    "the march's hair mip level worked out per sample from the ray (fur.march_screen_lod=0): what the screen derivatives save"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

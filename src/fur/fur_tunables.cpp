@@ -89,6 +89,11 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
+        // The hair's mip level from the quad's screen derivatives of the
+        // layout coordinate (docs/fur.md, Ray march): 720p high's fur pass
+        // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
+        {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
+         "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
     };
 }
 

@@ -34,6 +34,7 @@ struct FurTunables {
     int march = 1;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
     bool march_pixel_light = true;    // fur.march_pixel_light: the march's hair lit once per pixel, at its samples' mean
     bool march_pixel_tremble = false; // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
+    bool march_screen_lod = true;     // fur.march_screen_lod: the march's hair mip level from screen derivatives (0: worked out per sample)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

@@ -22,8 +22,9 @@ namespace tribbles {
 class FurMarch {
 public:
     // `defines`: the shells' lit program's; `fur`: fur.march 2 lights every
-    // sample as a shell fragment is lit instead of once per pixel, and
-    // fur.march_pixel_* what else is done once per pixel.
+    // sample as a shell fragment is lit instead of once per pixel,
+    // fur.march_pixel_* what else is done once per pixel, and
+    // fur.march_screen_lod where the hair's mip level comes from.
     bool init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
               std::string* error);
     explicit operator bool() const { return bool(program_); }

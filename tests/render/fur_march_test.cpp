@@ -125,7 +125,7 @@ TEST(FurMarch, EveryVariantCompiles) {
     const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
         for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
-                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1"}) {
+                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_MARCH_SCREEN_LOD 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -146,5 +146,23 @@ TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
                     scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
         EXPECT_GE(e.ssim, scene == close_scene ? 0.98 : 0.99); // measured 0.9864, 0.9926
         EXPECT_GE(e.psnr, 35.0);                               // 36.6, 36.6 dB
+    }
+}
+
+// The hair's mip level from the quad's screen derivatives
+// (fur.march_screen_lod, the presets') against each sample's worked out from
+// the ray (the footprint on the crossing's tangent plane, the warp
+// differenced), on the close tribble, whose face seams cross the view, and
+// the crowd (measured 0.9972 / 50.6 dB and 0.9990 / 50.9 dB). Without the
+// seam guard, blurred lines along the seams: 0.9955 / 49.0 dB and 0.9980;
+// the derivatives scaled by 0.7: 0.9555 and 0.9902.
+TEST(FurMarch, ScreenLodStaysCloseToPerSampleLod) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const Shot screen = render(scene, "1", "1"), worked = render(scene, "1", "1", "fur.march_screen_lod=0");
+        const RegionError e = frame_error(worked.image, screen.image, worked.fur, none()).fur;
+        std::printf("%s, hair lod from screen derivatives against per sample: fur-region SSIM %.4f, PSNR %.1f dB\n",
+                    scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.9965 : 0.9985);
+        EXPECT_GE(e.psnr, 50.0);
     }
 }
