@@ -69,12 +69,14 @@ vec3 hair_coordinate(vec3 n) {
 }
 
 // The layout coordinate's derivatives across this pixel's quad (one pixel
-// each; every lane computes its crossing of the same shell, so these are
-// the shell's own, as a shell fragment's texture() takes them). Where the
-// quad straddles a face seam the uv jump is no derivative: there, the
-// root's turn times 0.75, the layout's scale at a face edge (0.505 along
-// the edge to 0.862 across it, texture units per radian; the larger side
-// errs towards blur).
+// each): the quad's lanes compute their crossings of the same shell, so
+// these are the shell's own, as a shell fragment's texture() takes them
+// (llvmpipe runs lanes that left the loop too, on their last crossing; a
+// GPU leaves them undefined: fur.march_screen_lod=0 there). Where the quad
+// straddles a face seam the uv jump is no derivative: there, the root's
+// turn times 0.75, the layout's scale at a face edge (0.505 along the edge
+// to 0.862 across it, texture units per radian; the larger side errs
+// towards blur).
 void hair_screen_derivatives(vec3 uvw, vec3 n, out vec2 duv_x, out vec2 duv_y) {
     const float kEdgeScale = 0.75;
     duv_x = dFdx(uvw.xy);

@@ -88,6 +88,16 @@ RegionError against_shells(FrameView (*scene)(const RenderHarness&), const char*
     return e;
 }
 
+// The presets' march (fur.march=1) against the march with `setting`, on one
+// scene: the error a per-pixel saving makes against what it stands for.
+RegionError against_march_with(FrameView (*scene)(const RenderHarness&), const char* setting, const char* what) {
+    const Shot preset = render(scene, "1", "1"), other = render(scene, "1", "1", setting);
+    const RegionError e = frame_error(other.image, preset.image, other.fur, none()).fur;
+    std::printf("%s, %s: fur-region SSIM %.4f, PSNR %.1f dB\n", scene == close_scene ? "close" : "crowd", what, e.ssim,
+                e.psnr);
+    return e;
+}
+
 } // namespace
 
 TEST(FurMarch, LitPerSampleMatchesTheShells) {
@@ -140,10 +150,8 @@ TEST(FurMarch, EveryVariantCompiles) {
 // sample, on the close tribble on a beat and the crowd.
 TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
     for (auto scene : {close_scene, crowd_scene}) {
-        const Shot once = render(scene, "1", "1"), each = render(scene, "1", "1", "fur.march_pixel_light=0");
-        const RegionError e = frame_error(each.image, once.image, each.fur, none()).fur;
-        std::printf("%s, lit once per pixel against per sample: fur-region SSIM %.4f, PSNR %.1f dB\n",
-                    scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
+        const RegionError e =
+            against_march_with(scene, "fur.march_pixel_light=0", "lit once per pixel against per sample");
         EXPECT_GE(e.ssim, scene == close_scene ? 0.98 : 0.99); // measured 0.9864, 0.9926
         EXPECT_GE(e.psnr, 35.0);                               // 36.6, 36.6 dB
     }
@@ -158,10 +166,8 @@ TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
 // the derivatives scaled by 0.7: 0.9555 and 0.9902.
 TEST(FurMarch, ScreenLodStaysCloseToPerSampleLod) {
     for (auto scene : {close_scene, crowd_scene}) {
-        const Shot screen = render(scene, "1", "1"), worked = render(scene, "1", "1", "fur.march_screen_lod=0");
-        const RegionError e = frame_error(worked.image, screen.image, worked.fur, none()).fur;
-        std::printf("%s, hair lod from screen derivatives against per sample: fur-region SSIM %.4f, PSNR %.1f dB\n",
-                    scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
+        const RegionError e =
+            against_march_with(scene, "fur.march_screen_lod=0", "hair lod from screen derivatives against per sample");
         EXPECT_GE(e.ssim, scene == close_scene ? 0.9965 : 0.9985);
         EXPECT_GE(e.psnr, 50.0);
     }
