@@ -11,5 +11,6 @@ add_library(tribbles_fur STATIC
   fur_self_shadow.cpp
   fin_mesh.cpp
   fin_texture.cpp
-  fur_screen_tiles.cpp)
+  fur_screen_tiles.cpp
+  fur_coverage_tiles.cpp)
 target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

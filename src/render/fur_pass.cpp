@@ -273,7 +273,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
         gl::apply(s); // the fins draw both sides
         draw_instances(program_, main_, counters);
     }
-    if (reduced) reduced_.composite(target);
+    if (reduced) reduced_.composite(target, desc_.tunables.scale_tile);
 }
 
 void FurPass::set_hair_lod_bias(float scale) {

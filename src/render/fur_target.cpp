@@ -173,19 +173,14 @@ bool FurTarget::find_source(const gl::PassState& scene, Source* source) {
 void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects) {
     const int w = scene.viewport[2], h = scene.viewport[3];
     const float rx = float(w) / float(width_), ry = float(h) / float(height_);
+    rects_.assign(rects.begin(), rects.end());
+    if (rects_.empty()) rects_.push_back({0, 0, w, h});
     vertices_.clear();
-    const PixelRect all{0, 0, w, h};
-    const PixelRect* list = rects.empty() ? &all : rects.data();
-    const std::size_t count = rects.empty() ? 1 : rects.size();
-    for (std::size_t i = 0; i < count; ++i) {
-        const PixelRect& r = list[i];
-        push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
-    }
+    for (const PixelRect& r : rects_) push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
     composite_vertices_ = int(vertices_.size() / 2);
     // The reduction under each rectangle and the texels its taps reach
     // (overlaps only write the same depth twice).
-    for (std::size_t i = 0; i < count; ++i) {
-        const PixelRect& r = list[i];
+    for (const PixelRect& r : rects_) {
         const float x0 = std::max(0.0f, std::floor(float(r.x0) / rx) - kReduceMargin);
         const float y0 = std::max(0.0f, std::floor(float(r.y0) / ry) - kReduceMargin);
         const float x1 = std::min(float(width_), std::ceil(float(r.x1) / rx) + kReduceMargin);
@@ -257,7 +252,29 @@ gl::PassState FurTarget::color_only(const gl::PassState& shells) const {
     return s;
 }
 
-void FurTarget::composite(const gl::PassState& scene) {
+void FurTarget::trim_to_coverage(const gl::PassState& scene, int tile) {
+    // After the coat's draw (the read waits for it, as the composite's
+    // texture reads would): only the tiles whose taps reach coverage.
+    coverage_.resize(std::size_t(width_) * std::size_t(height_) * 4);
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, color_fbo_.get());
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, coverage_.data());
+    coverage_tiles_.build(coverage_.data(), width_, height_, scene.viewport[2], scene.viewport[3]);
+    coverage_tiles_.parts(rects_, tile, &parts_);
+    vertices_.clear();
+    for (const PixelRect& r : parts_) push_rect(float(r.x0), float(r.y0), float(r.x1), float(r.y1), &vertices_);
+    composite_vertices_ = int(vertices_.size() / 2);
+    glBindBuffer(GL_ARRAY_BUFFER, quad_vertices_.get());
+    glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
+    glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void FurTarget::composite(const gl::PassState& scene, int coverage_tile) {
+    if (coverage_tile > 0) trim_to_coverage(scene, coverage_tile);
+    if (composite_vertices_ == 0) {
+        glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer);
+        return;
+    }
     gl::PassState s = scene;
     s.framebuffer = source_.draw;
     s.depth_test = gl::DepthTest::Off;

@@ -15,9 +15,11 @@
 //                surface it was tested against is not behind that pixel's,
 //                so a core's edge stays crisp in front of fur behind it.
 #pragma once
+#include <cstdint>
 #include <string>
 #include <vector>
 
+#include "fur/fur_coverage_tiles.h"
 #include "fur/fur_screen_tiles.h"
 #include "gfx/gl_handles.h"
 #include "gfx/pass_state.h"
@@ -44,8 +46,9 @@ public:
     bool begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, bool depth_test,
                gl::PassState* shells);
     // Blends the coat onto `scene` over begin()'s rectangles (its stencil
-    // marks with them).
-    void composite(const gl::PassState& scene);
+    // marks with them); with `coverage_tile` > 0 only over their tiles of
+    // that many pixels whose taps reach coverage (fur/fur_coverage_tiles.h).
+    void composite(const gl::PassState& scene, int coverage_tile);
     int width() const { return width_; }
     int height() const { return height_; }
 
@@ -73,6 +76,7 @@ private:
     void make_storage(int width, int height);
     void upload_rects(const gl::PassState& scene, const std::vector<PixelRect>& rects);
     void reduce(const gl::PassState& scene, bool shells);
+    void trim_to_coverage(const gl::PassState& scene, int tile);
 
     gl::Program reduce_, reduce_depth_, composite_;
     gl::VertexArray quads_;
@@ -84,7 +88,12 @@ private:
     Source source_;
     gl::Handle<delete_sampler> depth_sampler_; // nearest, level 0: reads any depth texture
     bool copy_failed_ = false;
-    std::vector<float> vertices_; // reused frame to frame
+    // Reused frame to frame: begin()'s rectangles, the coverage read back
+    // and the parts of them it reaches, the rectangles' vertices.
+    std::vector<PixelRect> rects_, parts_;
+    std::vector<std::uint8_t> coverage_;
+    CoverageTiles coverage_tiles_;
+    std::vector<float> vertices_;
 };
 
 } // namespace tribbles

@@ -27,9 +27,10 @@ struct Shot {
 };
 
 // Two tribbles, the nearer one overlapping the farther.
-Shot still(const char* scale, const char* min_height = "fur.scale_min_height=1", const char* sharpen = "fur.scale_sharpen=1") {
+Shot still(const char* scale, const char* min_height = "fur.scale_min_height=1", const char* sharpen = "fur.scale_sharpen=1",
+           const char* tile = "fur.scale_tile=8") {
     const std::string set = std::string("fur.scale=") + scale;
-    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", min_height, sharpen, set.c_str()});
+    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", min_height, sharpen, tile, set.c_str()});
     EXPECT_TRUE(h.ok()) << h.error();
     FrameView v = h.view(glm::vec3(0.0f, 0.5f, 1.6f), glm::vec3(0.0f, 0.2f, 0.0f), glm::vec3(0.5f, 0.8f, 0.35f));
     v.bodies.push_back(tribble(glm::vec3(0.3f, 0.25f, -0.8f), 0.25f, glm::vec3(0.5f, 0.35f, 0.15f), 2));
@@ -73,6 +74,19 @@ TEST(FurTarget, HalfResolutionFurCompositesCloseToFullResolution) {
     EXPECT_GE(e.fur.psnr, 34.0);
 }
 
+TEST(FurTarget, CompositeOverCoverageTilesIsTheSameImage) {
+    // Trimmed to the tiles (or single pixels) whose taps reach coverage, the
+    // composite leaves every channel as over the whole rectangles.
+    const Shot all = still("0.5", "fur.scale_min_height=1", "fur.scale_sharpen=1", "fur.scale_tile=0");
+    for (const char* tile : {"fur.scale_tile=1", "fur.scale_tile=8"}) {
+        const Shot trimmed = still("0.5", "fur.scale_min_height=1", "fur.scale_sharpen=1", tile);
+        ASSERT_EQ(all.image.rgba.size(), trimmed.image.rgba.size());
+        std::size_t differ = 0;
+        for (std::size_t i = 0; i < all.image.rgba.size(); ++i) differ += all.image.rgba[i] != trimmed.image.rgba[i];
+        EXPECT_EQ(differ, 0u) << tile << ": channels that differ from the composite over the whole rectangles";
+    }
+}
+
 namespace {
 
 // A flat stand-in for shells: one triangle over the viewport at depth 0.5.
@@ -111,7 +125,7 @@ struct FlatScene {
     }
     bool ok() const { return h.ok() && flat; }
 
-    std::vector<int> draw(int near_columns, const std::vector<PixelRect>& rects, bool stencil) {
+    std::vector<int> draw(int near_columns, const std::vector<PixelRect>& rects, bool stencil, int tile) {
         gl::PassState scene = gl::target_state(fbo.get(), 64, 64);
         gl::apply(scene);
         glClearColor(0, 0, 0, 1);
@@ -136,7 +150,7 @@ struct FlatScene {
         glUseProgram(flat.get());
         glBindVertexArray(empty.get());
         glDrawArrays(GL_TRIANGLES, 0, 3);
-        target.composite(scene);
+        target.composite(scene, tile);
         std::vector<std::uint8_t> px(64 * 64 * 4);
         glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo.get());
         glReadPixels(0, 0, 64, 64, GL_RGBA, GL_UNSIGNED_BYTE, px.data());
@@ -153,8 +167,9 @@ TEST(FurTarget, NearSurfaceEdgeStaysCrispInFrontOfFurBehindIt) {
     ASSERT_TRUE(f.ok()) << f.error;
     // Column 30 starts a low-resolution texel, so its fur is one bilinear
     // tap of column 29. Read in place and copied alike.
-    for (bool stencil : {false, true}) {
-        const std::vector<int> red = f.draw(30, {}, stencil);
+    for (int run = 0; run < 4; ++run) {
+        const bool stencil = run & 1;
+        const std::vector<int> red = f.draw(30, {}, stencil, run < 2 ? 0 : 8);
         for (int y = 0; y < 64; ++y) {
             for (int x = 0; x < 30; ++x) ASSERT_EQ(red[y * 64 + x], 0) << "fur over the near surface at " << x << "," << y;
             // 0.8 white over black: 204; the column at the edge may lose a tap.
@@ -172,10 +187,11 @@ TEST(FurTarget, CompositesOnlyInsideItsRectangles) {
             if (x >= r.x0 && x < r.x1 && y >= r.y0 && y < r.y1) return true;
         return false;
     };
-    for (bool stencil : {false, true}) {
-        const std::vector<int> red = f.draw(0, rects, stencil);
+    for (int run = 0; run < 4; ++run) { // copied depth or read in place, trimmed to coverage tiles or not
+        const bool stencil = run & 1;
+        const std::vector<int> red = f.draw(0, rects, stencil, run < 2 ? 0 : 8);
         for (int y = 0; y < 64; ++y)
             for (int x = 0; x < 64; ++x)
-                ASSERT_NEAR(red[y * 64 + x], inside(x, y) ? 204 : 0, 1) << x << "," << y << (stencil ? " (copied depth)" : "");
+                ASSERT_NEAR(red[y * 64 + x], inside(x, y) ? 204 : 0, 1) << x << "," << y << " run " << run;
     }
 }

@@ -1,0 +1,76 @@
+#include "fur/fur_coverage_tiles.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace tribbles {
+
+void CoverageTiles::build(const std::uint8_t* rgba, int low_width, int low_height, int full_width, int full_height) {
+    width_ = std::max(low_width, 0);
+    height_ = std::max(low_height, 0);
+    ratio_x_ = width_ > 0 ? float(full_width) / float(width_) : 1.0f;
+    ratio_y_ = height_ > 0 ? float(full_height) / float(height_) : 1.0f;
+    const std::size_t stride = std::size_t(width_) + 1;
+    sums_.assign(stride * (std::size_t(height_) + 1), 0);
+    for (int y = 0; y < height_; ++y) {
+        std::uint32_t row = 0;
+        const std::uint8_t* texel = rgba + std::size_t(y) * std::size_t(width_) * 4;
+        for (int x = 0; x < width_; ++x) {
+            row += texel[std::size_t(x) * 4 + 3] != 0;
+            sums_[(std::size_t(y) + 1) * stride + std::size_t(x) + 1] = sums_[std::size_t(y) * stride + std::size_t(x) + 1] + row;
+        }
+    }
+}
+
+void CoverageTiles::taps(int first, int last, float ratio, int size, int* lo, int* hi) {
+    // As the composite: texel centres at (pixel + 0.5) / ratio - 0.5, taps
+    // floor() and floor() + 1, clamped; a margin for the shader's rounding.
+    const float margin = 1e-3f;
+    *lo = std::clamp(int(std::floor((float(first) + 0.5f) / ratio - 0.5f - margin)), 0, size - 1);
+    *hi = std::clamp(int(std::floor((float(last) + 0.5f) / ratio - 0.5f + margin)) + 1, 0, size - 1);
+}
+
+bool CoverageTiles::reaches(const PixelRect& r) const {
+    if (r.empty() || width_ <= 0 || height_ <= 0) return false;
+    int x0 = 0, x1 = 0, y0 = 0, y1 = 0;
+    taps(r.x0, r.x1 - 1, ratio_x_, width_, &x0, &x1);
+    taps(r.y0, r.y1 - 1, ratio_y_, height_, &y0, &y1);
+    const std::size_t stride = std::size_t(width_) + 1;
+    const auto at = [&](int x, int y) { return sums_[std::size_t(y) * stride + std::size_t(x)]; };
+    return at(x1 + 1, y1 + 1) + at(x0, y0) != at(x0, y1 + 1) + at(x1 + 1, y0);
+}
+
+void CoverageTiles::parts(const std::vector<PixelRect>& rects, int tile, std::vector<PixelRect>* parts) {
+    std::vector<PixelRect>& out = *parts;
+    out.clear();
+    tile = std::max(tile, 1);
+    for (const PixelRect& r : rects) {
+        open_.clear();
+        for (int y0 = r.y0; y0 < r.y1; y0 += tile) {
+            const int y1 = std::min(r.y1, y0 + tile);
+            next_.clear();
+            for (int x = r.x0; x < r.x1;) {
+                if (!reaches({x, y0, std::min(r.x1, x + tile), y1})) {
+                    x += tile;
+                    continue;
+                }
+                int end = x;
+                while (end < r.x1 && reaches({end, y0, std::min(r.x1, end + tile), y1})) end += tile;
+                const int x1 = std::min(r.x1, end);
+                const auto same = std::find_if(open_.begin(), open_.end(),
+                                               [&](std::size_t i) { return out[i].x0 == x && out[i].x1 == x1; });
+                if (same != open_.end()) {
+                    out[*same].y1 = y1;
+                    next_.push_back(*same);
+                } else {
+                    next_.push_back(out.size());
+                    out.push_back({x, y0, x1, y1});
+                }
+                x = end;
+            }
+            open_.swap(next_);
+        }
+    }
+}
+
+} // namespace tribbles
