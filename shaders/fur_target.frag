@@ -3,7 +3,15 @@
 // (render/fur_target.h).
 // FUR_REDUCE: the nearest scene depth under each low-resolution pixel.
 // Otherwise: the depth-aware upsample of the premultiplied shells.
-uniform sampler2D u_scene_depth; // full resolution: the scene's own or a copy
+// The full-resolution depth: the scene's own, a copy, or (FUR_PACKED_DEPTH)
+// read back as GL_UNSIGNED_INT_24_8 and converted as a depth texture's read.
+#ifdef FUR_PACKED_DEPTH
+uniform usampler2D u_scene_depth;
+float scene_depth(ivec2 p) { return float(texelFetch(u_scene_depth, p, 0).r >> 8u) * uintBitsToFloat(0x33800001u); }
+#else
+uniform sampler2D u_scene_depth;
+float scene_depth(ivec2 p) { return texelFetch(u_scene_depth, p, 0).r; }
+#endif
 uniform ivec2 u_depth_origin;    // its texel under the viewport's first pixel
 uniform vec2 u_ratio;            // full-resolution pixels per low-resolution pixel
 #include "frame.glsl"
@@ -21,7 +29,7 @@ void main() {
     for (int y = 0; y < u_span; ++y)
         for (int x = 0; x < u_span; ++x) {
             ivec2 p = min(first + ivec2(x, y), last);
-            nearest = min(nearest, texelFetch(u_scene_depth, u_depth_origin + p, 0).r);
+            nearest = min(nearest, scene_depth(u_depth_origin + p));
         }
     o_near = vec4(nearest, view_distance(nearest), 0.0, 0.0);
 #ifdef FUR_REDUCE_DEPTH // the shells' depth test
@@ -42,7 +50,7 @@ uniform vec2 u_origin;         // the viewport's first pixel in the framebuffer
 void main() {
     ivec2 size = textureSize(u_fur, 0);
     vec2 pixel = gl_FragCoord.xy - u_origin;
-    float here = view_distance(texelFetch(u_scene_depth, u_depth_origin + ivec2(pixel), 0).r) * (1.0 + kSameSurface);
+    float here = view_distance(scene_depth(u_depth_origin + ivec2(pixel))) * (1.0 + kSameSurface);
     vec2 low = pixel / u_ratio - 0.5; // in low-resolution texel centres
     ivec2 base = ivec2(floor(low));
     vec2 f = low - vec2(base);

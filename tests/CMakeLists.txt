@@ -23,6 +23,7 @@ add_executable(tribbles_unit_tests
   unit/shell_mesh_lod_test.cpp
   unit/fur_screen_tiles_test.cpp
   unit/fur_coverage_tiles_test.cpp
+  unit/fur_depth_reduce_test.cpp
   unit/coat_color_test.cpp
   unit/fin_test.cpp
   unit/ssim_test.cpp

@@ -12,5 +12,6 @@ add_library(tribbles_fur STATIC
   fin_mesh.cpp
   fin_texture.cpp
   fur_screen_tiles.cpp
-  fur_coverage_tiles.cpp)
+  fur_coverage_tiles.cpp
+  fur_depth_reduce.cpp)
 target_link_libraries(tribbles_fur PUBLIC glm::glm tribbles_core tribbles_scene)

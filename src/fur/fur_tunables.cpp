@@ -89,6 +89,10 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
+        // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
+        // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
+        {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},
+         "with fur.scale < 1 and fur.march: where the frame's depth is no texture, it is read back and reduced on the CPU (0: copied by a blit and reduced by a pass)"},
         // Exact (docs/fur.md, Fur at reduced resolution): on the flight two
         // thirds of the tribbles' rectangles have nothing to composite.
         {&T::scale_tile,           "fur.scale_tile",         0,   64,  {8,    8,    8},

@@ -34,6 +34,7 @@ struct FurTunables {
     int march = 1;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
     bool march_pixel_light = true;    // fur.march_pixel_light: the march's hair lit once per pixel, at its samples' mean
     bool march_pixel_tremble = false; // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
+    bool scale_read_back = true;      // fur.scale_read_back: with fur.scale < 1 and the march, a depth that is no texture is read back and reduced on the CPU (0: copied by a blit)
     int scale_tile = 8;               // fur.scale_tile: with fur.scale < 1, composite only tiles this wide that reach coverage (0: every rectangle)
 };
 

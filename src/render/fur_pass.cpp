@@ -251,6 +251,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     set_hair_lod_bias(float(reduced_height) / float(height));
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
+    reduced_.read_depth_back(desc_.tunables.scale_read_back ? &view.projection : nullptr);
     const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), !want_march, &s);
     // The march tests against a copy of the depth (in the reduced target
     // its own); where the frame's can be neither read nor copied (a

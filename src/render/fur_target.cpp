@@ -59,13 +59,15 @@ bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     if (!reduce_depth_) return false;
     composite_ = gl::build_program({shader_dir, "fur_target", {}}, error);
     if (!composite_) return false;
-    for (const gl::Program* p : {&reduce_, &reduce_depth_, &composite_}) {
+    composite_packed_ = gl::build_program({shader_dir, "fur_target", {"FUR_PACKED_DEPTH 1"}}, error);
+    if (!composite_packed_) return false;
+    for (const gl::Program* p : {&reduce_, &reduce_depth_, &composite_, &composite_packed_}) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_scene_depth"), kSceneDepthUnit);
+        glUniform1i(gl::uniform(*p, "u_fur"), kFurUnit);
+        glUniform1i(gl::uniform(*p, "u_fur_near"), kFurNearUnit);
     }
-    glUniform1i(gl::uniform(composite_, "u_fur"), kFurUnit);
-    glUniform1i(gl::uniform(composite_, "u_fur_near"), kFurNearUnit);
     glUseProgram(0);
     quads_ = gl::make_vertex_array("fur target rectangles");
     quad_vertices_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur target rectangles");
@@ -152,7 +154,37 @@ bool FurTarget::alias_scene_color(GLuint scene_framebuffer) {
     return glCheckFramebufferStatus(GL_FRAMEBUFFER) == GL_FRAMEBUFFER_COMPLETE;
 }
 
-bool FurTarget::find_source(const gl::PassState& scene, Source* source) {
+void FurTarget::read_depth_back(const glm::mat4* projection) {
+    read_back_ = projection != nullptr;
+    if (projection) projection22_ = (*projection)[2][2], projection32_ = (*projection)[3][2];
+}
+
+bool FurTarget::read_back(const gl::PassState& scene) {
+    if (read_back_failed_) return false;
+    const int w = scene.viewport[2], h = scene.viewport[3];
+    packed_.resize(std::size_t(w) * std::size_t(h));
+    gl::drain_errors("the passes before the fur's reduced target");
+    glBindFramebuffer(GL_READ_FRAMEBUFFER, scene.framebuffer);
+    glPixelStorei(GL_PACK_ALIGNMENT, 4);
+    glReadPixels(scene.viewport[0], scene.viewport[1], w, h, GL_DEPTH_STENCIL, GL_UNSIGNED_INT_24_8, packed_.data());
+    if (glGetError() != GL_NO_ERROR) {
+        read_back_failed_ = true;
+        return false;
+    }
+    // The composite reads it as it is (shaders/fur_target.frag, FUR_PACKED_DEPTH).
+    if (!packed_depth_ || w != packed_width_ || h != packed_height_) {
+        packed_depth_ = make_texture_2d(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, w, h, "fur target: scene depth read back");
+        packed_width_ = w;
+        packed_height_ = h;
+    }
+    glBindTexture(GL_TEXTURE_2D, packed_depth_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, packed_.data());
+    glBindTexture(GL_TEXTURE_2D, 0);
+    return true;
+}
+
+bool FurTarget::find_source(const gl::PassState& scene, bool depth_test, Source* source) {
     // The scene's own depth texture, read while the composite draws into a
     // framebuffer of its colour alone (no copy, no feedback loop); where
     // the stencil marks, the composite needs the scene's own framebuffer.
@@ -164,6 +196,12 @@ bool FurTarget::find_source(const gl::PassState& scene, Source* source) {
             *source = Source{GLuint(name), {scene.viewport[0], scene.viewport[1]}, scene_color_fbo_.get()};
             return true;
         }
+    }
+    // The shells test against the reduced depth as depth: only the GPU's
+    // reduce writes it.
+    if (read_back_ && !depth_test && read_back(scene)) {
+        *source = Source{packed_depth_.get(), {0, 0}, scene.framebuffer, true};
+        return true;
     }
     if (!copy_scene_depth(scene)) return false;
     *source = Source{scene_depth_.get(), {0, 0}, scene.framebuffer};
@@ -180,17 +218,35 @@ void FurTarget::upload_rects(const gl::PassState& scene, const std::vector<Pixel
     composite_vertices_ = int(vertices_.size() / 2);
     // The reduction under each rectangle and the texels its taps reach
     // (overlaps only write the same depth twice).
+    low_rects_.clear();
     for (const PixelRect& r : rects_) {
         const float x0 = std::max(0.0f, std::floor(float(r.x0) / rx) - kReduceMargin);
         const float y0 = std::max(0.0f, std::floor(float(r.y0) / ry) - kReduceMargin);
         const float x1 = std::min(float(width_), std::ceil(float(r.x1) / rx) + kReduceMargin);
         const float y1 = std::min(float(height_), std::ceil(float(r.y1) / ry) + kReduceMargin);
         push_rect(x0, y0, x1, y1, &vertices_);
+        low_rects_.push_back({int(x0), int(y0), int(x1), int(y1)});
     }
     reduce_vertices_ = int(vertices_.size() / 2) - composite_vertices_;
     glBindBuffer(GL_ARRAY_BUFFER, quad_vertices_.get());
     glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices_.size() * sizeof(float)), vertices_.data(), GL_STREAM_DRAW);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void FurTarget::reduce_read_back() {
+    near_texels_.resize(std::size_t(width_) * std::size_t(height_) * 2);
+    const PackedDepth depth{packed_.data(), packed_width_, packed_height_};
+    glBindTexture(GL_TEXTURE_2D, near_.get());
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
+    for (const PixelRect& r : low_rects_) {
+        reduce_nearest_depth(depth, width_, height_, r, projection22_, projection32_, near_texels_.data());
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x0);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y0);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RG, GL_FLOAT, near_texels_.data());
+    }
+    for (GLenum p : {GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS}) glPixelStorei(p, 0);
+    glBindTexture(GL_TEXTURE_2D, 0);
 }
 
 void FurTarget::reduce(const gl::PassState& scene, bool shells) {
@@ -200,6 +256,7 @@ void FurTarget::reduce(const gl::PassState& scene, bool shells) {
     gl::apply(gl::target_state(color_fbo_.get(), width_, height_));
     glClearColor(0, 0, 0, 0);
     glClear(GL_COLOR_BUFFER_BIT);
+    if (source_.packed) return reduce_read_back();
     gl::PassState reduce = gl::target_state(shells ? near_depth_fbo_.get() : near_fbo_.get(), width_, height_);
     reduce.depth_test = gl::DepthTest::Off;
     reduce.depth_write = false;
@@ -227,7 +284,7 @@ void FurTarget::reduce(const gl::PassState& scene, bool shells) {
 
 bool FurTarget::begin(const gl::PassState& scene, float scale, const std::vector<PixelRect>& rects, bool depth_test,
                       gl::PassState* shells) {
-    if (!find_source(scene, &source_)) return false;
+    if (!find_source(scene, depth_test, &source_)) return false;
     int lw = 0, lh = 0;
     scaled_size(scene.viewport[2], scene.viewport[3], scale, &lw, &lh);
     make_storage(lw, lh);
@@ -286,12 +343,13 @@ void FurTarget::composite(const gl::PassState& scene, int coverage_tile) {
     glBindSampler(kSceneDepthUnit, depth_sampler_.get());
     bind_texture(kFurUnit, color_.get());
     bind_texture(kFurNearUnit, near_.get());
-    glUseProgram(composite_.get());
-    glUniform2f(gl::uniform(composite_, "u_ratio"), float(scene.viewport[2]) / float(width_),
+    const gl::Program& program = source_.packed ? composite_packed_ : composite_;
+    glUseProgram(program.get());
+    glUniform2f(gl::uniform(program, "u_ratio"), float(scene.viewport[2]) / float(width_),
                 float(scene.viewport[3]) / float(height_));
-    glUniform2f(gl::uniform(composite_, "u_size"), float(scene.viewport[2]), float(scene.viewport[3]));
-    glUniform2f(gl::uniform(composite_, "u_origin"), float(scene.viewport[0]), float(scene.viewport[1]));
-    glUniform2i(gl::uniform(composite_, "u_depth_origin"), source_.origin[0], source_.origin[1]);
+    glUniform2f(gl::uniform(program, "u_size"), float(scene.viewport[2]), float(scene.viewport[3]));
+    glUniform2f(gl::uniform(program, "u_origin"), float(scene.viewport[0]), float(scene.viewport[1]));
+    glUniform2i(gl::uniform(program, "u_depth_origin"), source_.origin[0], source_.origin[1]);
     glBindVertexArray(quads_.get());
     glDrawArrays(GL_TRIANGLES, 0, composite_vertices_);
     glBindVertexArray(0);

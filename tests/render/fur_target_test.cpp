@@ -28,9 +28,9 @@ struct Shot {
 
 // Two tribbles, the nearer one overlapping the farther.
 Shot still(const char* scale, const char* min_height = "fur.scale_min_height=1", const char* sharpen = "fur.scale_sharpen=1",
-           const char* tile = "fur.scale_tile=8") {
+           const char* extra = "fur.scale_tile=8") {
     const std::string set = std::string("fur.scale=") + scale;
-    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", min_height, sharpen, tile, set.c_str()});
+    RenderHarness h(kWidth, kHeight, {"fur.lod=0", "fur.mesh_error_px=0", min_height, sharpen, extra, set.c_str()});
     EXPECT_TRUE(h.ok()) << h.error();
     FrameView v = h.view(glm::vec3(0.0f, 0.5f, 1.6f), glm::vec3(0.0f, 0.2f, 0.0f), glm::vec3(0.5f, 0.8f, 0.35f));
     v.bodies.push_back(tribble(glm::vec3(0.3f, 0.25f, -0.8f), 0.25f, glm::vec3(0.5f, 0.35f, 0.15f), 2));
@@ -85,6 +85,17 @@ TEST(FurTarget, CompositeOverCoverageTilesIsTheSameImage) {
         for (std::size_t i = 0; i < all.image.rgba.size(); ++i) differ += all.image.rgba[i] != trimmed.image.rgba[i];
         EXPECT_EQ(differ, 0u) << tile << ": channels that differ from the composite over the whole rectangles";
     }
+}
+
+TEST(FurTarget, DepthReadBackAndReducedOnTheCpuIsTheSameImage) {
+    // The harness's frame (OSMesa's, stencil marked) has no depth texture:
+    // its depth is read back, or copied by a blit and reduced by a pass.
+    const Shot copied = still("0.5", "fur.scale_min_height=1", "fur.scale_sharpen=1", "fur.scale_read_back=0");
+    const Shot read = still("0.5", "fur.scale_min_height=1", "fur.scale_sharpen=1", "fur.scale_read_back=1");
+    ASSERT_EQ(copied.image.rgba.size(), read.image.rgba.size());
+    std::size_t differ = 0;
+    for (std::size_t i = 0; i < copied.image.rgba.size(); ++i) differ += copied.image.rgba[i] != read.image.rgba[i];
+    EXPECT_EQ(differ, 0u) << "channels that differ from the blit's copy reduced on the GPU";
 }
 
 namespace {
