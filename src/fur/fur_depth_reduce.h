@@ -6,6 +6,7 @@
 // (shaders/fur_target.frag, FUR_REDUCE: the same texels, the same floats).
 #pragma once
 #include <cstdint>
+#include <vector>
 
 #include "fur/fur_screen_tiles.h"
 
@@ -23,7 +24,15 @@ float unorm24_depth(std::uint32_t packed);
 // depth's pixels): the nearest depth of the full-resolution pixels whose
 // centres it covers and its view distance under a perspective projection
 // (its [2][2] and [3][2]), as two floats into rg (low_width x low_height x 2).
-void reduce_nearest_depth(const PackedDepth& depth, int low_width, int low_height, const PixelRect& rect,
-                          float projection22, float projection32, float* rg);
+// Reused frame to frame: no allocation once its storage has grown.
+class NearestDepthReduce {
+public:
+    void run(const PackedDepth& depth, int low_width, int low_height, const PixelRect& rect, float projection22,
+             float projection32, float* rg);
+
+private:
+    std::vector<int> columns_;          // each texel column's full-resolution columns
+    std::vector<std::uint32_t> nearest_; // a row's nearest depth bits
+};
 
 } // namespace tribbles

@@ -171,17 +171,28 @@ bool FurTarget::read_back(const gl::PassState& scene) {
         read_back_failed_ = true;
         return false;
     }
-    // The composite reads it as it is (shaders/fur_target.frag, FUR_PACKED_DEPTH).
+    // The composite reads it as it is (shaders/fur_target.frag,
+    // FUR_PACKED_DEPTH), uploaded where it draws (upload_packed()).
     if (!packed_depth_ || w != packed_width_ || h != packed_height_) {
         packed_depth_ = make_texture_2d(GL_R32UI, GL_RED_INTEGER, GL_UNSIGNED_INT, w, h, "fur target: scene depth read back");
         packed_width_ = w;
         packed_height_ = h;
     }
+    return true;
+}
+
+void FurTarget::upload_packed(const std::vector<PixelRect>& where) {
     glBindTexture(GL_TEXTURE_2D, packed_depth_.get());
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, w, h, GL_RED_INTEGER, GL_UNSIGNED_INT, packed_.data());
+    glPixelStorei(GL_UNPACK_ROW_LENGTH, packed_width_);
+    for (const PixelRect& r : where) {
+        glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x0);
+        glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y0);
+        glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RED_INTEGER, GL_UNSIGNED_INT,
+                        packed_.data());
+    }
+    for (GLenum p : {GL_UNPACK_ROW_LENGTH, GL_UNPACK_SKIP_PIXELS, GL_UNPACK_SKIP_ROWS}) glPixelStorei(p, 0);
     glBindTexture(GL_TEXTURE_2D, 0);
-    return true;
 }
 
 bool FurTarget::find_source(const gl::PassState& scene, bool depth_test, Source* source) {
@@ -240,7 +251,7 @@ void FurTarget::reduce_read_back() {
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glPixelStorei(GL_UNPACK_ROW_LENGTH, width_);
     for (const PixelRect& r : low_rects_) {
-        reduce_nearest_depth(depth, width_, height_, r, projection22_, projection32_, near_texels_.data());
+        nearest_depth_.run(depth, width_, height_, r, projection22_, projection32_, near_texels_.data());
         glPixelStorei(GL_UNPACK_SKIP_PIXELS, r.x0);
         glPixelStorei(GL_UNPACK_SKIP_ROWS, r.y0);
         glTexSubImage2D(GL_TEXTURE_2D, 0, r.x0, r.y0, r.x1 - r.x0, r.y1 - r.y0, GL_RG, GL_FLOAT, near_texels_.data());
@@ -328,6 +339,7 @@ void FurTarget::trim_to_coverage(const gl::PassState& scene, int tile) {
 
 void FurTarget::composite(const gl::PassState& scene, int coverage_tile) {
     if (coverage_tile > 0) trim_to_coverage(scene, coverage_tile);
+    if (source_.packed) upload_packed(coverage_tile > 0 ? parts_ : rects_);
     if (composite_vertices_ == 0) {
         glBindFramebuffer(GL_FRAMEBUFFER, scene.framebuffer);
         return;

@@ -80,6 +80,7 @@ private:
     };
     bool find_source(const gl::PassState& scene, bool depth_test, Source* source);
     bool read_back(const gl::PassState& scene);
+    void upload_packed(const std::vector<PixelRect>& where);
     void reduce_read_back();
     bool alias_scene_color(GLuint scene_framebuffer);
     void make_scene_depth(int width, int height);
@@ -104,6 +105,7 @@ private:
     std::vector<PixelRect> low_rects_;   // the reduce's, in the target's pixels
     std::vector<std::uint32_t> packed_;  // the depth read back
     std::vector<float> near_texels_;     // the CPU's reduce
+    NearestDepthReduce nearest_depth_;
     // Reused frame to frame: begin()'s rectangles, the coverage read back
     // and the parts of them it reaches, the rectangles' vertices.
     std::vector<PixelRect> rects_, parts_;

@@ -21,7 +21,8 @@ TEST(FurDepthReduce, NearestOfThePixelCentresInEachTexel) {
         for (std::uint32_t& p : packed) p = (std::uint32_t(rng.uniform() * 16777215.0f) << 8) | 0x5Au; // stencil in the low byte
         std::vector<float> rg(std::size_t(lw) * std::size_t(lh) * 2, -7.0f);
         const PixelRect rect{2, 3, lw - 1, lh};
-        reduce_nearest_depth({packed.data(), w, h}, lw, lh, rect, p22, p32, rg.data());
+        NearestDepthReduce reduce;
+        reduce.run({packed.data(), w, h}, lw, lh, rect, p22, p32, rg.data());
         const float rx = float(w) / float(lw), ry = float(h) / float(lh);
         for (int y = 0; y < lh; ++y)
             for (int x = 0; x < lw; ++x) {
