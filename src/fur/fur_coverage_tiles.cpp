@@ -41,35 +41,25 @@ bool CoverageTiles::reaches(const PixelRect& r) const {
 }
 
 void CoverageTiles::parts(const std::vector<PixelRect>& rects, int tile, std::vector<PixelRect>* parts) {
-    std::vector<PixelRect>& out = *parts;
-    out.clear();
     tile = std::max(tile, 1);
+    runs_.begin(parts);
     for (const PixelRect& r : rects) {
-        open_.clear();
         for (int y0 = r.y0; y0 < r.y1; y0 += tile) {
             const int y1 = std::min(r.y1, y0 + tile);
-            next_.clear();
+            const auto reaches_tile = [&](int x) { return reaches({x, y0, std::min(r.x1, x + tile), y1}); };
             for (int x = r.x0; x < r.x1;) {
-                if (!reaches({x, y0, std::min(r.x1, x + tile), y1})) {
+                if (!reaches_tile(x)) {
                     x += tile;
                     continue;
                 }
                 int end = x;
-                while (end < r.x1 && reaches({end, y0, std::min(r.x1, end + tile), y1})) end += tile;
-                const int x1 = std::min(r.x1, end);
-                const auto same = std::find_if(open_.begin(), open_.end(),
-                                               [&](std::size_t i) { return out[i].x0 == x && out[i].x1 == x1; });
-                if (same != open_.end()) {
-                    out[*same].y1 = y1;
-                    next_.push_back(*same);
-                } else {
-                    next_.push_back(out.size());
-                    out.push_back({x, y0, x1, y1});
-                }
+                while (end < r.x1 && reaches_tile(end)) end += tile;
+                runs_.add(x, std::min(r.x1, end), y0, y1);
                 x = end;
             }
-            open_.swap(next_);
+            runs_.end_band();
         }
+        runs_.end_band(); // the next rectangle's runs start afresh
     }
 }
 

@@ -33,7 +33,7 @@ private:
     int width_ = 0, height_ = 0;     // low resolution
     float ratio_x_ = 1, ratio_y_ = 1; // full-resolution pixels per texel
     std::vector<std::uint32_t> sums_; // covered texels below and left of each corner, (width + 1) x (height + 1)
-    std::vector<std::size_t> open_, next_;
+    RunRects runs_;
 };
 
 } // namespace tribbles

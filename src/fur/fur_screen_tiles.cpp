@@ -46,12 +46,35 @@ void ScreenTiles::mark(const PixelRect& r) {
 
 bool ScreenTiles::any() const { return std::find(marked_.begin(), marked_.end(), 1) != marked_.end(); }
 
-void ScreenTiles::rects(std::vector<PixelRect>* rects) {
-    std::vector<PixelRect>& out = *rects;
-    out.clear();
+void RunRects::begin(std::vector<PixelRect>* out) {
+    out_ = out;
+    out_->clear();
     open_.clear();
+    next_.clear();
+}
+
+void RunRects::add(int x0, int x1, int y0, int y1) {
+    std::vector<PixelRect>& out = *out_;
+    const auto same = std::find_if(open_.begin(), open_.end(), [&](std::size_t i) {
+        return out[i].x0 == x0 && out[i].x1 == x1 && out[i].y1 == y0;
+    });
+    if (same != open_.end()) {
+        out[*same].y1 = y1;
+        next_.push_back(*same);
+    } else {
+        next_.push_back(out.size());
+        out.push_back({x0, y0, x1, y1});
+    }
+}
+
+void RunRects::end_band() {
+    open_.swap(next_);
+    next_.clear();
+}
+
+void ScreenTiles::rects(std::vector<PixelRect>* rects) {
+    runs_.begin(rects);
     for (int ty = 0; ty < rows_; ++ty) {
-        next_.clear();
         const int y0 = ty * tile_, y1 = std::min(height_, y0 + tile_);
         for (int tx = 0; tx < columns_;) {
             if (!marked_[std::size_t(ty * columns_ + tx)]) {
@@ -60,20 +83,10 @@ void ScreenTiles::rects(std::vector<PixelRect>* rects) {
             }
             int end = tx;
             while (end < columns_ && marked_[std::size_t(ty * columns_ + end)]) ++end;
-            const int x0 = tx * tile_, x1 = std::min(width_, end * tile_);
-            const auto same = std::find_if(open_.begin(), open_.end(), [&](std::size_t i) {
-                return out[i].x0 == x0 && out[i].x1 == x1;
-            });
-            if (same != open_.end()) {
-                out[*same].y1 = y1;
-                next_.push_back(*same);
-            } else {
-                next_.push_back(out.size());
-                out.push_back({x0, y0, x1, y1});
-            }
+            runs_.add(tx * tile_, std::min(width_, end * tile_), y0, y1);
             tx = end;
         }
-        open_.swap(next_);
+        runs_.end_band();
     }
 }
 

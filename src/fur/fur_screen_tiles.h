@@ -25,6 +25,20 @@ struct PixelRect {
 PixelRect sphere_pixel_rect(const glm::mat4& view, const glm::mat4& projection, glm::vec3 centre, float radius,
                             int width, int height);
 
+// Disjoint rectangles built from runs of pixels, row band by row band: a run
+// extends the rectangle that ended at the band above with the same run,
+// else starts one. Reused frame to frame.
+class RunRects {
+public:
+    void begin(std::vector<PixelRect>* out); // clears *out
+    void add(int x0, int x1, int y0, int y1); // a run of the current band, rows [y0, y1)
+    void end_band();
+
+private:
+    std::vector<PixelRect>* out_ = nullptr;
+    std::vector<std::size_t> open_, next_; // rectangles ending at the last band, and at this one
+};
+
 // Reused frame to frame: no allocation once its storage has grown.
 class ScreenTiles {
 public:
@@ -40,7 +54,7 @@ public:
 private:
     int width_ = 0, height_ = 0, tile_ = 1, columns_ = 0, rows_ = 0;
     std::vector<unsigned char> marked_;
-    std::vector<std::size_t> open_, next_; // rectangles ending at the last tile row, and at this one
+    RunRects runs_;
 };
 
 } // namespace tribbles
