@@ -94,6 +94,14 @@ TunableTable<FurTunables> fur_tunable_table() {
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
+        // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
+        // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
+        {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},
+         "with fur.scale < 1 and fur.march: where the frame's depth is no texture, it is read back and reduced on the CPU (0: copied by a blit and reduced by a pass)"},
+        // Exact (docs/fur.md, Fur at reduced resolution): on the flight two
+        // thirds of the tribbles' rectangles have nothing to composite.
+        {&T::scale_tile,           "fur.scale_tile",         0,   64,  {8,    8,    8},
+         "with fur.scale < 1: the coverage is read back and the composite shades only tiles this many pixels wide that reach it (0: all the tribbles' rectangles)"},
     };
 }
 
