@@ -17,8 +17,13 @@ float sin_turns(float x) {
 
 // Per-hair tremble: on a beat each hair stretches in its own phase (a far,
 // filtered texel's phases average out: the whole coat stretches together).
+// FUR_STILL: the frame has no beat (render/fur_march.h), so no stretch.
 float hair_stretch(vec4 hair) {
+#ifdef FUR_STILL
+    return 1.0;
+#else
     return 1.0 + kBristle * u_time_beat.y * sin_turns(hair.a + u_time_beat.x * (19.0 / 6.2831853));
+#endif
 }
 
 // The share of hairs under this (filtered) texel that reach height h, from the

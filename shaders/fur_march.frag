@@ -10,7 +10,8 @@
 // pixel (fur_march_light.glsl) and each sample pays only for its hair;
 // FUR_MARCH_PIXEL_LIGHT lights the hair once, as a shell fragment at the
 // samples' coverage-weighted mean, and FUR_MARCH_PIXEL_TREMBLE takes the
-// outermost crossing's tremble for every sample.
+// outermost crossing's tremble for every sample. FUR_STILL draws a frame
+// without a beat: no tremble, no stretch.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
@@ -48,36 +49,56 @@ struct MeanSample {
 };
 
 // Where the ray o + t d (model space, radius 1) crosses the shell at height h:
-// t, and the crossing's point about the bend point. The shell is
-// n (core + depth h) + b(n) h^2 depth (fur_bend.glsl), and as the tremble is
-// tangential and the inward clamp radial, that is the surface at radius
-// core + depth h + clamp(n) h^2 depth about the point bend h^2 depth, each of
-// its points slid along it by the tremble. Its crossing: spheres about that
-// point, from the largest the clamp makes, at the radius under the last
-// crossing.
-bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p) {
+// t, the crossing's point p about the bend point and its direction n. The
+// shell is n (core + depth h) + b(n) h^2 depth (fur_bend.glsl), and as the
+// tremble is tangential and the inward clamp radial, that is the surface at
+// radius core + depth h + clamp(n) h^2 depth about the point bend h^2 depth,
+// each of its points slid along it by the tremble. Its crossing: spheres
+// about that point, from the largest the clamp makes, at the radius under
+// the last crossing (two steps). A bend no longer than the clamp's reach
+// never meets it: every sphere is the first (radius r), and the steps are
+// skipped. Their count is the tribble's, and llvmpipe skips a loop no lane
+// enters, where an `if` would run under lane masks (FUR_MARCH_NO_SKIPS:
+// always two steps, fur.march_skips=0).
+bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p, out vec3 n) {
     float k = h * h * u_depth, r = u_core + u_depth * h;
     vec3 bend = v_bend_count.xyz;
     vec3 oc = o - bend * k;
     float radius = r + k * max(length(bend) - u_max_inward, 0.0);
-    for (int j = 0; j < 2; ++j) {
+#ifdef FUR_MARCH_NO_SKIPS
+    int steps = 2;
+#else
+    int steps = length(bend) > u_max_inward ? 2 : 0;
+#endif
+    for (int j = 0; j < steps; ++j) {
         if (!sphere_near_hit(oc, d, radius, t)) return false;
-        vec3 n = normalize(oc + t * d);
+        n = normalize(oc + t * d);
         radius = r + k * max(-u_max_inward - dot(bend, n), 0.0);
     }
     if (!sphere_near_hit(oc, d, radius, t)) return false;
     p = oc + t * d;
+    n = normalize(p);
     return true;
 }
 
-// The tremble at crossing point p (fur_bend.glsl), in fur depths.
-vec3 tremble_at(vec3 p) { return tremble_direction(normalize(p), u_time_beat.x) * (u_tremble * u_time_beat.y); }
+// The tremble at the crossing of direction n (fur_bend.glsl), in fur depths.
+// FUR_STILL: the frame has no beat, so no tremble (render/fur_march.h).
+vec3 tremble_at(vec3 n) {
+#ifdef FUR_STILL
+    return vec3(0.0);
+#else
+    return tremble_direction(n, u_time_beat.x) * (u_tremble * u_time_beat.y);
+#endif
+}
 
-// The root direction n under crossing point p of height h, one fixed-point
-// step back along `tremble`, and its bend b there: fur_bend(n) with the
-// tremble from the point above, the same to first order.
-void shell_root(vec3 p, float h, vec3 tremble, out vec3 n, out vec3 b) {
+// The root direction n under crossing point p of height h (n: p's direction
+// on the way in), one fixed-point step back along `tremble`, and its bend b
+// there: fur_bend(n) with the tremble from the point above, the same to
+// first order.
+void shell_root(vec3 p, float h, vec3 tremble, inout vec3 n, out vec3 b) {
+#ifndef FUR_STILL
     n = normalize(p - tremble * (h * h * u_depth));
+#endif
     b = v_bend_count.xyz + tremble;
     b += n * max(-u_max_inward - dot(b, n), 0.0);
 }
@@ -85,8 +106,8 @@ void shell_root(vec3 p, float h, vec3 tremble, out vec3 n, out vec3 b) {
 // The crossing of height h: t, the root n under it and its bend b.
 bool shell_crossing(vec3 o, vec3 d, float h, out float t, out vec3 n, out vec3 b) {
     vec3 p;
-    if (!shell_point(o, d, h, t, p)) return false;
-    shell_root(p, h, tremble_at(p), n, b);
+    if (!shell_point(o, d, h, t, p, n)) return false;
+    shell_root(p, h, tremble_at(n), n, b);
     return true;
 }
 
@@ -131,8 +152,8 @@ void main() {
         float t;
         vec3 n, b, p;
         float top = float(shells) / count;
-        if (!shell_point(o, d, top, t, p) || t > scene) discard; // outside the coat, or hidden
-        tremble = tremble_at(p);
+        if (!shell_point(o, d, top, t, p, n) || t > scene) discard; // outside the coat, or hidden
+        tremble = tremble_at(n);
         shell_root(p, top, tremble, n, b);
 #ifndef FUR_MARCH_LIT_AS_SHELL
         light_coat(o, d, scene, top, o + t * d, n, b);
@@ -146,10 +167,10 @@ void main() {
         float h = float(i + 1) / count; // shell_height()
         float t;
         vec3 n, b, p;
-        if (!shell_point(o, d, h, t, p)) break; // the ray passes outside: it misses those inside too
+        if (!shell_point(o, d, h, t, p, n)) break; // the ray passes outside: it misses those inside too
         if (t > scene) break;                   // hidden, and so is every shell further in
 #ifndef FUR_MARCH_PIXEL_TREMBLE
-        tremble = tremble_at(p);
+        tremble = tremble_at(n);
 #endif
         shell_root(p, h, tremble, n, b);
         float r = u_core + u_depth * h;

@@ -89,6 +89,12 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
+        // Exact (docs/fur.md, Ray march): off the beat (every --no-music
+        // frame) a program without the tremble and the hairs' stretch, and
+        // one sphere a crossing for a tribble whose bend never meets the
+        // inward clamp. 0 is the tests' and the probe's yardstick.
+        {&T::march_skips,          "fur.march_skips",        0,   1,   {1,    1,    1},
+         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend); 0 computes it all, the same image"},
     };
 }
 

@@ -12,27 +12,41 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     if (fur.march == 2) defines.push_back("FUR_MARCH_EXACT 1");
     if (fur.march == 1 && fur.march_pixel_light) defines.push_back("FUR_MARCH_PIXEL_LIGHT 1");
     if (fur.march == 1 && fur.march_pixel_tremble) defines.push_back("FUR_MARCH_PIXEL_TREMBLE 1");
+    if (!fur.march_skips) defines.push_back("FUR_MARCH_NO_SKIPS 1");
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;
+    if (fur.march_skips) {
+        defines.push_back("FUR_STILL 1");
+        still_ = gl::build_program({shader_dir, "fur_march", defines}, error);
+        if (!still_) return false;
+    }
     instances_ = gl::make_buffer(GL_ARRAY_BUFFER, "fur march instances");
     vao_ = gl::make_vertex_array("fur march proxies");
     glBindBuffer(GL_ARRAY_BUFFER, instances_.get());
     gl::enable_instance_attributes(instance_layout::kFurLayout);
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
-    glUseProgram(program_.get());
-    glUniform1i(gl::uniform(program_, "u_scene_depth"), kSceneDepthUnit);
+    for (const gl::Program* p : programs()) {
+        glUseProgram(p->get());
+        glUniform1i(gl::uniform(*p, "u_scene_depth"), kSceneDepthUnit);
+    }
     glUseProgram(0);
     return true;
 }
 
-void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, const gl::PassState& state, GLuint hair_layout,
-                    GLuint scene_depth, RenderCounters* counters) {
+std::vector<const gl::Program*> FurMarch::programs() const {
+    std::vector<const gl::Program*> all = {&program_};
+    if (still_) all.push_back(&still_);
+    return all;
+}
+
+void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, float beat, const gl::PassState& state,
+                    GLuint hair_layout, GLuint scene_depth, RenderCounters* counters) {
     if (!program_ || tribbles.empty()) return;
     gl::PassState s = state;
     s.cull = gl::Cull::Off; // a proxy faces the eye; its strip winds both ways
     gl::apply(s);
-    glUseProgram(program_.get());
+    glUseProgram(beat == 0.0f && still_ ? still_.get() : program_.get());
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_layout);
     glActiveTexture(GL_TEXTURE0 + kSceneDepthUnit);

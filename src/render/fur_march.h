@@ -22,20 +22,26 @@ namespace tribbles {
 class FurMarch {
 public:
     // `defines`: the shells' lit program's; `fur`: fur.march 2 lights every
-    // sample as a shell fragment is lit instead of once per pixel, and
-    // fur.march_pixel_* what else is done once per pixel.
+    // sample as a shell fragment is lit instead of once per pixel,
+    // fur.march_pixel_* what else is done once per pixel, and
+    // fur.march_skips adds the program for frames without a beat.
     bool init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
               std::string* error);
     explicit operator bool() const { return bool(program_); }
-    const gl::Program& program() const { return program_; }
+    // Every program draw() may use, for their uniforms.
+    std::vector<const gl::Program*> programs() const;
     // `tribbles`: one record a tribble in draw order, its bend_height.w the
-    // shell count. `scene_depth`: the depth to test against, in `state`'s
-    // pixels. `hair_layout`: the shells' texture.
-    void draw(const std::vector<FurInstanceRecord>& tribbles, const gl::PassState& state, GLuint hair_layout,
-              GLuint scene_depth, RenderCounters* counters);
+    // shell count; `beat`: the frame's (0: no tremble, no stretch).
+    // `scene_depth`: the depth to test against, in `state`'s pixels.
+    // `hair_layout`: the shells' texture.
+    void draw(const std::vector<FurInstanceRecord>& tribbles, float beat, const gl::PassState& state,
+              GLuint hair_layout, GLuint scene_depth, RenderCounters* counters);
 
 private:
     gl::Program program_;
+    // Without the tremble and the hairs' stretch (FUR_STILL): a frame whose
+    // beat is 0 has neither (llvmpipe runs both sides of a branch).
+    gl::Program still_;
     gl::VertexArray vao_;
     gl::Buffer instances_;
 };

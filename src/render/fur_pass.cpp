@@ -109,7 +109,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     for (const gl::Program* p : depth_programs)
         if (*p) programs.push_back(p);
     if (fins_) programs.push_back(&fins_.program());
-    if (march_) programs.push_back(&march_.program());
+    if (march_)
+        for (const gl::Program* p : march_.programs()) programs.push_back(p);
     for (const gl::Program* p : programs) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
@@ -124,7 +125,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     if (depth_program_) face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
-    if (march_) set_shading_uniforms(march_.program(), layout);
+    if (march_)
+        for (const gl::Program* p : march_.programs()) set_shading_uniforms(*p, layout);
     glUseProgram(0);
 }
 
@@ -264,7 +266,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     s.depth_test = gl::DepthTest::LessEqual;
     s.depth_write = false; // shells blend; they never hide each other by depth
     if (march) {
-        draw_march(s, reduced, counters);
+        draw_march(s, reduced, view.beat, counters);
     } else {
         gl::apply(s);
         // Fins first: the shells' semi-transparent hair above a fin's root lies
@@ -282,9 +284,11 @@ void FurPass::set_hair_lod_bias(float scale) {
     const float bias = scale < 1 ? desc_.tunables.scale_sharpen * std::log2(scale) : 0.0f;
     if (bias == hair_lod_bias_) return;
     hair_lod_bias_ = bias;
-    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? &march_.program() : nullptr};
+    std::vector<const gl::Program*> lit = {&program_};
+    if (fins_) lit.push_back(&fins_.program());
+    if (march_)
+        for (const gl::Program* p : march_.programs()) lit.push_back(p);
     for (const gl::Program* p : lit) {
-        if (!p) continue;
         glUseProgram(p->get());
         glUniform1f(gl::uniform(*p, "u_hair_lod_bias"), bias);
     }
@@ -304,12 +308,13 @@ const std::vector<PixelRect>& FurPass::screen_rects(const FrameView& view, const
     return rects_;
 }
 
-void FurPass::draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters) {
+void FurPass::draw_march(const gl::PassState& shells, bool reduced, float beat, RenderCounters* counters) {
     // Reduced: its nearest depth, read while drawing its colour alone. Full
     // resolution: the depth test against a proxy's nearest point only
     // rejects a hidden quad early; each sample is tested against the copy.
-    if (reduced) march_.draw(main_.data, reduced_.color_only(shells), hair_.get(), reduced_.reduced_depth(), counters);
-    else march_.draw(main_.data, shells, hair_.get(), reduced_.scene_depth(), counters);
+    if (reduced)
+        march_.draw(main_.data, beat, reduced_.color_only(shells), hair_.get(), reduced_.reduced_depth(), counters);
+    else march_.draw(main_.data, beat, shells, hair_.get(), reduced_.scene_depth(), counters);
 }
 
 void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,

@@ -91,7 +91,7 @@ private:
     void draw_instances(const gl::Program& program, const InstanceList& list, RenderCounters* counters);
     // The main pass's coat with fur.march, with the state the shells would
     // draw with (into the frame, or the reduced target).
-    void draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters);
+    void draw_march(const gl::PassState& shells, bool reduced, float beat, RenderCounters* counters);
     // The pixels of `target`'s viewport the visible tribbles (fill_instances)
     // may cover, as disjoint rectangles.
     const std::vector<PixelRect>& screen_rects(const FrameView& view, const gl::PassState& target);
