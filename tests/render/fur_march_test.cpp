@@ -16,6 +16,7 @@
 #include <string>
 
 #include "bench/region_error.h"
+#include "fur/fur_bend.h"
 #include "gfx/shader.h"
 #include "render_harness.h"
 
@@ -60,6 +61,22 @@ FrameView crowd_scene(const RenderHarness& h) {
     v.time = 4.1;
     v.beat = 0.3f;
     return v;
+}
+
+// A tribble at rest close up: its bend is the sag alone, inside the inward
+// clamp's reach, so each crossing is one sphere (shaders/fur_march.frag).
+FrameView resting_scene(const RenderHarness& h) {
+    BodyInstance b = tribble({0.0f, 0.35f, 0.0f}, 0.35f, {0.5f, 0.35f, 0.15f});
+    FrameView v = h.view(b.position + glm::vec3(0.6f, 0.5f, 0.7f), b.position, {0.5f, 0.8f, 0.35f});
+    v.bodies.push_back(b);
+    v.time = 7.9;
+    return v;
+}
+
+// The scene's first tribble's bend, in fur depths (render/fur_pass.cpp).
+float first_bend(const FrameView& v) {
+    const BodyInstance& b = v.bodies.front();
+    return glm::length(fur_bend(v.gravity, b.velocity_mean, b.orientation, FurBendParams{}));
 }
 
 // `extra`: one more setting.
@@ -116,8 +133,8 @@ TEST(FurMarch, MarchesIntoTheReducedTarget) {
 
 // The variants no preset draws today still build: lit per sample or per
 // pixel, with the benchmark's shadow term, the marched self-shadow
-// (reference), every shading term, without shadows, and with each of the
-// per-pixel savings.
+// (reference), every shading term, without shadows, with each of the
+// per-pixel savings, off the beat and without the skips.
 TEST(FurMarch, EveryVariantCompiles) {
     RenderHarness h(16, 16); // for its GL context
     ASSERT_TRUE(h.ok()) << h.error();
@@ -125,7 +142,8 @@ TEST(FurMarch, EveryVariantCompiles) {
     const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
         for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
-                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1"}) {
+                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_STILL 1",
+                                  "FUR_MARCH_NO_SKIPS 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -146,5 +164,32 @@ TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
                     scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
         EXPECT_GE(e.ssim, scene == close_scene ? 0.98 : 0.99); // measured 0.9864, 0.9926
         EXPECT_GE(e.psnr, 35.0);                               // 36.6, 36.6 dB
+    }
+}
+
+// What fur.march_skips leaves out (the tremble and the hairs' stretch off the
+// beat, the clamp's spheres for a bend inside its reach) changes no pixel: a
+// resting tribble and a bent one, off the beat and on it, drawn with the
+// skips and without are the same image.
+TEST(FurMarch, SkipsChangeNoPixel) {
+    for (auto scene : {resting_scene, close_scene}) {
+        for (float beat : {0.0f, 0.6f}) {
+            RenderHarness h(kWidth, kHeight, {"fur.march=1"});
+            ASSERT_TRUE(h.ok()) << h.error();
+            FrameView v = scene(h);
+            v.beat = beat;
+            const bool resting = scene == resting_scene;
+            if (resting) EXPECT_LT(first_bend(v), kMaxInwardBend); // the one-sphere crossing
+            else EXPECT_GT(first_bend(v), kMaxInwardBend);         // the clamp's steps
+            const Image skips = h.render(v);
+            const PixelMask fur = dilate(PixelMask{kWidth, kHeight, h.coverage()}, 2);
+            const Image all = RenderHarness(kWidth, kHeight, {"fur.march=1", "fur.march_skips=0"}).render(v);
+            int differ = 0;
+            for (std::size_t i = 0; i < all.rgba.size(); ++i) differ += all.rgba[i] != skips.rgba[i];
+            std::printf("%s, beat %.1f: %d of %zu channels differ\n", resting ? "resting" : "bent", beat, differ,
+                        all.rgba.size());
+            EXPECT_GT(fur.count(), 4000); // there is fur to compare
+            EXPECT_EQ(differ, 0) << (resting ? "resting" : "bent") << ", beat " << beat;
+        }
     }
 }
