@@ -10,8 +10,9 @@
 // pixel (fur_march_light.glsl) and each sample pays only for its hair;
 // FUR_MARCH_PIXEL_LIGHT lights the hair once, as a shell fragment at the
 // samples' coverage-weighted mean, and FUR_MARCH_PIXEL_TREMBLE takes the
-// outermost crossing's tremble for every sample. FUR_STILL draws a frame
-// without a beat: no tremble, no stretch.
+// outermost crossing's tremble for every sample, FUR_MARCH_FAST_TREMBLE
+// computes it with cheaper sines. FUR_STILL draws a frame without a beat:
+// no tremble, no stretch.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
@@ -83,9 +84,18 @@ bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p, out vec3 n) {
 
 // The tremble at the crossing of direction n (fur_bend.glsl), in fur depths.
 // FUR_STILL: the frame has no beat, so no tremble (render/fur_march.h).
+// FUR_MARCH_FAST_TREMBLE: tremble_direction() with its sines in turns by
+// sin_turns() (fur_hair.glsl, within 0.0011) and the tangent cross(helper, n)
+// written out.
 vec3 tremble_at(vec3 n) {
-#ifdef FUR_STILL
+#if defined(FUR_STILL)
     return vec3(0.0);
+#elif defined(FUR_MARCH_FAST_TREMBLE)
+    vec3 c = abs(n.y) < 0.9 ? vec3(n.z, 0.0, -n.x) : vec3(0.0, -n.z, n.y);
+    vec3 t1 = c * inversesqrt(dot(c, c)), t2 = cross(n, t1);
+    float phase = n.x * 0.9 + n.y * 1.3 + n.z * 0.7, turns = u_time_beat.x * (1.0 / 6.2831853);
+    vec3 direction = t1 * sin_turns(turns * 23.0 + phase) + t2 * sin_turns(turns * 17.0 + phase * 1.3 + 0.25);
+    return direction * (u_tremble * u_time_beat.y);
 #else
     return tremble_direction(n, u_time_beat.x) * (u_tremble * u_time_beat.y);
 #endif

@@ -89,6 +89,10 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
+        // On a beat, ~3% of the march's time for a PSNR of 78 dB against sin
+        // and cos (docs/fur.md, Ray march).
+        {&T::march_fast_tremble,   "fur.march_fast_tremble", 0,   1,   {1,    1,    0},
+         "with fur.march: the beat's tremble with sines in turns (a parabola, within 0.0011) and no cross products (0: sin and cos, as the shells)"},
         // Exact (docs/fur.md, Ray march): off the beat (every --no-music
         // frame) a program without the tremble and the hairs' stretch, and
         // one sphere a crossing for a tribble whose bend never meets the

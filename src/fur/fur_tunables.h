@@ -34,6 +34,7 @@ struct FurTunables {
     int march = 1;                    // fur.march: 0 shells, 1 ray-marched coat, 2 the march lit per sample (render/fur_march.h)
     bool march_pixel_light = true;    // fur.march_pixel_light: the march's hair lit once per pixel, at its samples' mean
     bool march_pixel_tremble = false; // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
+    bool march_fast_tremble = true;   // fur.march_fast_tremble: the march's tremble with sines in turns (0: sin, cos)
     bool march_skips = true;          // fur.march_skips: the march skips work a frame or tribble does not need (0: the same image, slower)
 };
 

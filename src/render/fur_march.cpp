@@ -12,6 +12,7 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     if (fur.march == 2) defines.push_back("FUR_MARCH_EXACT 1");
     if (fur.march == 1 && fur.march_pixel_light) defines.push_back("FUR_MARCH_PIXEL_LIGHT 1");
     if (fur.march == 1 && fur.march_pixel_tremble) defines.push_back("FUR_MARCH_PIXEL_TREMBLE 1");
+    if (fur.march_fast_tremble) defines.push_back("FUR_MARCH_FAST_TREMBLE 1");
     if (!fur.march_skips) defines.push_back("FUR_MARCH_NO_SKIPS 1");
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;

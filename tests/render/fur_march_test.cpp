@@ -143,7 +143,7 @@ TEST(FurMarch, EveryVariantCompiles) {
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
         for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
                                   "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_STILL 1",
-                                  "FUR_MARCH_NO_SKIPS 1"}) {
+                                  "FUR_MARCH_NO_SKIPS 1", "FUR_MARCH_FAST_TREMBLE 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -192,4 +192,15 @@ TEST(FurMarch, SkipsChangeNoPixel) {
             EXPECT_EQ(differ, 0) << (resting ? "resting" : "bent") << ", beat " << beat;
         }
     }
+}
+
+// The tremble with cheaper sines (fur.march_fast_tremble, the presets')
+// against sin and cos, on the close tribble on a beat: the same strands.
+TEST(FurMarch, FastTrembleStaysOnTheStrands) {
+    const Shot fast = render(close_scene, "1", "1"), exact = render(close_scene, "1", "1", "fur.march_fast_tremble=0");
+    const RegionError e = frame_error(exact.image, fast.image, exact.fur, none()).fur;
+    std::printf("close on a beat, fast tremble against sin and cos: fur-region SSIM %.5f, PSNR %.1f dB\n", e.ssim,
+                e.psnr);
+    EXPECT_GE(e.ssim, 0.999); // measured 0.99997 (0.912 with the cosine's quarter turn left out)
+    EXPECT_GE(e.psnr, 50.0);  // 70.7 dB (37.0)
 }
