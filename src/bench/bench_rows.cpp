@@ -118,6 +118,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         [](T& t) { t.fur.march = 0; }, "the coat as blended shells (fur.march=0): what the march saves"});
     rows.push_back({"high, march lit per sample", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_pixel_light = false; },
                     "the march's hair lit at every sample (fur.march_pixel_light=0): what lighting it once per pixel saves"});
+    rows.push_back({"high, march without skips", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_skips = false; },
+                    "the march computing the tremble off the beat and every clamp sphere (fur.march_skips=0): the same image"});
+    rows.push_back({"high, march tremble by sin", RowGroup::Saving, Q::High,
+                    [](T& t) { t.fur.march_fast_tremble = false; },
+                    "the march's tremble with sin and cos (fur.march_fast_tremble=0): what the cheaper sines save on beats"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

@@ -28,17 +28,12 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     glBindVertexArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, 0);
     for (const gl::Program* p : programs()) {
+        if (!p) continue;
         glUseProgram(p->get());
         glUniform1i(gl::uniform(*p, "u_scene_depth"), kSceneDepthUnit);
     }
     glUseProgram(0);
     return true;
-}
-
-std::vector<const gl::Program*> FurMarch::programs() const {
-    std::vector<const gl::Program*> all = {&program_};
-    if (still_) all.push_back(&still_);
-    return all;
 }
 
 void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, float beat, const gl::PassState& state,

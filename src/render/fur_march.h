@@ -7,6 +7,7 @@
 // texture) are hidden as the depth test hides shell fragments. All tribbles
 // in one instanced draw, back to front, so nearer coats blend over farther.
 #pragma once
+#include <array>
 #include <string>
 #include <vector>
 
@@ -28,8 +29,8 @@ public:
     bool init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
               std::string* error);
     explicit operator bool() const { return bool(program_); }
-    // Every program draw() may use, for their uniforms.
-    std::vector<const gl::Program*> programs() const;
+    // Every program draw() may use, for their uniforms (null: not built).
+    std::array<const gl::Program*, 2> programs() const { return {&program_, still_ ? &still_ : nullptr}; }
     // `tribbles`: one record a tribble in draw order, its bend_height.w the
     // shell count; `beat`: the frame's (0: no tremble, no stretch).
     // `scene_depth`: the depth to test against, in `state`'s pixels.

@@ -109,8 +109,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     for (const gl::Program* p : depth_programs)
         if (*p) programs.push_back(p);
     if (fins_) programs.push_back(&fins_.program());
-    if (march_)
-        for (const gl::Program* p : march_.programs()) programs.push_back(p);
+    for (const gl::Program* p : march_.programs())
+        if (march_ && p) programs.push_back(p);
     for (const gl::Program* p : programs) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
@@ -125,8 +125,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     if (depth_program_) face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
-    if (march_)
-        for (const gl::Program* p : march_.programs()) set_shading_uniforms(*p, layout);
+    for (const gl::Program* p : march_.programs())
+        if (march_ && p) set_shading_uniforms(*p, layout);
     glUseProgram(0);
 }
 
@@ -284,11 +284,11 @@ void FurPass::set_hair_lod_bias(float scale) {
     const float bias = scale < 1 ? desc_.tunables.scale_sharpen * std::log2(scale) : 0.0f;
     if (bias == hair_lod_bias_) return;
     hair_lod_bias_ = bias;
-    std::vector<const gl::Program*> lit = {&program_};
-    if (fins_) lit.push_back(&fins_.program());
-    if (march_)
-        for (const gl::Program* p : march_.programs()) lit.push_back(p);
+    const auto march = march_.programs();
+    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? march[0] : nullptr,
+                                march_ ? march[1] : nullptr};
     for (const gl::Program* p : lit) {
+        if (!p) continue;
         glUseProgram(p->get());
         glUniform1f(gl::uniform(*p, "u_hair_lod_bias"), bias);
     }
