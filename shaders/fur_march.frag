@@ -10,9 +10,11 @@
 // pixel (fur_march_light.glsl) and each sample pays only for its hair;
 // FUR_MARCH_PIXEL_LIGHT lights the hair once, as a shell fragment at the
 // samples' coverage-weighted mean, and FUR_MARCH_PIXEL_TREMBLE takes the
-// outermost crossing's tremble for every sample, FUR_MARCH_FAST_TREMBLE
-// computes it with cheaper sines. FUR_STILL draws a frame without a beat:
-// no tremble, no stretch.
+// outermost crossing's tremble for every sample (FUR_MARCH_FAST_TREMBLE:
+// with cheaper sines). FUR_MARCH_SCREEN_LOD takes the hair's mip
+// level from the quad's screen derivatives of its layout coordinate instead
+// of working each sample's out from the ray's. FUR_STILL draws a frame
+// without a beat: no tremble, no stretch.
 #include "frame.glsl"
 #include "quaternion.glsl"
 #include "fur_bend.glsl"
@@ -101,13 +103,17 @@ vec3 tremble_at(vec3 n) {
 #endif
 }
 
-// The root direction n under crossing point p of height h (n: p's direction
-// on the way in), one fixed-point step back along `tremble`, and its bend b
-// there: fur_bend(n) with the tremble from the point above, the same to
-// first order.
-void shell_root(vec3 p, float h, vec3 tremble, inout vec3 n, out vec3 b) {
+// The root direction n under crossing point p of height h, one fixed-point
+// step back along `tremble`, and its bend b there: fur_bend(n) with the
+// tremble from the point above, the same to first order. FUR_STILL: p's
+// own direction, worked out again from p (not shell_point's n) so that
+// lanes which left the loop hold what they hold with the tremble, for the
+// quad's screen derivatives (FUR_MARCH_SCREEN_LOD): the same image.
+void shell_root(vec3 p, float h, vec3 tremble, out vec3 n, out vec3 b) {
 #ifndef FUR_STILL
     n = normalize(p - tremble * (h * h * u_depth));
+#else
+    n = normalize(p);
 #endif
     b = v_bend_count.xyz + tremble;
     b += n * max(-u_max_inward - dot(b, n), 0.0);
@@ -183,9 +189,14 @@ void main() {
         tremble = tremble_at(n);
 #endif
         shell_root(p, h, tremble, n, b);
-        float r = u_core + u_depth * h;
         vec2 duv_x, duv_y;
+#ifdef FUR_MARCH_SCREEN_LOD
+        uvw = hair_coordinate(n);
+        hair_screen_derivatives(uvw, n, duv_x, duv_y);
+#else
+        float r = u_core + u_depth * h;
         uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
+#endif
         vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
         float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
         float a = hair_alpha(hair, h, v_exponent, fade);

@@ -123,6 +123,9 @@ std::vector<BenchRowSpec> bench_row_specs() {
     rows.push_back({"high, march tremble by sin", RowGroup::Saving, Q::High,
                     [](T& t) { t.fur.march_fast_tremble = false; },
                     "the march's tremble with sin and cos (fur.march_fast_tremble=0): what the cheaper sines save on beats"});
+    rows.push_back({"high, march hair lod per sample", RowGroup::Saving, Q::High,
+                    [](T& t) { t.fur.march_screen_lod = false; },
+                    "the march's hair mip level worked out per sample from the ray (fur.march_screen_lod=0): what the screen derivatives save"});
     const std::vector<BenchRowSpec> savings = {
         {"high, no LOD", RowGroup::Saving, Q::High, [](T& t) { t.fur.lod = false; }, "every tribble at 32 shells"},
         {"high as before", RowGroup::Saving, Q::High,

@@ -99,6 +99,11 @@ TunableTable<FurTunables> fur_tunable_table() {
         // inward clamp. 0 is the tests' and the probe's yardstick.
         {&T::march_skips,          "fur.march_skips",        0,   1,   {1,    1,    1},
          "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend); 0 computes it all, the same image"},
+        // The hair's mip level from the quad's screen derivatives of the
+        // layout coordinate (docs/fur.md, Ray march): 720p high's fur pass
+        // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
+        {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
+         "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
     };
 }
 

@@ -36,6 +36,7 @@ struct FurTunables {
     bool march_pixel_tremble = false; // fur.march_pixel_tremble: the march's tremble once per pixel (0: per sample)
     bool march_fast_tremble = true;   // fur.march_fast_tremble: the march's tremble with sines in turns (0: sin, cos)
     bool march_skips = true;          // fur.march_skips: the march skips work a frame or tribble does not need (0: the same image, slower)
+    bool march_screen_lod = true;     // fur.march_screen_lod: the march's hair mip level from screen derivatives (0: worked out per sample)
 };
 
 TunableTable<FurTunables> fur_tunable_table();

@@ -105,6 +105,16 @@ RegionError against_shells(FrameView (*scene)(const RenderHarness&), const char*
     return e;
 }
 
+// The presets' march (fur.march=1) against the march with `setting`, on one
+// scene: the error a per-pixel saving makes against what it stands for.
+RegionError against_march_with(FrameView (*scene)(const RenderHarness&), const char* setting, const char* what) {
+    const Shot preset = render(scene, "1", "1"), other = render(scene, "1", "1", setting);
+    const RegionError e = frame_error(other.image, preset.image, other.fur, none()).fur;
+    std::printf("%s, %s: fur-region SSIM %.4f, PSNR %.1f dB\n", scene == close_scene ? "close" : "crowd", what, e.ssim,
+                e.psnr);
+    return e;
+}
+
 } // namespace
 
 TEST(FurMarch, LitPerSampleMatchesTheShells) {
@@ -142,8 +152,8 @@ TEST(FurMarch, EveryVariantCompiles) {
     const std::vector<std::string> full = {"SHADOW_PCF 3", "FUR_SKY 1", "FUR_HAIR_HUE 1", "FUR_RIM 1"};
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
         for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
-                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_STILL 1",
-                                  "FUR_MARCH_NO_SKIPS 1", "FUR_MARCH_FAST_TREMBLE 1"}) {
+                                  "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_MARCH_SCREEN_LOD 1",
+                                  "FUR_STILL 1", "FUR_MARCH_NO_SKIPS 1", "FUR_MARCH_FAST_TREMBLE 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -158,12 +168,26 @@ TEST(FurMarch, EveryVariantCompiles) {
 // sample, on the close tribble on a beat and the crowd.
 TEST(FurMarch, LitOncePerPixelStaysCloseToPerSample) {
     for (auto scene : {close_scene, crowd_scene}) {
-        const Shot once = render(scene, "1", "1"), each = render(scene, "1", "1", "fur.march_pixel_light=0");
-        const RegionError e = frame_error(each.image, once.image, each.fur, none()).fur;
-        std::printf("%s, lit once per pixel against per sample: fur-region SSIM %.4f, PSNR %.1f dB\n",
-                    scene == close_scene ? "close" : "crowd", e.ssim, e.psnr);
+        const RegionError e =
+            against_march_with(scene, "fur.march_pixel_light=0", "lit once per pixel against per sample");
         EXPECT_GE(e.ssim, scene == close_scene ? 0.98 : 0.99); // measured 0.9864, 0.9926
         EXPECT_GE(e.psnr, 35.0);                               // 36.6, 36.6 dB
+    }
+}
+
+// The hair's mip level from the quad's screen derivatives
+// (fur.march_screen_lod, the presets') against each sample's worked out from
+// the ray (the footprint on the crossing's tangent plane, the warp
+// differenced), on the close tribble, whose face seams cross the view, and
+// the crowd (measured 0.9972 / 50.6 dB and 0.9990 / 50.9 dB). Without the
+// seam guard, blurred lines along the seams: 0.9955 / 49.0 dB and 0.9980;
+// the derivatives scaled by 0.7: 0.9555 and 0.9902.
+TEST(FurMarch, ScreenLodStaysCloseToPerSampleLod) {
+    for (auto scene : {close_scene, crowd_scene}) {
+        const RegionError e =
+            against_march_with(scene, "fur.march_screen_lod=0", "hair lod from screen derivatives against per sample");
+        EXPECT_GE(e.ssim, scene == close_scene ? 0.9965 : 0.9985);
+        EXPECT_GE(e.psnr, 50.0);
     }
 }
 
@@ -186,8 +210,9 @@ TEST(FurMarch, SkipsChangeNoPixel) {
             const Image all = RenderHarness(kWidth, kHeight, {"fur.march=1", "fur.march_skips=0"}).render(v);
             int differ = 0;
             for (std::size_t i = 0; i < all.rgba.size(); ++i) differ += all.rgba[i] != skips.rgba[i];
-            std::printf("%s, beat %.1f: %d of %zu channels differ\n", resting ? "resting" : "bent", beat, differ,
-                        all.rgba.size());
+            const RegionError e = frame_error(all, skips, fur, none()).fur;
+            std::printf("%s, beat %.1f: %d of %zu channels differ, fur SSIM %.5f, PSNR %.1f dB\n",
+                        resting ? "resting" : "bent", beat, differ, all.rgba.size(), e.ssim, e.psnr);
             EXPECT_GT(fur.count(), 4000); // there is fur to compare
             EXPECT_EQ(differ, 0) << (resting ? "resting" : "bent") << ", beat " << beat;
         }
@@ -197,10 +222,7 @@ TEST(FurMarch, SkipsChangeNoPixel) {
 // The tremble with cheaper sines (fur.march_fast_tremble, the presets')
 // against sin and cos, on the close tribble on a beat: the same strands.
 TEST(FurMarch, FastTrembleStaysOnTheStrands) {
-    const Shot fast = render(close_scene, "1", "1"), exact = render(close_scene, "1", "1", "fur.march_fast_tremble=0");
-    const RegionError e = frame_error(exact.image, fast.image, exact.fur, none()).fur;
-    std::printf("close on a beat, fast tremble against sin and cos: fur-region SSIM %.5f, PSNR %.1f dB\n", e.ssim,
-                e.psnr);
+    const RegionError e = against_march_with(close_scene, "fur.march_fast_tremble=0", "fast tremble against sin and cos");
     EXPECT_GE(e.ssim, 0.999); // measured 0.99997 (0.912 with the cosine's quarter turn left out)
     EXPECT_GE(e.psnr, 50.0);  // 70.7 dB (37.0)
 }
