@@ -25,7 +25,9 @@ constexpr int kShadowSphereSubdivisions = 6;
 
 bool BodyPass::init(const BodyPassDesc& desc, std::string* error) {
     desc_ = desc;
-    program_ = gl::build_program({desc.shader_dir, "body", desc.receiver_defines}, error);
+    std::vector<std::string> defines = desc.receiver_defines;
+    if (desc.under_coat) defines.push_back("BODY_UNDER_FUR_COAT 1");
+    program_ = gl::build_program({desc.shader_dir, "body", defines}, error);
     if (!program_) return false;
     FrameUniforms::attach(program_);
     depth_program_ = gl::build_program({desc.shader_dir, "shadow_body", {}}, error);

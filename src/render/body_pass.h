@@ -37,6 +37,7 @@ struct BodyPassDesc {
     bool cull = true;                          // cull.enabled
     float radius_scale = 1.0f;                 // drawn radius / physics radius (the fur's core)
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
+    bool under_coat = false; // render.core_coat where the fur's coat shadows every core (render/core_coat.h)
 };
 
 class BodyPass {

@@ -50,6 +50,12 @@ const TunableTable<RenderTunables>& render_tunable_table() {
         // room, which cost more than the taps skipped (docs/bench.md).
         {&T::room_shadow_reach, "render.room_shadow_reach", 0, 1, {0, 0, 0},
          "draw the room's patches that no caster's shadow can reach without the shadow lookup (set at start-up; exact)"},
+        // Identical frames at high on the 720p flight, 85 dB at low (a few
+        // core pixels where the bend opens the coat), for 7 ms of the
+        // opaque pass at high and 2.5 at low (docs/bench.md). The reference
+        // casts no solid coat, so there it does nothing.
+        {&T::core_coat,        "render.core_coat",   0, 1, {1, 1, 1},
+         "cores inside the fur's solid shadow coat drawn without direct light (set at start-up): their lookup finds the coat"},
         // The reference's 128 faint shells need it: in 8 bits each blend
         // rounds their shares away (render/float_target.h).
         {&T::float_color,      "render.float_color", 0, 1, {0, 0, 1},

@@ -4,6 +4,7 @@
 
 #include <glm/common.hpp>
 
+#include "render/core_coat.h"
 #include "render/shadow_receiver.h"
 
 namespace tribbles {
@@ -32,7 +33,9 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     fur.receiver_defines = receiver;
     if (!fur_.init(fur, error)) return false;
     // Bodies are the fur's opaque cores.
-    if (!bodies_.init({desc.shader_dir, desc.render.cull, fur.shape.core_fraction, receiver}, error)) return false;
+    const bool under_coat = desc.render.core_coat && fur_coat_shadows_cores(desc.fur, desc.shadow);
+    if (!bodies_.init({desc.shader_dir, desc.render.cull, fur.shape.core_fraction, receiver, under_coat}, error))
+        return false;
     ShadowPassDesc shadow;
     shadow.room_bounds = Aabb{glm::vec3(INFINITY), glm::vec3(-INFINITY)};
     for (const Box& b : desc.room->boxes()) {
