@@ -41,11 +41,14 @@ void apply(const PassState& s) {
     glColorMask(c, c, c, c);
     set_enabled(GL_POLYGON_OFFSET_FILL, s.depth_offset);
     if (s.depth_offset) glPolygonOffset(s.offset_factor, s.offset_units);
-    set_enabled(GL_STENCIL_TEST, s.stencil_mark >= 0);
+    set_enabled(GL_STENCIL_TEST, s.stencil_mark >= 0 || s.stencil_skip >= 0);
+    glStencilMask(s.stencil_mark < 0 && s.stencil_skip >= 0 ? 0 : 0xFF); // glClear honours it too
     if (s.stencil_mark >= 0) {
-        glStencilMask(0xFF);
         glStencilOp(GL_KEEP, GL_KEEP, GL_REPLACE);
         glStencilFunc(GL_ALWAYS, s.stencil_mark, 0xFF);
+    } else if (s.stencil_skip >= 0) {
+        glStencilOp(GL_KEEP, GL_KEEP, GL_KEEP);
+        glStencilFunc(GL_NOTEQUAL, s.stencil_skip, 0xFF);
     }
 }
 

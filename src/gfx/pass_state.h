@@ -33,6 +33,9 @@ struct PassState {
     // the stencil (the benchmark's coverage marks, render/coverage_pass.h);
     // -1: the stencil test is off.
     int stencil_mark = -1;
+    // >= 0 (with stencil_mark -1): fragments where the stencil holds this
+    // value are not drawn (tested before the shader runs).
+    int stencil_skip = -1;
 };
 
 // The state to draw into framebuffer `fbo` of width x height with: depth

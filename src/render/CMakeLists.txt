@@ -9,6 +9,7 @@ add_library(tribbles_render STATIC
   room_pass.cpp
   room_mesh.cpp
   room_shadow_reach.cpp
+  floor_footprints.cpp
   body_pass.cpp
   core_coat.cpp
   fur_pass.cpp

@@ -1,6 +1,7 @@
 // The renderer's knobs: the shadow map (shadow.*) and what the passes skip
 // or show (cull.enabled, render.cores_first, render.float_color,
-// render.room_shadow_reach, render.core_coat, overlay.*).
+// render.room_shadow_reach, render.core_coat,
+// render.floor_footprints, overlay.*).
 // Defaults are the `high` preset; the tables beside them name them and give
 // the other presets.
 #pragma once
@@ -25,6 +26,7 @@ struct RenderTunables {
     bool cores_first = true;      // render.cores_first: opaque cores before the room
     bool float_color = false;     // render.float_color: compose in float colour (render/float_target.h)
     bool room_shadow_reach = false; // render.room_shadow_reach: room patches no shadow reaches skip the lookup
+    bool floor_footprints = true; // render.floor_footprints: the floor's shadow lookup only where a caster's shadow can fall
     bool core_coat = true;        // render.core_coat: cores under the fur's solid shadow coat take no direct light
     bool overlay = true;          // overlay.enabled: in a window
     bool overlay_headless = false; // overlay.headless

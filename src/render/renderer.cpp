@@ -25,7 +25,11 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     shadow_term_ = desc.shadow_term;
     if (shadow_term_) receiver.push_back("OUTPUT_SHADOW_TERM 1");
     coverage_.set_enabled(desc.mark_coverage);
-    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_shadow_reach}, error)) return false;
+    // The footprints mark the stencil, which the coverage marks and the
+    // shadow term's frame need for themselves.
+    const bool footprints = desc.render.floor_footprints && desc.shadow.enabled && !desc.mark_coverage && !shadow_term_;
+    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_shadow_reach, footprints}, error))
+        return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;
     fur.tunables = desc.fur;
@@ -84,7 +88,8 @@ void Renderer::draw(const FrameView& view, RenderCounters* counters) {
     if (shadow_term_) glClearColor(1, 1, 1, 1); // surfaces no shadow map lights read as lit
     else glClearColor(kClearColor[0], kClearColor[1], kClearColor[2], 1.0f);
     glClearDepth(1.0);
-    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glClearStencil(0); // the room's floor footprints mark it (render/floor_footprints.h)
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT);
     coverage_.clear(target);
     // With coverage marks on, tribbles' fragments mark 1 and the rest 0.
     const gl::PassState tribble = coverage_.marking(target, true), other = coverage_.marking(target, false);

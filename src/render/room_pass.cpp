@@ -89,6 +89,20 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
     casters_.boxes.assign(boxes.begin() + 1, boxes.end()); // the walls: the floor casts on nothing
     shadow_reach_ = desc.shadow_reach;
     mesh_ = gl::upload_mesh(room.mesh, "room");
+    floor_footprints_ = desc.floor_footprints;
+    floor_top_.uv_per_metre = kUvPerMetre;
+    floor_top_.min = glm::vec2(INFINITY);
+    floor_top_.max = glm::vec2(-INFINITY);
+    for (const RoomMeshPatch& p : patches_)
+        if (p.floor_top) {
+            floor_top_.vertex = room.mesh.vertices[room.mesh.indices[p.first]];
+            floor_top_.height = p.corners[0].y;
+            for (const glm::vec3& q : p.corners) {
+                floor_top_.min = glm::min(floor_top_.min, glm::vec2(q.x, q.z));
+                floor_top_.max = glm::max(floor_top_.max, glm::vec2(q.x, q.z));
+            }
+        }
+    footprint_mesh_ = gl::upload_mesh(footprints_, "room floor footprints");
 
     const Image tile = make_sine_relief_image(SineRelief{}, kReliefSize);
     relief_[kFloor] = upload_relief(tile, "room floor relief (sine normal map)");
@@ -134,6 +148,10 @@ void RoomPass::draw(const FrameView& view, const ShadowPass& shadow, const Shado
         for (int light = 0; light < kLightCount; ++light) {
             const Batch& b = batches_[m][light];
             if (b.counts.empty()) continue;
+            if (floor_footprints_ && m == kFloor && light == kShadowed) {
+                draw_floor_by_footprints(b, target, counters);
+                continue;
+            }
             glUseProgram(programs_[m][light].get());
             glMultiDrawElements(GL_TRIANGLES, b.counts.data(), GL_UNSIGNED_INT, b.offsets.data(),
                                 GLsizei(b.counts.size()));
@@ -142,6 +160,35 @@ void RoomPass::draw(const FrameView& view, const ShadowPass& shadow, const Shado
     }
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);
+}
+
+void RoomPass::draw_floor_by_footprints(const Batch& floor, const gl::PassState& target,
+                                        RenderCounters* counters) {
+    floor_footprints(casters_, floor_top_, &footprints_);
+    if (!footprints_.indices.empty()) {
+        glBindVertexArray(footprint_mesh_.vao.get());
+        glBindBuffer(GL_ARRAY_BUFFER, footprint_mesh_.vertices.get());
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(footprints_.vertices.size() * sizeof(Vertex)),
+                     footprints_.vertices.data(), GL_STREAM_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(footprints_.indices.size() * sizeof(std::uint32_t)),
+                     footprints_.indices.data(), GL_STREAM_DRAW); // the vertex array's index buffer
+        glBindBuffer(GL_ARRAY_BUFFER, 0);
+        gl::PassState mark = target;
+        mark.stencil_mark = 1;
+        gl::apply(mark);
+        glUseProgram(programs_[kFloor][kShadowed].get());
+        glDrawElements(GL_TRIANGLES, GLsizei(footprints_.indices.size()), GL_UNSIGNED_INT, nullptr);
+        counters->draw_calls += 1;
+        glBindVertexArray(mesh_.vao.get());
+    }
+    gl::PassState rest = target;
+    rest.stencil_skip = 1; // tested before the shader: the footprints' pixels cost no shading again
+    gl::apply(rest);
+    glUseProgram(programs_[kFloor][kUnshadowed].get());
+    glMultiDrawElements(GL_TRIANGLES, floor.counts.data(), GL_UNSIGNED_INT, floor.offsets.data(),
+                        GLsizei(floor.counts.size()));
+    counters->draw_calls += 1;
+    gl::apply(target);
 }
 
 void RoomPass::draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,

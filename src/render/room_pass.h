@@ -12,6 +12,7 @@
 #include "gfx/pass_state.h"
 #include "gfx/shader.h"
 #include "render/frame_view.h"
+#include "render/floor_footprints.h"
 #include "render/render_tunables.h"
 #include "render/room_mesh.h"
 #include "scene/room.h"
@@ -23,6 +24,9 @@ struct RoomPassDesc {
     const Room* room = nullptr;
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
     bool shadow_reach = false; // render.room_shadow_reach: patches no shadow reaches skip the lookup
+    // render.floor_footprints: the floor's lookup only inside the casters'
+    // footprints (render/floor_footprints.h); needs the stencil to itself.
+    bool floor_footprints = false;
 };
 
 class ShadowPass;
@@ -53,6 +57,9 @@ private:
     };
     // Fills batches_ for this frame's light and casters.
     void sort_patches(const FrameView& view, const ShadowPass& shadow, const ShadowTunables& tunables);
+    // The floor's patches toward the light: its footprints with the lookup,
+    // marking the stencil, then the rest without it (render.floor_footprints).
+    void draw_floor_by_footprints(const Batch& floor, const gl::PassState& target, RenderCounters* counters);
 
     bool shadow_reach_ = true;
     gl::Program programs_[kMaterialCount][kLightCount]; // room.frag, ROOM_FLOOR for the floor
@@ -63,6 +70,10 @@ private:
     ShadowReach reach_;
     gl::Program depth_program_;
     gl::GpuMesh mesh_;
+    bool floor_footprints_ = false;
+    FloorTop floor_top_;
+    MeshData footprints_;          // refilled each frame
+    gl::GpuMesh footprint_mesh_;
     GLint depth_matrix_ = -1;         // u_caster_view_projection in depth_program_
     GLsizei wall_first_index_ = 0;    // the floor's indices come first; the walls cast
 };

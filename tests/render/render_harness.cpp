@@ -16,8 +16,9 @@ bool g_update_goldens = false;
 
 void set_update_goldens(bool on) { g_update_goldens = on; }
 
-RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments, bool overlay)
-    : width_(width), height_(height) {
+RenderHarness::RenderHarness(int width, int height, std::initializer_list<const char*> assignments, bool overlay,
+                             bool mark_coverage)
+    : width_(width), height_(height), mark_coverage_(mark_coverage) {
     for (const char* a : assignments)
         if (!settings_.set_assignment(a, &error_)) return;
     settings_.apply_quality(Quality::High);
@@ -28,7 +29,7 @@ RenderHarness::RenderHarness(int width, int height, std::initializer_list<const 
     if (!platform_) return;
     RendererDesc rd = renderer_desc(settings_.values(), std::string(TRIBBLES_SOURCE_DIR) + "/shaders", room_);
     rd.wait_for_counters = true;
-    rd.mark_coverage = true;
+    rd.mark_coverage = mark_coverage;
     rd.overlay = overlay;
     ok_ = renderer_.init(rd, &error_);
 }
@@ -49,7 +50,7 @@ FrameView RenderHarness::view(glm::vec3 eye, glm::vec3 target, glm::vec3 light_d
 Image RenderHarness::render(const FrameView& view, RenderCounters* counters) {
     RenderCounters local;
     renderer_.draw(view, counters ? counters : &local);
-    renderer_.read_coverage(width_, height_, &coverage_);
+    if (mark_coverage_) renderer_.read_coverage(width_, height_, &coverage_);
     Image image;
     platform_->read_pixels(&image);
     platform_->present();

@@ -16,8 +16,10 @@ namespace tribbles::test {
 class RenderHarness {
 public:
     // `assignments`: "NAME=VALUE" tunables on top of the `high` preset;
-    // `overlay`: build the overlay pass (a view may show it).
-    RenderHarness(int width, int height, std::initializer_list<const char*> assignments = {}, bool overlay = false);
+    // `overlay`: build the overlay pass (a view may show it); `mark_coverage`:
+    // the coverage marks (off: the stencil is the passes' own, as in the app).
+    RenderHarness(int width, int height, std::initializer_list<const char*> assignments = {}, bool overlay = false,
+                  bool mark_coverage = true);
     bool ok() const { return ok_; }
     const std::string& error() const { return error_; }
     Settings& settings() { return settings_; }
@@ -36,6 +38,7 @@ private:
     std::unique_ptr<Platform> platform_;
     Renderer renderer_;
     std::vector<std::uint8_t> coverage_;
+    bool mark_coverage_ = true;
     bool ok_ = false;
     std::string error_;
 };
