@@ -69,7 +69,6 @@ std::vector<BenchRowSpec> bench_row_specs() {
              t.fur.shadow_solid = 0;
              t.shadow.cache = false;
              t.render.cores_first = false;
-             t.render.floor_footprints = false;
          },
          "high's image, one draw per shell, all tribbles at full shells, 32 shadow shells, room first"},
     };
@@ -137,8 +136,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "walls shaded before the cores hide them"},
         {"high, cores lit", RowGroup::Saving, Q::High, [](T& t) { t.render.core_coat = false; },
          "cores under the fur's solid shadow coat shaded with their lookup and direct light (no render.core_coat)"},
-        {"high, floor lookup everywhere", RowGroup::Saving, Q::High, [](T& t) { t.render.floor_footprints = false; },
-         "the floor's shadow lookup on every pixel toward the light (no render.floor_footprints)"},
+        {"high, floor footprints", RowGroup::Saving, Q::High, [](T& t) { t.render.floor_footprints = true; },
+         "the floor's shadow lookup only inside the casters' footprints (a saving not taken)"},
         {"high, room shadow reach", RowGroup::Saving, Q::High, [](T& t) { t.render.room_shadow_reach = true; },
          "the room in half-metre patches, those no shadow reaches drawn without the lookup (a saving not taken)"},
         {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },

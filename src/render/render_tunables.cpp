@@ -50,14 +50,15 @@ const TunableTable<RenderTunables>& render_tunable_table() {
         // room, which cost more than the taps skipped (docs/bench.md).
         {&T::room_shadow_reach, "render.room_shadow_reach", 0, 1, {0, 0, 0},
          "draw the room's patches that no caster's shadow can reach without the shadow lookup (set at start-up; exact)"},
-        // Pays only for high's four taps: 720p yardstick frames, high opaque
-        // 39.7 -> 36.4 ms; with one tap (low, medium) the footprints' second
-        // raster costs what the tap saves (docs/bench.md).
+        // Within rounding (tile seams under a footprint's edge) but off: at
+        // high it saves 3.3 ms on the headless run's first second, yet over
+        // the whole flight, where a low light makes long footprints, it costs
+        // 0.7-2.5 ms more; with one tap (low, medium) it never pays (docs/bench.md).
         {&T::floor_footprints, "render.floor_footprints", 0, 1, {0, 0, 0},
-         "the floor's shadow lookup only inside the casters' footprints, the rest skipped by the stencil (set at start-up; exact)"},
-        // Identical frames at high on the 720p flight, 85 dB at low (a few
-        // core pixels where the bend opens the coat), for 7 ms of the
-        // opaque pass at high and 2.5 at low (docs/bench.md). The reference
+         "the floor's shadow lookup only inside the casters' footprints, the rest skipped by the stencil (set at start-up; within rounding)"},
+        // Identical frames at high on the 720p flight, 85-90 dB at low (a
+        // few core pixels where the bend opens the coat), for 6-7 ms of the
+        // opaque pass at high and 3 at low (docs/bench.md). The reference
         // casts no solid coat, so there it does nothing.
         {&T::core_coat,        "render.core_coat",   0, 1, {1, 1, 1},
          "cores inside the fur's solid shadow coat drawn without direct light (set at start-up): their lookup finds the coat"},

@@ -26,7 +26,7 @@ struct RenderTunables {
     bool cores_first = true;      // render.cores_first: opaque cores before the room
     bool float_color = false;     // render.float_color: compose in float colour (render/float_target.h)
     bool room_shadow_reach = false; // render.room_shadow_reach: room patches no shadow reaches skip the lookup
-    bool floor_footprints = true; // render.floor_footprints: the floor's shadow lookup only where a caster's shadow can fall
+    bool floor_footprints = false; // render.floor_footprints: the floor's shadow lookup only where a caster's shadow can fall
     bool core_coat = true;        // render.core_coat: cores under the fur's solid shadow coat take no direct light
     bool overlay = true;          // overlay.enabled: in a window
     bool overlay_headless = false; // overlay.headless
