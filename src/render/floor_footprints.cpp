@@ -16,7 +16,8 @@ float cross(const glm::vec2& o, const glm::vec2& a, const glm::vec2& b) {
 
 // Convex hull (Andrew's monotone chain), counter-clockwise in x, z.
 Polygon convex_hull(Polygon p) {
-    std::sort(p.begin(), p.end(), [](const glm::vec2& a, const glm::vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
+    std::sort(p.begin(), p.end(),
+              [](const glm::vec2& a, const glm::vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
     Polygon h(2 * p.size());
     std::size_t k = 0;
     for (std::size_t i = 0; i < p.size(); h[k++] = p[i++])
