@@ -9,7 +9,9 @@ add_library(tribbles_render STATIC
   room_pass.cpp
   room_mesh.cpp
   room_shadow_reach.cpp
+  floor_footprints.cpp
   body_pass.cpp
+  core_coat.cpp
   fur_pass.cpp
   fur_rim_caster.cpp
   fin_pass.cpp
