@@ -123,6 +123,11 @@ std::vector<BenchRowSpec> bench_row_specs() {
                         [](T& t) { t.fur.march = 0; }, "the coat as blended shells (fur.march=0): what the march saves"});
     rows.push_back({"high, march lit per sample", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_pixel_light = false; },
                     "the march's hair lit at every sample (fur.march_pixel_light=0): what lighting it once per pixel saves"});
+    rows.push_back({"high, march without skips", RowGroup::Saving, Q::High, [](T& t) { t.fur.march_skips = false; },
+                    "the march computing the tremble off the beat and every clamp sphere (fur.march_skips=0): the same image"});
+    rows.push_back({"high, march tremble by sin", RowGroup::Saving, Q::High,
+                    [](T& t) { t.fur.march_fast_tremble = false; },
+                    "the march's tremble with sin and cos (fur.march_fast_tremble=0): what the cheaper sines save on beats"});
     rows.push_back({"high, march hair lod per sample", RowGroup::Saving, Q::High,
                     [](T& t) { t.fur.march_screen_lod = false; },
                     "the march's hair mip level worked out per sample from the ray (fur.march_screen_lod=0): what the screen derivatives save"});
@@ -142,6 +147,10 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "every fur shadow shell drawn whole with its hair test: no solid coat, no rims"},
         {"high, room first", RowGroup::Saving, Q::High, [](T& t) { t.render.cores_first = false; },
          "walls shaded before the cores hide them"},
+        {"high, cores lit", RowGroup::Saving, Q::High, [](T& t) { t.render.core_coat = false; },
+         "cores under the fur's solid shadow coat shaded with their lookup and direct light (no render.core_coat)"},
+        {"high, floor footprints", RowGroup::Saving, Q::High, [](T& t) { t.render.floor_footprints = true; },
+         "the floor's shadow lookup only inside the casters' footprints (a saving not taken)"},
         {"high, room shadow reach", RowGroup::Saving, Q::High, [](T& t) { t.render.room_shadow_reach = true; },
          "the room in half-metre patches, those no shadow reaches drawn without the lookup (a saving not taken)"},
         {"high, no shadows", RowGroup::Saving, Q::High, [](T& t) { t.shadow.enabled = false; },

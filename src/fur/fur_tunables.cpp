@@ -96,11 +96,29 @@ TunableTable<FurTunables> fur_tunable_table() {
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
+        // On a beat, ~3% of the march's time for a PSNR of 78 dB against sin
+        // and cos (docs/fur.md, Ray march).
+        {&T::march_fast_tremble,   "fur.march_fast_tremble", 0,   1,   {1,    1,    0},
+         "with fur.march: the beat's tremble with sines in turns (a parabola, within 0.0011) and no cross products (0: sin and cos, as the shells)"},
+        // Exact (docs/fur.md, Ray march): off the beat (every --no-music
+        // frame) a program without the tremble and the hairs' stretch, and
+        // one sphere a crossing for a tribble whose bend never meets the
+        // inward clamp. 0 is the tests' and the probe's yardstick.
+        {&T::march_skips,          "fur.march_skips",        0,   1,   {1,    1,    1},
+         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend); 0 computes it all, the same image"},
         // The hair's mip level from the quad's screen derivatives of the
         // layout coordinate (docs/fur.md, Ray march): 720p high's fur pass
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
+        // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
+        // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
+        {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},
+         "with fur.scale < 1 and fur.march: where the frame's depth is no texture, it is read back and reduced on the CPU (0: copied by a blit and reduced by a pass)"},
+        // Exact (docs/fur.md, Fur at reduced resolution): on the flight two
+        // thirds of the tribbles' rectangles have nothing to composite.
+        {&T::scale_tile,           "fur.scale_tile",         0,   64,  {8,    8,    8},
+         "with fur.scale < 1: the coverage is read back and the composite shades only tiles this many pixels wide that reach it (0: all the tribbles' rectangles)"},
     };
 }
 

@@ -109,7 +109,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     for (const gl::Program* p : depth_programs)
         if (*p) programs.push_back(p);
     if (fins_) programs.push_back(&fins_.program());
-    if (march_) programs.push_back(&march_.program());
+    for (const gl::Program* p : march_.programs())
+        if (march_ && p) programs.push_back(p);
     for (const gl::Program* p : programs) {
         FrameUniforms::attach(*p);
         glUseProgram(p->get());
@@ -124,7 +125,8 @@ void FurPass::set_constant_uniforms(const HairLayout& layout) {
     if (depth_program_) face_vertices_uniform_[1] = gl::uniform(depth_program_, "u_face_vertices");
     set_shading_uniforms(program_, layout);
     if (fins_) set_shading_uniforms(fins_.program(), layout);
-    if (march_) set_shading_uniforms(march_.program(), layout);
+    for (const gl::Program* p : march_.programs())
+        if (march_ && p) set_shading_uniforms(*p, layout);
     glUseProgram(0);
 }
 
@@ -251,6 +253,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     set_hair_lod_bias(float(reduced_height) / float(height));
     gl::PassState s = target;
     s.blend = gl::Blend::Over; // destination alpha stays 1 (the frame is opaque)
+    reduced_.read_depth_back(desc_.tunables.scale_read_back ? &view.projection : nullptr);
     const bool reduced = scale < 1 && reduced_.begin(target, scale, screen_rects(view, target), !want_march, &s);
     // The march tests against a copy of the depth (in the reduced target
     // its own); where the frame's can be neither read nor copied (a
@@ -264,7 +267,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     s.depth_test = gl::DepthTest::LessEqual;
     s.depth_write = false; // shells blend; they never hide each other by depth
     if (march) {
-        draw_march(s, reduced, counters);
+        draw_march(s, reduced, view.beat, counters);
     } else {
         gl::apply(s);
         // Fins first: the shells' semi-transparent hair above a fin's root lies
@@ -273,7 +276,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
         gl::apply(s); // the fins draw both sides
         draw_instances(program_, main_, counters);
     }
-    if (reduced) reduced_.composite(target);
+    if (reduced) reduced_.composite(target, desc_.tunables.scale_tile);
 }
 
 void FurPass::set_hair_lod_bias(float scale) {
@@ -282,7 +285,9 @@ void FurPass::set_hair_lod_bias(float scale) {
     const float bias = scale < 1 ? desc_.tunables.scale_sharpen * std::log2(scale) : 0.0f;
     if (bias == hair_lod_bias_) return;
     hair_lod_bias_ = bias;
-    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? &march_.program() : nullptr};
+    const auto march = march_.programs();
+    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? march[0] : nullptr,
+                                march_ ? march[1] : nullptr};
     for (const gl::Program* p : lit) {
         if (!p) continue;
         glUseProgram(p->get());
@@ -304,12 +309,13 @@ const std::vector<PixelRect>& FurPass::screen_rects(const FrameView& view, const
     return rects_;
 }
 
-void FurPass::draw_march(const gl::PassState& shells, bool reduced, RenderCounters* counters) {
+void FurPass::draw_march(const gl::PassState& shells, bool reduced, float beat, RenderCounters* counters) {
     // Reduced: its nearest depth, read while drawing its colour alone. Full
     // resolution: the depth test against a proxy's nearest point only
     // rejects a hidden quad early; each sample is tested against the copy.
-    if (reduced) march_.draw(main_.data, reduced_.color_only(shells), hair_.get(), reduced_.reduced_depth(), counters);
-    else march_.draw(main_.data, shells, hair_.get(), reduced_.scene_depth(), counters);
+    if (reduced)
+        march_.draw(main_.data, beat, reduced_.color_only(shells), hair_.get(), reduced_.reduced_depth(), counters);
+    else march_.draw(main_.data, beat, shells, hair_.get(), reduced_.scene_depth(), counters);
 }
 
 void FurPass::draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
