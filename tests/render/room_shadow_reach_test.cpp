@@ -152,7 +152,9 @@ TEST(RoomMesh, PatchesTileEveryFace) {
     for (const RoomMeshPatch& p : m.patches) EXPECT_EQ(p.box == 0, p.first < m.wall_first_index);
     // uv stays the face's: metres along its axes, as append_box gives.
     for (const Vertex& v : m.mesh.vertices)
-        if (v.normal.y > 0.5f && v.position.y < 0.01f) EXPECT_NEAR(v.uv.x, v.position.x, 1e-5f);
+        if (v.normal.y > 0.5f && v.position.y < 0.01f) {
+            EXPECT_NEAR(v.uv.x, v.position.x, 1e-5f);
+        }
 }
 
 TEST(RoomShadowReach, TheFrameIsTheSameWithoutTheSkippedLookups) {

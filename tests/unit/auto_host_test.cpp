@@ -51,7 +51,9 @@ TEST(AutoHost, AsksForARebuildWhenTheFurMeshesChangeNotForTheScaleAlone) {
         const bool preset_moved = s.quality() != preset, mesh_moved = s.values().fur.mesh_error_px != mesh;
         EXPECT_EQ(rebuild, preset_moved || mesh_moved) << "frame " << i << " at scale " << s.values().auto_quality.scale;
         fur_only_rebuilds += rebuild && !preset_moved;
-        if (s.values().auto_quality.scale != scale && !preset_moved && !mesh_moved) EXPECT_FALSE(rebuild);
+        if (s.values().auto_quality.scale != scale && !preset_moved && !mesh_moved) {
+            EXPECT_FALSE(rebuild);
+        }
         preset = s.quality();
         scale = s.values().auto_quality.scale;
         mesh = s.values().fur.mesh_error_px;
