@@ -8,8 +8,9 @@ TunableTable<FurTunables> fur_tunable_table() {
         // member                  name                      min  max   low   med   ref
         {&T::enabled,              "fur.enabled",            0,   1,   {1,    1,    1},
          "draw fur shells at all (0: bare cores, to see what the fur costs)"},
-        // low 12: drawn at half resolution at 720p (fur.scale), its 8 shells
-        // scored 0.88 against the reference there, 12 shells 0.906.
+        // low 12: drawn at half resolution at 720p (then fur.scale, now
+        // render.scale), its 8 shells scored 0.88 against the reference there,
+        // 12 shells 0.906.
         {&T::shells,               "fur.shells",             1,   128, {12,   16,   128},
          "fur shells per tribble at full detail: more is finer hair and more fragments"},
         {&T::lod,                  "fur.lod",                0,   1,   {1,    1,    0},
@@ -19,7 +20,9 @@ TunableTable<FurTunables> fur_tunable_table() {
         // more than shells per pixel.
         {&T::lod_shells_per_pixel, "fur.lod_shells_per_pixel", 0.1, 4, {0.5,  1,    4},
          "with fur.lod: shells per pixel of projected fur depth; more is smoother hair, more fragments"},
-        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {8,    8,    3},
+        // Low 10: at its 0.6 render scale at 720p fur SSIM 0.9052 -> 0.9070
+        // for 0.5% of the yardstick frames (docs/auto.md, Low's render scale).
+        {&T::lod_min_shells,       "fur.lod_min_shells",     1,   128, {10,   8,    3},
          "with fur.lod: the fewest shells a tribble gets, however far (its fur keeps some depth)"},
         {&T::shadow_shells,        "fur.shadow_shells",      1,   128, {2,    2,    128},
          "most shells a tribble draws into the shadow map: fewer is cheaper, fuzzier shadows"},
@@ -57,14 +60,18 @@ TunableTable<FurTunables> fur_tunable_table() {
         // they give (docs/fur.md, Fins).
         {&T::fins,                 "fur.fins",               0,   2,   {0,    0,    0},
          "fins at silhouettes (Lengyel et al. 2001): side views of the hair on the edges there, this opaque (0: none)"},
-        {&T::scale,                "fur.scale",              0.25, 1,  {0.5,  1,    1},
+        // Low 1: it draws the whole scene smaller instead (render.scale 0.6);
+        // at 720p its fur alone at half resolution and composited cost more
+        // (the composite's full-size pass) for the same error (docs/auto.md).
+        {&T::scale,                "fur.scale",              0.25, 1,  {1,    1,    1},
          "shells drawn at this share of the frame's resolution, composited with a depth-aware upsample (1: full)"},
         {&T::scale_min_height,     "fur.scale_min_height",   1,   4320, {360, 360,  360},
          "with fur.scale < 1: the shells' target is never shorter than this (or the frame): small frames keep full resolution"},
         {&T::shadow_pcf,           "fur.shadow_pcf",         0,   7,   {0,    0,    0},
          "shadow filter width of the shells' per-vertex lookup, texels (set at start-up; 0: shadow.pcf's)"},
-        // low 0.5: its half-resolution coat at 720p scores 0.913 against the
-        // reference (0: 0.906, 0.25: 0.911, 0.75: 0.913), at no cost.
+        // low 0.5: with fur.scale 0.5 (low's until it drew its whole scene
+        // smaller) the coat at 720p scored 0.913 against the reference (0:
+        // 0.906, 0.25: 0.911, 0.75: 0.913), at no cost.
         {&T::scale_sharpen,        "fur.scale_sharpen",      0,   1,   {0.5,  1,    1},
          "with fur.scale < 1: hair texture as fine as at full resolution (1) or as the reduced pixels (0)"},
         {&T::hair_trilinear,       "fur.hair_trilinear",     0,   1,   {1,    1,    1},
@@ -81,11 +88,11 @@ TunableTable<FurTunables> fur_tunable_table() {
         // The march's per-sample work, done once per pixel (docs/fur.md, Ray
         // march): the hair's own light at the mean of the samples weighted
         // by their shares of the composite (720p high: fur pass 10-25%
-        // cheaper, fur SSIM 0.9776 -> 0.9729; low keeps per sample: 0.9058 ->
-        // 0.9035 was too near its 0.90 for ~8%), and the tremble of the
+        // cheaper, fur SSIM 0.9776 -> 0.9729; low at its 0.6 render scale:
+        // frame 79 -> 71 ms, fur SSIM 0.9082 -> 0.9052), and the tremble of the
         // outermost crossing for every sample (~10%, off: on a beat it moves
         // the near hairs' strands, a close-up's SSIM 0.91 against per sample).
-        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {0,    1,    0},
+        {&T::march_pixel_light,    "fur.march_pixel_light",  0,   1,   {1,    1,    0},
          "with fur.march: the hair's colour, strand light and self-shadow once per pixel at its samples' coverage-weighted mean (0: per sample)"},
         {&T::march_pixel_tremble,  "fur.march_pixel_tremble", 0,  1,   {0,    0,    0},
          "with fur.march: the beat's tremble once per pixel, the outermost crossing's, for every sample (0: per sample)"},
