@@ -244,7 +244,7 @@ void FurPass::draw(const FrameView& view, const gl::PassState& target, RenderCou
     main_.count = 0;
     if (!desc_.tunables.enabled) return;
     const int height = target.viewport[3];
-    const float scale = fur_target_scale(height, desc_.tunables.scale, desc_.tunables.scale_min_height);
+    const float scale = scene_scale(height, desc_.tunables.scale, desc_.tunables.scale_min_height);
     int reduced_width = 0, reduced_height = height;
     if (scale < 1) scaled_size(target.viewport[2], height, scale, &reduced_width, &reduced_height);
     const bool want_march = bool(march_);

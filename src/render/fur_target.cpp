@@ -47,11 +47,6 @@ void push_rect(float x0, float y0, float x1, float y1, std::vector<float>* v) {
 
 } // namespace
 
-float fur_target_scale(int height, float scale, int min_height) {
-    if (!(scale < 1) || height <= min_height) return 1.0f;
-    return std::max(scale, float(min_height) / float(height));
-}
-
 bool FurTarget::init(const std::string& shader_dir, std::string* error) {
     reduce_ = gl::build_program({shader_dir, "fur_target", {"FUR_REDUCE 1"}}, error);
     if (!reduce_) return false;

@@ -31,10 +31,6 @@
 
 namespace tribbles {
 
-// The share of a frame `height` pixels tall the shells draw at: `scale`, but
-// never below `min_height` pixels (nor above the frame).
-float fur_target_scale(int height, float scale, int min_height);
-
 inline void delete_sampler(GLuint n) { glDeleteSamplers(1, &n); }
 
 class FurTarget {

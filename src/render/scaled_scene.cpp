@@ -1,13 +1,6 @@
 #include "render/scaled_scene.h"
 
-#include <algorithm>
-
 namespace tribbles {
-
-float scene_scale(int height, float scale, int min_height) {
-    if (!(scale < 1) || height <= min_height) return 1.0f;
-    return std::max(scale, float(min_height) / float(height));
-}
 
 bool draw_scene_scaled(Renderer& renderer, ScaledTarget& target, FrameView& view, float scale,
                        RenderCounters* counters) {

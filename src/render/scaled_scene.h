@@ -9,11 +9,6 @@
 
 namespace tribbles {
 
-// The scale a view `height` pixels tall draws at for render.scale `scale`
-// when the scene may be no shorter than min_height (or the view): 1 at or
-// below min_height, otherwise at least min_height / height.
-float scene_scale(int height, float scale, int min_height);
-
 // Draws `view`'s scene at `scale` of its size through `target`, upsampled to
 // the view's size, the overlay hidden (at scale 1: renderer.draw as is).
 // True when it drew scaled: the caller draws the overlay after, at full size.

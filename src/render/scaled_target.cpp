@@ -5,6 +5,11 @@
 
 namespace tribbles {
 
+float scene_scale(int height, float scale, int min_height) {
+    if (!(scale < 1) || height <= min_height) return 1.0f;
+    return std::max(scale, float(min_height) / float(height));
+}
+
 void scaled_size(int width, int height, float scale, int* scaled_width, int* scaled_height) {
     const float s = std::isfinite(scale) ? std::clamp(scale, 0.0f, 1.0f) : 1.0f;
     *scaled_width = std::clamp(int(std::lround(float(width) * s)), 1, std::max(width, 1));

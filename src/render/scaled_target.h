@@ -9,6 +9,11 @@ namespace tribbles {
 
 // The scene's size at `scale` of a width x height window: each side rounded,
 // at least 1 pixel, never larger than the window.
+// The scale a frame `height` pixels tall draws at for a `scale` that may
+// not make it shorter than min_height (or than itself): 1 at or below
+// min_height, otherwise at least min_height / height. The scene's render
+// scale and the fur's reduced target both follow it.
+float scene_scale(int height, float scale, int min_height);
 void scaled_size(int width, int height, float scale, int* scaled_width, int* scaled_height);
 
 class ScaledTarget {

@@ -45,14 +45,6 @@ PixelMask none() { return PixelMask{kWidth, kHeight, std::vector<std::uint8_t>(k
 
 } // namespace
 
-TEST(FurTarget, ScaleKeepsSmallFramesAtFullResolution) {
-    EXPECT_EQ(fur_target_scale(720, 0.5f, 360), 0.5f);
-    EXPECT_EQ(fur_target_scale(540, 0.5f, 360), 360.0f / 540.0f);
-    EXPECT_EQ(fur_target_scale(360, 0.5f, 360), 1.0f);
-    EXPECT_EQ(fur_target_scale(180, 0.5f, 360), 1.0f);
-    EXPECT_EQ(fur_target_scale(720, 1.0f, 1), 1.0f);
-}
-
 TEST(FurTarget, AFrameKeptAtFullResolutionReadsTheHairAsFullResolution) {
     // 240 rows, below fur.scale_min_height: drawn at full resolution, so
     // fur.scale_sharpen must not sharpen its hair either.
