@@ -32,9 +32,6 @@ vec3 v_normal; // the sample's, for fur_shading.glsl's marched self-shadow (not 
 #include "fur_shading.glsl"
 #include "fur_light_lift.glsl"
 #include "fur_march_geometry.glsl"
-#ifdef FUR_MARCH_REUSE
-#include "fur_march_reuse.glsl"
-#endif
 
 flat in vec4 v_position_radius;
 flat in vec4 v_orientation;
@@ -153,40 +150,6 @@ vec3 shade_sample(vec4 hair, vec3 uvw, float h, vec3 p, vec3 n, vec3 b) {
 }
 #endif
 
-// The hair under root n of the crossing at t of height h, and its layout
-// coordinate uvw: its mip level from the quad's screen derivatives
-// (FUR_MARCH_SCREEN_LOD) or from the ray's footprint on the shell.
-vec4 read_hair(vec3 n, float t, float h, vec3 d, vec3 d_x, vec3 d_y, float lod_scale, out vec3 uvw) {
-    vec2 duv_x, duv_y;
-#ifdef FUR_MARCH_SCREEN_LOD
-    uvw = hair_coordinate(n);
-    hair_screen_derivatives(uvw, n, duv_x, duv_y);
-#else
-    float r = u_core + u_depth * h;
-    uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
-#endif
-    return textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
-}
-
-// One crossing composited front to back under those before it (sum), or
-// added to their weighted mean (FUR_MARCH_PIXEL_LIGHT); outermost: the
-// shell that may be partial.
-void add_sample(vec4 hair, vec3 uvw, float h, float t, vec3 n, vec3 b, vec3 o, vec3 d, bool outermost,
-                inout vec4 sum, inout MeanSample mean) {
-    float count = v_bend_count.w;
-    float fade = outermost ? clamp(count - float(int(count + 0.999) - 1), 0.0, 1.0) : 1.0; // shell_fade()
-    float a = hair_alpha(hair, h, v_exponent, fade);
-#ifdef FUR_MARCH_PIXEL_LIGHT
-    float w = (a < 1.0 / 255.0 ? 0.0 : a) * (1.0 - sum.a); // as the shells discard
-    sum.a += w;
-    mean = MeanSample(mean.h + w * h, mean.t + w * t, mean.hair + w * hair, mean.n + w * n, mean.b + w * b);
-#else
-    if (a < 1.0 / 255.0) return; // as the shells discard
-    vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
-    sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
-#endif
-}
-
 void main() {
     vec3 ray = normalize(v_world - u_eye.xyz);
     vec3 ray_x = dFdx(ray), ray_y = dFdy(ray); // before any branch: the whole quad is on the proxy
@@ -201,10 +164,10 @@ void main() {
     float count = v_bend_count.w;
     int shells = int(count + 0.999); // shell_instances()
     vec3 tremble; // FUR_MARCH_PIXEL_TREMBLE: the outermost crossing's for every sample
-    float top = float(shells) / count, t;
-    vec3 n, b;
     {
-        vec3 p;
+        float t;
+        vec3 n, b, p;
+        float top = float(shells) / count;
         if (!shell_point(o, d, top, t, p, n) || t > scene) discard; // outside the coat, or hidden
         tremble = tremble_at(n);
         shell_root(p, top, tremble, n, b);
@@ -216,44 +179,38 @@ void main() {
     MeanSample mean = MeanSample(0.0, 0.0, vec4(0.0), vec3(0.0), vec3(0.0)); // FUR_MARCH_PIXEL_LIGHT
     vec3 uvw = vec3(0.0);
     // Outer to inner is front to back: the shells are nested.
-#ifdef FUR_MARCH_REUSE
-    // A group of shells per hair read (fur_march_reuse.glsl): the read at the
-    // group's first crossing, each shell its own crossing, height and
-    // opacity. The first crossing is the one above; each shell's is found
-    // once, by the shell before it.
-    vec3 tile = reuse_tile_ray();
-    int group = reuse_group(o, rotate_inverse(q, tile), dot(tile, forward), v_bend_count.xyz, count, lod_scale,
-                            FUR_MARCH_REUSE);
-    int i = shells - 1;
-    for (bool more = true; more;) {
-        vec4 hair = read_hair(n, t, top, d, d_x, d_y, lod_scale, uvw);
-        for (int j = 0; j < group && more; ++j) {
-            float h = float(i + 1) / count; // shell_height()
-            add_sample(hair, uvw, h, t, n, b, o, d, i == shells - 1, sum, mean);
-            --i;
-            vec3 p;
-            more = sum.a <= kOpaque && i >= 0 && shell_point(o, d, float(i + 1) / count, t, p, n) && t <= scene;
-#ifndef FUR_MARCH_PIXEL_TREMBLE
-            tremble = tremble_at(n);
-#endif
-            shell_root(p, float(i + 1) / count, tremble, n, b);
-        }
-    }
-#else
     for (int i = shells - 1; i >= 0; --i) {
         float h = float(i + 1) / count; // shell_height()
-        vec3 p;
+        float t;
+        vec3 n, b, p;
         if (!shell_point(o, d, h, t, p, n)) break; // the ray passes outside: it misses those inside too
         if (t > scene) break;                   // hidden, and so is every shell further in
 #ifndef FUR_MARCH_PIXEL_TREMBLE
         tremble = tremble_at(n);
 #endif
         shell_root(p, h, tremble, n, b);
-        vec4 hair = read_hair(n, t, h, d, d_x, d_y, lod_scale, uvw);
-        add_sample(hair, uvw, h, t, n, b, o, d, i == shells - 1, sum, mean);
+        vec2 duv_x, duv_y;
+#ifdef FUR_MARCH_SCREEN_LOD
+        uvw = hair_coordinate(n);
+        hair_screen_derivatives(uvw, n, duv_x, duv_y);
+#else
+        float r = u_core + u_depth * h;
+        uvw = hair_coordinate(n, footprint(d, d_x, n, t, r), footprint(d, d_y, n, t, r), duv_x, duv_y);
+#endif
+        vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
+        float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
+        float a = hair_alpha(hair, h, v_exponent, fade);
+#ifdef FUR_MARCH_PIXEL_LIGHT
+        float w = (a < 1.0 / 255.0 ? 0.0 : a) * (1.0 - sum.a); // as the shells discard
+        sum.a += w;
+        mean = MeanSample(mean.h + w * h, mean.t + w * t, mean.hair + w * hair, mean.n + w * n, mean.b + w * b);
+#else
+        if (a < 1.0 / 255.0) continue; // as the shells discard
+        vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
+        sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
+#endif
         if (sum.a > kOpaque) break;
     }
-#endif
     if (sum.a < 1.0 / 255.0) discard;
 #ifdef FUR_MARCH_PIXEL_LIGHT
     float w = 1.0 / sum.a; // the samples' weights are their shares of the composite

@@ -111,12 +111,6 @@ TunableTable<FurTunables> fur_tunable_table() {
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
-        // Off in every preset (docs/fur.md, Ray march): at 720p the coats
-        // come close, where a root moves a texel or more per shell, and the
-        // loop that groups the shells costs llvmpipe more than the reads it
-        // saves.
-        {&T::march_reuse_texels,   "fur.march_reuse_texels", 0,   4,   {0,    0,    0},
-         "with fur.march=1: consecutive shells share one hair read while the texel under them moves at most this many texels of the level read (0: every crossing reads)"},
         // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
         // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
         {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},

@@ -15,8 +15,6 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     if (fur.march_fast_tremble) defines.push_back("FUR_MARCH_FAST_TREMBLE 1");
     if (!fur.march_skips) defines.push_back("FUR_MARCH_NO_SKIPS 1");
     if (fur.march == 1 && fur.march_screen_lod) defines.push_back("FUR_MARCH_SCREEN_LOD 1");
-    if (fur.march == 1 && fur.march_reuse_texels > 0)
-        defines.push_back("FUR_MARCH_REUSE " + std::to_string(fur.march_reuse_texels));
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;
     if (fur.march_skips) {
@@ -45,10 +43,7 @@ void FurMarch::draw(const std::vector<FurInstanceRecord>& tribbles, float beat, 
     gl::PassState s = state;
     s.cull = gl::Cull::Off; // a proxy faces the eye; its strip winds both ways
     gl::apply(s);
-    const gl::Program& program = beat == 0.0f && still_ ? still_ : program_;
-    glUseProgram(program.get());
-    const GLint viewport = gl::uniform(program, "u_viewport"); // with FUR_MARCH_REUSE
-    if (viewport >= 0) glUniform4f(viewport, GLfloat(s.viewport[0]), GLfloat(s.viewport[1]), GLfloat(s.viewport[2]), GLfloat(s.viewport[3]));
+    glUseProgram(beat == 0.0f && still_ ? still_.get() : program_.get());
     glActiveTexture(GL_TEXTURE0 + kHairUnit);
     glBindTexture(GL_TEXTURE_2D_ARRAY, hair_layout);
     glActiveTexture(GL_TEXTURE0 + kSceneDepthUnit);
