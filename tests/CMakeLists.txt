@@ -8,6 +8,7 @@ add_executable(tribbles_unit_tests
   unit/options_test.cpp
   unit/gpu_timing_test.cpp
   unit/settings_test.cpp
+  unit/docs_test.cpp
   unit/fixed_step_clock_test.cpp
   unit/image_compare_test.cpp
   unit/json_writer_test.cpp
@@ -50,6 +51,7 @@ target_link_libraries(tribbles_unit_tests PRIVATE tribbles_app tribbles_light tr
   tribbles::imgui)
 target_include_directories(tribbles_unit_tests PRIVATE tools)
 target_compile_definitions(tribbles_unit_tests PRIVATE TRIBBLES_TEST_ASSETS="${PROJECT_SOURCE_DIR}/assets"
+  TRIBBLES_TEST_SOURCE="${PROJECT_SOURCE_DIR}"
   TRIBBLES_TEST_OUT="${CMAKE_CURRENT_BINARY_DIR}/out"
   TRIBBLES_TEST_DOUBLE=$<BOOL:${TRIBBLES_DOUBLE_PRECISION}>)
 gtest_discover_tests(tribbles_unit_tests PROPERTIES LABELS unit DISCOVERY_TIMEOUT 60)
