@@ -4,6 +4,7 @@
 // invisible lid, physics/physics_world.cpp). Units are metres, y is up,
 // the floor's top face is y = 0 and the room is centred on the origin.
 #pragma once
+#include <array>
 #include <vector>
 
 #include <glm/vec3.hpp>
@@ -25,6 +26,8 @@ struct Room {
 
     // Floor first, then the walls at -x, +x, -z, +z.
     std::vector<Box> boxes() const;
+    Box floor() const;
+    std::array<Box, 4> walls() const; // -x, +x, -z, +z: the room's shadow casters (the floor casts on nothing)
     // True if p lies inside the interior volume (floor to lid), with a margin.
     bool contains(const glm::vec3& p, float margin = 0.0f) const;
 };

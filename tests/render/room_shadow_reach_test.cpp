@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdlib>
 #include <random>
@@ -84,12 +85,12 @@ TEST(RoomShadowReach, NeverMissesACaster) {
     std::mt19937 rng(7);
     std::uniform_real_distribution<float> u(-1.0f, 1.0f), pos(0.0f, 1.0f);
     const Room room;
-    const std::vector<Box> boxes = room.boxes();
+    const std::array<Box, 4> walls = room.walls();
     int shaded = 0, skipped = 0;
     for (int trial = 0; trial < 3000; ++trial) {
         ShadowCasters c;
         c.light_direction = glm::normalize(glm::vec3(u(rng), 0.15f + pos(rng), u(rng)));
-        c.boxes.assign(boxes.begin() + 1, boxes.end());
+        c.boxes = std::vector<Box>(walls.begin(), walls.end());
         for (int i = 0; i < 6; ++i)
             c.spheres.push_back({glm::vec3(5 * u(rng), 1.5f * pos(rng) + 0.1f, 5 * u(rng)), 0.02f + 0.3f * pos(rng) * pos(rng)});
         const ShadowReach r = reach_of(c);
@@ -113,10 +114,10 @@ TEST(RoomShadowReach, NeverMissesACaster) {
 
 TEST(RoomShadowReach, ABoxDoesNotShadeItsOwnFaces) {
     const Room room;
-    const std::vector<Box> boxes = room.boxes();
+    const std::array<Box, 4> walls = room.walls();
     ShadowCasters c;
     c.light_direction = glm::normalize(glm::vec3(1, 0.3f, 0.2f)); // low, from +x
-    c.boxes.assign(boxes.begin() + 1, boxes.end());
+    c.boxes = std::vector<Box>(walls.begin(), walls.end());
     const ShadowReach r = reach_of(c);
     // The -x wall's inner face (x = -6), lit from +x across the empty room.
     const RoomPatch face = {glm::vec3(-6, 0.5f, 0), glm::vec3(-6, 0.5f, 0.5f), glm::vec3(-6, 1.0f, 0.5f),
