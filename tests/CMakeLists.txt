@@ -20,6 +20,7 @@ add_executable(tribbles_unit_tests
   unit/follow_camera_test.cpp
   unit/camera_rig_test.cpp
   unit/overlay_layout_test.cpp
+  unit/overlay_figures_test.cpp
   unit/fur_test.cpp
   unit/shell_mesh_lod_test.cpp
   unit/fur_screen_tiles_test.cpp

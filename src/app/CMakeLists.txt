@@ -3,6 +3,7 @@
 add_library(tribbles_app STATIC
   quit_signal.cpp
   controls.cpp
+  overlay_figures.cpp
   panel_host.cpp
   auto_host.cpp
   app.cpp)

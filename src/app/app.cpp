@@ -14,6 +14,7 @@
 
 #include "app/auto_host.h"
 #include "app/controls.h"
+#include "app/overlay_figures.h"
 #include "app/panel_host.h"
 #include "demo/demo_world.h"
 #include "app/quit_signal.h"
@@ -175,11 +176,7 @@ void App::update(double dt) {
     o.help = help_on;
     o.frame_ms = frame_rate.ms;
     o.fps = frame_rate.fps;
-    const CameraRig& camera = world.camera();
-    o.camera_mode = camera_mode_name(camera.mode());
-    o.follow_target = camera.mode() == CameraMode::Follow && camera.follow().has_target
-                          ? int(camera.follow().target_id) : -1;
-    o.tribbles = int(view.bodies.size());
+    fill_overlay_world(world, &o);
     o.mouse_captured = platform->headless() || platform->mouse_captured();
     auto_quality.fill_overlay(&o);
     apply(panel.update(&world, o));
