@@ -161,7 +161,7 @@ Furry balls bouncing to music: shell fur, shadow maps, normal maps, Bullet.
   --fps F                headless virtual-clock frame rate, 1..1000 (default 60)
   --size WxH             framebuffer size, each side 1..8192 (default 1280x720)
   --seed N               scene seed, 0..2^64-1 (default 1)
-  --tribbles N           number of tribbles, 0..5000 (default 24)
+  --tribbles N           jumping tribbles, 0..5000 (default 24), besides the scripted one
   --quality Q            auto | low | medium | high | reference (default: auto in a
                          window, high headless; auto holds auto.fps by moving the
                          render scale and the preset)
