@@ -1,7 +1,8 @@
 // The docs against the program: every tunable has a row in docs/settings.md
 // whose page names it, no page names a knob that does not exist, README's
-// command-line block is `tribbles --help`'s and its key table the help
-// panel's keys. A knob added, renamed or removed without its doc fails here.
+// command-line block is `tribbles --help`'s, its --list-settings example
+// what that prints and its key table the help panel's keys. A knob added,
+// renamed or removed without its doc fails here.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -131,6 +132,13 @@ TEST(Docs, ReadmeCommandLineIsTheHelp) {
     }
     EXPECT_FALSE(options.empty());
     EXPECT_EQ(readme, options) << "README's *Command line* block should be `tribbles --help`'s options, as printed";
+}
+
+TEST(Docs, ReadmeListSettingsExampleIsWhatItPrints) {
+    const std::string example = block_after(read_text(kSource + "/README.md"), "### Tunables");
+    ASSERT_FALSE(example.empty());
+    EXPECT_NE(Settings().describe().find(example), std::string::npos)
+        << "README's --list-settings example is not what --list-settings prints:\n" << example;
 }
 
 TEST(Docs, ReadmeKeyTableIsTheHelpPanel) {
