@@ -5,6 +5,7 @@
 // renamed or removed without its doc fails here.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
 #include <map>
@@ -45,9 +46,16 @@ bool names(const std::string& text, const std::string& name) {
     return std::regex_search(text, word);
 }
 
-// docs/settings.md's rows: tunable -> the page it links.
-std::map<std::string, std::string> settings_rows() {
-    const std::string text = read_text(kSource + "/docs/settings.md");
+// The section of docs/settings.md for knobs that were measured and removed:
+// pages may still name them, as history; --set refuses them.
+const std::string kRetiredHeading = "\n## Knobs tried and removed";
+
+// docs/settings.md's rows: tunable -> the page it links; with `retired`, the
+// rows under kRetiredHeading instead of those above it.
+std::map<std::string, std::string> settings_rows(bool retired) {
+    const std::string all = read_text(kSource + "/docs/settings.md");
+    const std::size_t split = std::min(all.find(kRetiredHeading), all.size());
+    const std::string text = retired ? all.substr(split) : all.substr(0, split);
     const std::regex row("^\\| `([a-z0-9_.]+)` \\| \\[[^\\]]*\\]\\(([a-z_]+\\.md)[^)]*\\) \\|", std::regex::multiline);
     std::map<std::string, std::string> rows;
     for (auto it = std::sregex_iterator(text.begin(), text.end(), row); it != std::sregex_iterator(); ++it)
@@ -85,7 +93,7 @@ std::set<std::string> key_words(const std::string& keys) {
 } // namespace
 
 TEST(Docs, EveryTunableHasARowHere) {
-    const std::map<std::string, std::string> rows = settings_rows();
+    const std::map<std::string, std::string> rows = settings_rows(false);
     const Settings s;
     for (const Settings::Entry& e : s.entries()) {
         const auto row = rows.find(e.desc.name);
@@ -100,6 +108,12 @@ TEST(Docs, EveryTunableHasARowHere) {
     EXPECT_EQ(rows.size(), s.entries().size());
 }
 
+TEST(Docs, RetiredKnobsAreGone) {
+    const Settings s;
+    for (const auto& [name, page] : settings_rows(true))
+        EXPECT_EQ(s.find(name), nullptr) << name << " is a tunable again: move its row up in docs/settings.md";
+}
+
 TEST(Docs, EveryKnobTheDocsNameExists) {
     const Settings s;
     std::set<std::string> prefixes;
@@ -111,10 +125,11 @@ TEST(Docs, EveryKnobTheDocsNameExists) {
     for (const std::string& p : prefixes) alternatives += (alternatives.empty() ? "" : "|") + p;
     // prefix.word not inside a path (src/fur.h) and not a file (fur.md).
     const std::regex dotted("(^|[^A-Za-z0-9_./-])((" + alternatives + ")\\.([a-z_][a-z0-9_]*))(\\.[a-z]+)?");
+    const std::map<std::string, std::string> retired = settings_rows(true);
     for (const auto& [path, text] : all_docs())
         for (auto it = std::sregex_iterator(text.begin(), text.end(), dotted); it != std::sregex_iterator(); ++it) {
             const std::string name = (*it)[2];
-            if ((*it)[5].matched || kFileExtensions.count((*it)[4]) || kNotKnobs.count(name)) continue;
+            if ((*it)[5].matched || kFileExtensions.count((*it)[4]) || kNotKnobs.count(name) || retired.count(name)) continue;
             EXPECT_NE(s.find(name), nullptr) << path << " names " << name << ", which is no tunable";
         }
 }
