@@ -234,6 +234,36 @@ TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
+TEST(TempoPath, ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths) {
+    // BeatsFollowASlowDownBeyondTheGrid's slow-down (40 s on), now with
+    // the music going on through it as in pachi-credits's ritardando:
+    // eighths of 2.5 and sixteenths of 1 between the beats of 3, over a
+    // texture that keeps every frame at 0.7. Summing onsets, a path that
+    // steps at about 2/3 of the slowed beat meets beats and eighths by
+    // turns and, with more beats, sums more than the path on the beats
+    // (F 0.88); each beat of the follower now costs the mean onset, what a
+    // beat on a random frame would meet.
+    const double rate = 86.13;
+    std::vector<double> beats = grid(0.5, 0.5, 80);
+    double interval = 0.5;
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
+    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    std::vector<float> onsets = silent_minute(rate);
+    const std::size_t slowed_from = 80, slowed_to = 98; // beat indices
+    for (std::size_t i = std::size_t(40 * rate); i < std::size_t(beats[slowed_to] * rate); ++i) onsets[i] = 0.7f;
+    for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
+        const bool slowed = k >= slowed_from && k < slowed_to;
+        const double next = beats[k + 1] - beats[k];
+        put(onsets, beats[k], rate, 3.0f);
+        put(onsets, beats[k] + 0.5 * next, rate, slowed ? 2.5f : 1.0f);
+        if (slowed)
+            for (double q : {0.25, 0.75}) put(onsets, beats[k] + q * next, rate, 1.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
 TEST(TempoPath, NoBeatIsPutOnTheFilesEndForABeatAfterIt) {
     // 120 BPM, an onset of 3 on every beat up to 20 s and one of 2 between
     // the beats at 20.35 s (a note on the beat's last sixteenth), the file

@@ -35,7 +35,10 @@ constexpr double kLostShare = 0.5, kFollowGain = 1.5;
 // 100 log(ratio)^2; leaving the grid's period costs 100 log(ratio)^2 up to
 // 4% and no more beyond (a slow-down is followed, not fought). Changes or
 // grid at 300 followed less of gl-117-dark's slow-down (F 0.93, not 0.97).
-constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04};
+// Each beat costs the mean onset: at half of it a ritardando over dense
+// eighths was still followed on 2/3 of its beat
+// (TempoPath.ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths).
+constexpr TempoStateCosts kFollowCosts{100, 100, 0.04 * 0.04, 1.0};
 // The follower is found from this many held beats before a run of weak
 // beats to as many after it.
 constexpr std::size_t kFollowMargin = 16;

@@ -44,6 +44,9 @@ std::vector<double> tempo_state_path(const std::vector<float>& scored, const std
     const int ring = dmax + 1;
     std::vector<float> score(std::size_t(ring * states), 0.0f);
     std::vector<std::int16_t> back(std::size_t(stop - start + 1) * std::size_t(states), -1); // -1: path starts
+    double sum = 0;
+    for (int i = start; i <= stop; ++i) sum += scored[std::size_t(i)];
+    const double beat_cost = costs.mean_onset * sum / double(stop - start + 1);
     double best_end = -1e300;
     int end_i = -1, end_d = -1;
     for (int i = start; i <= stop; ++i) {
@@ -63,7 +66,7 @@ std::vector<double> tempo_state_path(const std::vector<float>& scored, const std
                 }
             }
             const double a = log_d[std::size_t(d)] - log_p;
-            const double s = scored[std::size_t(i)] + best - costs.anchor * std::min(a * a, costs.anchor_cap);
+            const double s = scored[std::size_t(i)] - beat_cost + best - costs.anchor * std::min(a * a, costs.anchor_cap);
             row[r] = float(s);
             back[std::size_t(i - start) * std::size_t(states) + std::size_t(r)] = std::int16_t(arg);
             if (i >= last - int(period / 2) && s > best_end) best_end = s, end_i = i, end_d = d;

@@ -15,6 +15,11 @@ struct TempoStateCosts {
     double change = 0;  // per beat, times log(interval / previous interval)^2
     double anchor = 0;  // per beat, times min(log(interval / grid period)^2, anchor_cap)
     double anchor_cap = 0;
+    // per beat, this share of the mean of `scored` over the frames searched:
+    // what a beat on a random frame meets. Without it a denser path sums
+    // more wherever the onsets are dense (a ritardando over eighth notes:
+    // steps of 2/3 of the slowed beat, meeting beats and eighths by turns).
+    double mean_onset = 0;
 };
 
 // Beat frames maximising the sum of `scored` at the beats less the costs,
