@@ -14,7 +14,7 @@
 namespace tribbles::audio {
 
 // Bump when the analysis changes what it yields.
-constexpr std::uint32_t kAnalysisVersion = 10; // 2: comb tempo, low-band weighting, tempo-varying grid; 3: ternary penalty, prior at 145 BPM; 4: beats placed on square-root-compressed onsets; 5: quarter-beat phase by the median beat; 6: the stiffer final path from where it agrees with the looser one; 7: a tempo-state path where the held one has lost the music; 8: no beat on the file's last frame for one after the cut; 9: quarter-beat moves and the off-beat by the onsets in their slots (swing); 10: each beat of the tempo-state path costs the mean onset
+constexpr std::uint32_t kAnalysisVersion = 10; // 2: comb tempo, low-band weighting, tempo-varying grid; 3: ternary penalty, prior at 145 BPM; 4: beats placed on square-root-compressed onsets; 5: quarter-beat phase by the median beat; 6: the stiffer final path from where it agrees with the looser one; 7: a tempo-state path where the held one has lost the music; 8: no beat on the file's last frame for one after the cut; 9: quarter-beat moves and the off-beat by the onsets in their slots (swing); 10: each beat of the tempo-state path costs the mean onset, and it follows a final ritardando
 
 std::string beat_cache_dir(); // empty: nowhere to cache
 bool load_cached_beats(const std::string& dir, std::uint64_t fingerprint, BeatTrack* track);

@@ -264,6 +264,30 @@ TEST(TempoPath, ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths) {
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
 }
 
+TEST(TempoPath, BeatsFollowAFinalRitardando) {
+    // 120 BPM with onsets of 3 on the beats and 1 half-way, then the last
+    // twelve beats slow to 106 and 90 BPM (0.565 s, then 0.665 s, never
+    // within 5 frames of the held grid's beats), the music going on: an
+    // eighth of 2 half-way, a texture of 1 on every frame (pachi-credits's
+    // end). The held path's beats there meet the texture, 0.58 of the
+    // typical beat: not under half of it, so not lost by the rule for a
+    // slow-down within the track (F 0.89); at the track's end the
+    // follower's stronger beats are taken.
+    const double rate = 86.13;
+    std::vector<double> beats = grid(0.5, 0.5, 100);
+    for (int k = 0; k < 12; ++k) beats.push_back(beats.back() + (k < 4 ? 0.565 : 0.665));
+    std::vector<float> onsets(std::size_t((beats.back() + 0.3) * rate), 0.0f);
+    const std::size_t slowing = 99; // the beat index the ritardando starts after
+    for (std::size_t i = std::size_t(beats[slowing] * rate); i < onsets.size(); ++i) onsets[i] = 1.0f;
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        put(onsets, beats[k], rate, 3.0f);
+        if (k + 1 == beats.size()) break;
+        const double next = beats[k + 1] - beats[k];
+        put(onsets, beats[k] + 0.5 * next, rate, k >= slowing ? 2.0f : 1.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.98);
+}
+
 TEST(TempoPath, NoBeatIsPutOnTheFilesEndForABeatAfterIt) {
     // 120 BPM, an onset of 3 on every beat up to 20 s and one of 2 between
     // the beats at 20.35 s (a note on the beat's last sixteenth), the file

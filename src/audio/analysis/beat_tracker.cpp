@@ -31,6 +31,15 @@ constexpr std::size_t kAgreeBeats = 16;
 // are kFollowGain times stronger. 0.7 instead of 0.5 also replaced held
 // beats in quiet passages of ironseed-combat and pekka-kana-2-intro.
 constexpr double kLostShare = 0.5, kFollowGain = 1.5;
+// Music slows at its end (a final ritardando, a fermata: Sundberg and
+// Verrillo, "On the anatomy of the retard", JASA 1980; Friberg and Sundberg,
+// JASA 1999) more than anywhere else: where the follower leaves the held
+// beats for the rest of the track, held beats under kEndLostShare of the
+// typical beat's are lost if the follower's are stronger at all
+// (pachi-credits's held beats there: 0.58 of the typical beat, the
+// follower's 1.46 times theirs). Shares 0.6-1.0 with gains 1.0-1.4 give
+// the same corpus table; a share of 0.5 or a gain of 1.5 takes no track.
+constexpr double kEndLostShare = 0.7, kEndFollowGain = 1.0;
 // The tempo-state path: a change of interval from beat to beat costs
 // 100 log(ratio)^2; leaving the grid's period costs 100 log(ratio)^2 up to
 // 4% and no more beyond (a slow-down is followed, not fought). Changes or
@@ -272,6 +281,23 @@ bool off_the_grid(const std::vector<double>& beats, double before, const std::ve
     return 2 * off > beats.size();
 }
 
+// Whether `path` has a beat within 1.5 frames of b.
+bool has_beat(const std::vector<double>& path, double b) {
+    const auto it = std::lower_bound(path.begin(), path.end(), b - 1.5);
+    return it != path.end() && std::fabs(*it - b) <= 1.5;
+}
+
+// Whether the follower's `theirs` should replace the held `mine` (the beat
+// before them: `before`): the held beats' median onset under `share` of
+// `typical`, the follower's `gain` times stronger, off the grid.
+bool follower_wins(const std::vector<float>& scored, const std::vector<float>& periods,
+                   const std::vector<double>& mine, const std::vector<double>& theirs, double before,
+                   double typical, double share, double gain) {
+    const double m = median_peak(scored, mine);
+    return mine.size() >= 2 && !theirs.empty() && m < share * typical && median_peak(scored, theirs) > gain * m &&
+           off_the_grid(theirs, before, periods);
+}
+
 // `held` with its lost stretches taken from `follower`: runs of held beats
 // with no follower beat within 1.5 frames, between beats where the two
 // agree, whose median onset is under kLostShare of `typical`, where the
@@ -279,10 +305,7 @@ bool off_the_grid(const std::vector<double>& beats, double before, const std::ve
 std::vector<double> replace_lost(const std::vector<float>& scored, const std::vector<float>& periods,
                                  const std::vector<double>& held, const std::vector<double>& follower,
                                  double typical) {
-    auto agrees = [&](double b) {
-        const auto it = std::lower_bound(follower.begin(), follower.end(), b - 1.5);
-        return it != follower.end() && std::fabs(*it - b) <= 1.5;
-    };
+    auto agrees = [&](double b) { return has_beat(follower, b); };
     std::vector<double> out;
     for (std::size_t i = 0, j = 0; i < held.size(); i = j) {
         if (agrees(held[i])) {
@@ -294,17 +317,35 @@ std::vector<double> replace_lost(const std::vector<float>& scored, const std::ve
         const std::vector<double> mine(held.begin() + std::ptrdiff_t(i), held.begin() + std::ptrdiff_t(j));
         const double before = out.empty() ? -1e300 : out.back();
         const std::vector<double> theirs = beats_between(follower, before, j < held.size() ? held[j] : 1e300);
-        const double m = median_peak(scored, mine);
-        const bool lost = mine.size() >= 2 && !theirs.empty() && m < kLostShare * typical &&
-                          median_peak(scored, theirs) > kFollowGain * m && off_the_grid(theirs, before, periods);
+        const bool lost = follower_wins(scored, periods, mine, theirs, before, typical, kLostShare, kFollowGain);
         out.insert(out.end(), lost ? theirs.begin() : mine.begin(), lost ? theirs.end() : mine.end());
     }
     return out;
 }
 
+// `beats` (ending the track) with its end taken from `follower` where the
+// music slows to its end: after the last beat the two share, by the end
+// rule (kEndLostShare). A follower that comes back onto the held beats
+// before the end (pekka-kana-2-intro's last note) was a syncopation.
+std::vector<double> follow_the_ending(const std::vector<float>& scored, const std::vector<float>& periods,
+                                      const std::vector<double>& beats, const std::vector<double>& follower,
+                                      double typical) {
+    std::size_t from = beats.size(); // beats[from - 1]: the last beat the two share
+    while (from > 0 && !has_beat(follower, beats[from - 1])) --from;
+    if (from >= beats.size() || from == 0) return beats;
+    const std::vector<double> mine(beats.begin() + std::ptrdiff_t(from), beats.end());
+    const std::vector<double> theirs = beats_between(follower, beats[from - 1], 1e300);
+    if (!follower_wins(scored, periods, mine, theirs, beats[from - 1], typical, kEndLostShare, kEndFollowGain))
+        return beats;
+    std::vector<double> out(beats.begin(), beats.begin() + std::ptrdiff_t(from));
+    out.insert(out.end(), theirs.begin(), theirs.end());
+    return out;
+}
+
 // Where the held path may have lost the music: runs of two or more held
 // beats whose onsets are under kLostShare of its typical beat's, widened
-// by kFollowMargin beats each side (for the follower to lock on), merged
+// by kFollowMargin beats each side (for the follower to lock on), and the
+// last 2 kFollowMargin beats (where the music may slow to its end), merged
 // where they overlap. Pairs of held-beat indices [first, last].
 std::vector<std::pair<std::size_t, std::size_t>> weak_windows(const std::vector<float>& scored,
                                                               const std::vector<double>& held, double typical) {
@@ -317,6 +358,10 @@ std::vector<std::pair<std::size_t, std::size_t>> weak_windows(const std::vector<
         if (!windows.empty() && first <= windows.back().second) windows.back().second = last;
         else windows.push_back({first, last});
     }
+    if (held.size() < 2) return windows;
+    const std::size_t end_first = held.size() > 2 * kFollowMargin ? held.size() - 2 * kFollowMargin : 0;
+    if (!windows.empty() && end_first <= windows.back().second) windows.back().second = held.size() - 1;
+    else windows.push_back({end_first, held.size() - 1});
     return windows;
 }
 
@@ -332,10 +377,11 @@ std::vector<double> follow_where_lost(const std::vector<float>& scored, const st
         out.insert(out.end(), held.begin() + std::ptrdiff_t(next), held.begin() + std::ptrdiff_t(first));
         const std::vector<double> follower =
             tempo_state_path(scored, periods, period, int(held[first]), int(held[last]), kFollowCosts);
-        const std::vector<double> local =
+        std::vector<double> local =
             replace_lost(scored, periods,
                          {held.begin() + std::ptrdiff_t(first), held.begin() + std::ptrdiff_t(last + 1)}, follower,
                          typical);
+        if (last + 1 == held.size()) local = follow_the_ending(scored, periods, local, follower, typical);
         out.insert(out.end(), local.begin(), local.end());
         next = last + 1;
     }
