@@ -37,6 +37,20 @@ double tracked_f(const std::vector<float>& onsets, const std::vector<double>& be
     return score_beats(tracked_seconds(onsets, 0.5 * rate, rate), beats).f;
 }
 
+// A minute at 120 BPM that from 40 s (beat 80) slows to 75 BPM, the
+// interval growing 8% a beat, holds six beats there and comes back up to
+// 120 (beats 80-97 are the slowed ones): beyond the grid's +-30% and faster
+// than its 8 s windows.
+std::vector<double> slowing_minute() {
+    std::vector<double> beats = grid(0.5, 0.5, 80);
+    double interval = 0.5;
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
+    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    return beats;
+}
+
 std::vector<double> shifted(std::vector<double> t, double by) {
     for (double& x : t) x += by;
     return t;
@@ -213,19 +227,12 @@ TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
 }
 
 TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
-    // 120 BPM with an onset of 3 on every beat and 2 half-way, then from
-    // 40 s a slow-down to 75 BPM (the interval grows 8% a beat), six beats
-    // there and back up to 120, the beats alone (as gl-117-dark's end
-    // does): beyond the grid's +-30% and faster than its 8 s windows. The
-    // held path loses the beats there (F 0.85); the tempo-state path
-    // (tempo_state_path.h) follows them where it has.
+    // slowing_minute() with an onset of 3 on every beat and 2 half-way
+    // before the slow-down, the beats alone through it (as gl-117-dark's
+    // end does). The held path loses the beats there (F 0.85); the
+    // tempo-state path (tempo_state_path.h) follows them where it has.
     const double rate = 86.13;
-    std::vector<double> beats = grid(0.5, 0.5, 80);
-    double interval = 0.5;
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
-    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    const std::vector<double> beats = slowing_minute();
     std::vector<float> onsets = silent_minute(rate);
     for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
         put(onsets, beats[k], rate, 3.0f);
@@ -235,21 +242,15 @@ TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
 }
 
 TEST(TempoPath, ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths) {
-    // BeatsFollowASlowDownBeyondTheGrid's slow-down (40 s on), now with
-    // the music going on through it as in pachi-credits's ritardando:
-    // eighths of 2.5 and sixteenths of 1 between the beats of 3, over a
-    // texture that keeps every frame at 0.7. Summing onsets, a path that
-    // steps at about 2/3 of the slowed beat meets beats and eighths by
-    // turns and, with more beats, sums more than the path on the beats
-    // (F 0.88); each beat of the follower now costs the mean onset, what a
-    // beat on a random frame would meet.
+    // slowing_minute()'s slow-down, now with the music going on through
+    // it as in pachi-credits's ritardando: eighths of 2.5 and sixteenths
+    // of 1 between the beats of 3, over a texture of 0.7 on every frame.
+    // Summing onsets, a path that steps at about 2/3 of the slowed beat
+    // meets beats and eighths by turns and, with more beats, sums more
+    // than the path on the beats (F 0.88); each beat of the follower now
+    // costs the mean onset, what a beat on a random frame would meet.
     const double rate = 86.13;
-    std::vector<double> beats = grid(0.5, 0.5, 80);
-    double interval = 0.5;
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
-    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    const std::vector<double> beats = slowing_minute();
     std::vector<float> onsets = silent_minute(rate);
     const std::size_t slowed_from = 80, slowed_to = 98; // beat indices
     for (std::size_t i = std::size_t(40 * rate); i < std::size_t(beats[slowed_to] * rate); ++i) onsets[i] = 0.7f;

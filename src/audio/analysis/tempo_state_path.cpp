@@ -66,7 +66,8 @@ std::vector<double> tempo_state_path(const std::vector<float>& scored, const std
                 }
             }
             const double a = log_d[std::size_t(d)] - log_p;
-            const double s = scored[std::size_t(i)] - beat_cost + best - costs.anchor * std::min(a * a, costs.anchor_cap);
+            const double anchor = costs.anchor * std::min(a * a, costs.anchor_cap);
+            const double s = scored[std::size_t(i)] - beat_cost + best - anchor;
             row[r] = float(s);
             back[std::size_t(i - start) * std::size_t(states) + std::size_t(r)] = std::int16_t(arg);
             if (i >= last - int(period / 2) && s > best_end) best_end = s, end_i = i, end_d = d;
