@@ -266,27 +266,33 @@ TEST(TempoPath, ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths) {
 }
 
 TEST(TempoPath, BeatsFollowAFinalRitardando) {
-    // 120 BPM with onsets of 3 on the beats and 1 half-way, then the last
-    // twelve beats slow to 106 and 90 BPM (0.565 s, then 0.665 s, never
-    // within 5 frames of the held grid's beats), the music going on: an
-    // eighth of 2 half-way, a texture of 1 on every frame (pachi-credits's
-    // end). The held path's beats there meet the texture, 0.58 of the
-    // typical beat: not under half of it, so not lost by the rule for a
-    // slow-down within the track (F 0.89); at the track's end the
-    // follower's stronger beats are taken.
+    // 120 BPM with onsets of 3 on the beats and 1 half-way, then the end
+    // slows to 106 and 90 BPM (0.565 s, then 0.665 s, never within 5
+    // frames of the held grid's beats), holds a chord for 3.3 s (a
+    // fermata: only its vibrato, 1.2 every 0.3 s) and plays three more
+    // beats, the music going on around the beats: an eighth of 2
+    // half-way, a texture of 1 on every frame (pachi-credits's end). The
+    // held path's beats there meet the texture, 0.58 of the typical beat:
+    // not under half of it, so not lost by the rule for a slow-down within
+    // the track (F 0.87); at the track's end the follower's stronger beats
+    // are taken, and of them not those in the fermata (F 0.983 with them).
     const double rate = 86.13;
     std::vector<double> beats = grid(0.5, 0.5, 100);
-    for (int k = 0; k < 12; ++k) beats.push_back(beats.back() + (k < 4 ? 0.565 : 0.665));
+    for (int k = 0; k < 10; ++k) beats.push_back(beats.back() + (k < 4 ? 0.565 : 0.665));
+    const std::size_t held = beats.size() - 1; // the chord's beat
+    beats.push_back(beats.back() + 3.3);
+    for (int k = 0; k < 3; ++k) beats.push_back(beats.back() + 0.665);
     std::vector<float> onsets(std::size_t((beats.back() + 0.3) * rate), 0.0f);
     const std::size_t slowing = 99; // the beat index the ritardando starts after
     for (std::size_t i = std::size_t(beats[slowing] * rate); i < onsets.size(); ++i) onsets[i] = 1.0f;
     for (std::size_t k = 0; k < beats.size(); ++k) {
         put(onsets, beats[k], rate, 3.0f);
-        if (k + 1 == beats.size()) break;
+        if (k + 1 == beats.size() || k == held) continue;
         const double next = beats[k + 1] - beats[k];
         put(onsets, beats[k] + 0.5 * next, rate, k >= slowing ? 2.0f : 1.0f);
     }
-    EXPECT_GE(tracked_f(onsets, beats, rate), 0.98);
+    for (double t = beats[held] + 0.3; t < beats[held + 1] - 0.2; t += 0.3) put(onsets, t, rate, 1.2f);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.995);
 }
 
 TEST(TempoPath, NoBeatIsPutOnTheFilesEndForABeatAfterIt) {

@@ -37,8 +37,9 @@ constexpr double kLostShare = 0.5, kFollowGain = 1.5;
 // beats for the rest of the track, held beats under kEndLostShare of the
 // typical beat's are lost if the follower's are stronger at all
 // (pachi-credits's held beats there: 0.58 of the typical beat, the
-// follower's 1.46 times theirs). Shares 0.6-1.0 with gains 1.0-1.4 give
-// the same corpus table; a share of 0.5 or a gain of 1.5 takes no track.
+// follower's 1.46 times theirs), and of its beats those under the same
+// share are left out (a fermata). Shares 0.6-1.0 with gains 1.0-1.4 move
+// credits alone (F 0.892 -> 0.986-0.991); 0.5 or a gain of 1.5, no track.
 constexpr double kEndLostShare = 0.7, kEndFollowGain = 1.0;
 // The tempo-state path: a change of interval from beat to beat costs
 // 100 log(ratio)^2; leaving the grid's period costs 100 log(ratio)^2 up to
@@ -326,7 +327,10 @@ std::vector<double> replace_lost(const std::vector<float>& scored, const std::ve
 // `beats` (ending the track) with its end taken from `follower` where the
 // music slows to its end: after the last beat the two share, by the end
 // rule (kEndLostShare). A follower that comes back onto the held beats
-// before the end (pekka-kana-2-intro's last note) was a syncopation.
+// before the end (pekka-kana-2-intro's last note) was a syncopation. Of
+// the follower's beats, those the music marks by the same measure are
+// kept: a ritardando ends in a held note (a fermata), where nobody taps,
+// and the follower's intervals cannot span it.
 std::vector<double> follow_the_ending(const std::vector<float>& scored, const std::vector<float>& periods,
                                       const std::vector<double>& beats, const std::vector<double>& follower,
                                       double typical) {
@@ -338,7 +342,8 @@ std::vector<double> follow_the_ending(const std::vector<float>& scored, const st
     if (!follower_wins(scored, periods, mine, theirs, beats[from - 1], typical, kEndLostShare, kEndFollowGain))
         return beats;
     std::vector<double> out(beats.begin(), beats.begin() + std::ptrdiff_t(from));
-    out.insert(out.end(), theirs.begin(), theirs.end());
+    for (double b : theirs)
+        if (peak_at(scored, b) >= kEndLostShare * typical) out.push_back(b);
     return out;
 }
 
