@@ -37,6 +37,20 @@ double tracked_f(const std::vector<float>& onsets, const std::vector<double>& be
     return score_beats(tracked_seconds(onsets, 0.5 * rate, rate), beats).f;
 }
 
+// A minute at 120 BPM that from 40 s (beat 80) slows to 75 BPM, the
+// interval growing 8% a beat, holds six beats there and comes back up to
+// 120 (beats 80-97 are the slowed ones): beyond the grid's +-30% and faster
+// than its 8 s windows.
+std::vector<double> slowing_minute() {
+    std::vector<double> beats = grid(0.5, 0.5, 80);
+    double interval = 0.5;
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
+    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
+    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    return beats;
+}
+
 std::vector<double> shifted(std::vector<double> t, double by) {
     for (double& x : t) x += by;
     return t;
@@ -213,25 +227,72 @@ TEST(TempoPath, BeatsHoldTheirPhaseWhenALateBassLineComesIn) {
 }
 
 TEST(TempoPath, BeatsFollowASlowDownBeyondTheGrid) {
-    // 120 BPM with an onset of 3 on every beat and 2 half-way, then from
-    // 40 s a slow-down to 75 BPM (the interval grows 8% a beat), six beats
-    // there and back up to 120, the beats alone (as gl-117-dark's end
-    // does): beyond the grid's +-30% and faster than its 8 s windows. The
-    // held path loses the beats there (F 0.85); the tempo-state path
-    // (tempo_state_path.h) follows them where it has.
+    // slowing_minute() with an onset of 3 on every beat and 2 half-way
+    // before the slow-down, the beats alone through it (as gl-117-dark's
+    // end does). The held path loses the beats there (F 0.85); the
+    // tempo-state path (tempo_state_path.h) follows them where it has.
     const double rate = 86.13;
-    std::vector<double> beats = grid(0.5, 0.5, 80);
-    double interval = 0.5;
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval *= 1.08));
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + interval);
-    for (int k = 0; k < 6; ++k) beats.push_back(beats.back() + (interval /= 1.08));
-    while (beats.back() < 59.5) beats.push_back(beats.back() + 0.5);
+    const std::vector<double> beats = slowing_minute();
     std::vector<float> onsets = silent_minute(rate);
     for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
         put(onsets, beats[k], rate, 3.0f);
         if (beats[k] < 40) put(onsets, 0.5 * (beats[k] + beats[k + 1]), rate, 2.0f);
     }
     EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
+TEST(TempoPath, ASlowDownIsFollowedOnItsBeatsNotOnTheirEighths) {
+    // slowing_minute()'s slow-down, now with the music going on through
+    // it as in pachi-credits's ritardando: eighths of 2.5 and sixteenths
+    // of 1 between the beats of 3, over a texture of 0.7 on every frame.
+    // Summing onsets, a path that steps at about 2/3 of the slowed beat
+    // meets beats and eighths by turns and, with more beats, sums more
+    // than the path on the beats (F 0.88); each beat of the follower now
+    // costs the mean onset, what a beat on a random frame would meet.
+    const double rate = 86.13;
+    const std::vector<double> beats = slowing_minute();
+    std::vector<float> onsets = silent_minute(rate);
+    const std::size_t slowed_from = 80, slowed_to = 98; // beat indices
+    for (std::size_t i = std::size_t(40 * rate); i < std::size_t(beats[slowed_to] * rate); ++i) onsets[i] = 0.7f;
+    for (std::size_t k = 0; k + 1 < beats.size(); ++k) {
+        const bool slowed = k >= slowed_from && k < slowed_to;
+        const double next = beats[k + 1] - beats[k];
+        put(onsets, beats[k], rate, 3.0f);
+        put(onsets, beats[k] + 0.5 * next, rate, slowed ? 2.5f : 1.0f);
+        if (slowed)
+            for (double q : {0.25, 0.75}) put(onsets, beats[k] + q * next, rate, 1.0f);
+    }
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.97);
+}
+
+TEST(TempoPath, BeatsFollowAFinalRitardando) {
+    // 120 BPM with onsets of 3 on the beats and 1 half-way, then the end
+    // slows to 106 and 90 BPM (0.565 s, then 0.665 s, never within 5
+    // frames of the held grid's beats), holds a chord for 3.3 s (a
+    // fermata: only its vibrato, 1.2 every 0.3 s) and plays three more
+    // beats, the music going on around the beats: an eighth of 2
+    // half-way, a texture of 1 on every frame (pachi-credits's end). The
+    // held path's beats there meet the texture, 0.58 of the typical beat:
+    // not under half of it, so not lost by the rule for a slow-down within
+    // the track (F 0.87); at the track's end the follower's stronger beats
+    // are taken, and of them not those in the fermata (F 0.983 with them).
+    const double rate = 86.13;
+    std::vector<double> beats = grid(0.5, 0.5, 100);
+    for (int k = 0; k < 10; ++k) beats.push_back(beats.back() + (k < 4 ? 0.565 : 0.665));
+    const std::size_t held = beats.size() - 1; // the chord's beat
+    beats.push_back(beats.back() + 3.3);
+    for (int k = 0; k < 3; ++k) beats.push_back(beats.back() + 0.665);
+    std::vector<float> onsets(std::size_t((beats.back() + 0.3) * rate), 0.0f);
+    const std::size_t slowing = 99; // the beat index the ritardando starts after
+    for (std::size_t i = std::size_t(beats[slowing] * rate); i < onsets.size(); ++i) onsets[i] = 1.0f;
+    for (std::size_t k = 0; k < beats.size(); ++k) {
+        put(onsets, beats[k], rate, 3.0f);
+        if (k + 1 == beats.size() || k == held) continue;
+        const double next = beats[k + 1] - beats[k];
+        put(onsets, beats[k] + 0.5 * next, rate, k >= slowing ? 2.0f : 1.0f);
+    }
+    for (double t = beats[held] + 0.3; t < beats[held + 1] - 0.2; t += 0.3) put(onsets, t, rate, 1.2f);
+    EXPECT_GE(tracked_f(onsets, beats, rate), 0.995);
 }
 
 TEST(TempoPath, NoBeatIsPutOnTheFilesEndForABeatAfterIt) {
