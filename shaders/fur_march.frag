@@ -164,26 +164,31 @@ void main() {
     float count = v_bend_count.w;
     int shells = int(count + 0.999); // shell_instances()
     vec3 tremble; // FUR_MARCH_PIXEL_TREMBLE: the outermost crossing's for every sample
-    // The crossing of the shell the loop composites: its height h, distance
-    // t, root n and bend b, first the outermost shell's.
-    float h = float(shells) / count, t;
-    vec3 n, b, p;
-    bool crossed = shell_point(o, d, h, t, p, n) && !(t > scene);
-    if (!crossed) discard; // outside the coat, or hidden
-    if (crossed) { // llvmpipe runs discarded lanes on: they must hold what the loop held
+    {
+        float t;
+        vec3 n, b, p;
+        float top = float(shells) / count;
+        if (!shell_point(o, d, top, t, p, n) || t > scene) discard; // outside the coat, or hidden
         tremble = tremble_at(n);
-        shell_root(p, h, tremble, n, b);
-    }
+        shell_root(p, top, tremble, n, b);
 #ifndef FUR_MARCH_LIT_AS_SHELL
-    light_coat(o, d, scene, h, o + t * d, n, b);
+        light_coat(o, d, scene, top, o + t * d, n, b);
 #endif
+    }
     vec4 sum = vec4(0.0);
     MeanSample mean = MeanSample(0.0, 0.0, vec4(0.0), vec3(0.0), vec3(0.0)); // FUR_MARCH_PIXEL_LIGHT
     vec3 uvw = vec3(0.0);
-    // Outer to inner is front to back: the shells are nested. Each pass
-    // composites one crossing and finds the next, so the outermost one,
-    // found above, is not found twice.
-    for (int i = crossed ? shells - 1 : 0;;) {
+    // Outer to inner is front to back: the shells are nested.
+    for (int i = shells - 1; i >= 0; --i) {
+        float h = float(i + 1) / count; // shell_height()
+        float t;
+        vec3 n, b, p;
+        if (!shell_point(o, d, h, t, p, n)) break; // the ray passes outside: it misses those inside too
+        if (t > scene) break;                   // hidden, and so is every shell further in
+#ifndef FUR_MARCH_PIXEL_TREMBLE
+        tremble = tremble_at(n);
+#endif
+        shell_root(p, h, tremble, n, b);
         vec2 duv_x, duv_y;
 #ifdef FUR_MARCH_SCREEN_LOD
         uvw = hair_coordinate(n);
@@ -200,20 +205,11 @@ void main() {
         sum.a += w;
         mean = MeanSample(mean.h + w * h, mean.t + w * t, mean.hair + w * hair, mean.n + w * n, mean.b + w * b);
 #else
-        if (a >= 1.0 / 255.0) { // as the shells discard
-            vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
-            sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
-        }
+        if (a < 1.0 / 255.0) continue; // as the shells discard
+        vec3 color = shade_sample(hair, uvw, h, o + t * d, n, b);
+        sum += vec4(color, 1.0) * (a * (1.0 - sum.a));
 #endif
         if (sum.a > kOpaque) break;
-        if (--i < 0) break;
-        h = float(i + 1) / count; // shell_height()
-        if (!shell_point(o, d, h, t, p, n)) break; // the ray passes outside: it misses those inside too
-        if (t > scene) break;                   // hidden, and so is every shell further in
-#ifndef FUR_MARCH_PIXEL_TREMBLE
-        tremble = tremble_at(n);
-#endif
-        shell_root(p, h, tremble, n, b);
     }
     if (sum.a < 1.0 / 255.0) discard;
 #ifdef FUR_MARCH_PIXEL_LIGHT
