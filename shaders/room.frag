@@ -63,7 +63,9 @@ void main() {
     // metre of this surface (bricks are smaller, so steeper) and its depth.
     // The face's frame is orthonormal, so the turned normal stays unit.
     vec3 t_map = relief.rgb * 2.0 - 1.0;
-    float filtered_length = length(t_map); // < 1 where the mip level averaged bumps away
+    // < 1 where the mip level averaged bumps away; 8-bit texels and their
+    // filtering can make it ~2% over 1, past Toksvig's pole (k / (k - 1)).
+    float filtered_length = min(length(t_map), 1.0);
     vec3 n_ts = normalize(vec3(t_map.xy * kScale * kDepth, max(t_map.z, 1e-3)));
     vec3 n = v_tangent * n_ts.x + v_bitangent * n_ts.y + v_normal * n_ts.z;
 
