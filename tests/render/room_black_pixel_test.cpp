@@ -6,6 +6,8 @@
 // exponent past its pole (shaders/room.frag).
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include "core/input.h"
 #include "demo/demo_world.h"
 #include "render_harness.h"
@@ -46,4 +48,22 @@ TEST(RoomShading, NoBlackPixelOnTheProbesTwelveSecondFrame) {
     world.update(12.0, no_input, kWidth, kHeight, &view); // the probe's frame 1 of 3
     const Image image = h.render(view);
     EXPECT_EQ(black_room_pixels(image, h.coverage()), 0);
+}
+
+// The same over floor and walls from 60 places, heights and distances, no
+// tribbles: before the clamp 36 pixels of these came out black.
+TEST(RoomShading, NoBlackPixelAnywhereInTheRoom) {
+    RenderHarness h(640, 360);
+    ASSERT_TRUE(h.ok()) << h.error();
+    const glm::vec3 light = glm::normalize(glm::vec3(0.4f, 0.8f, 0.3f));
+    int black = 0, views = 0;
+    for (int i = 0; i < 60; ++i) {
+        const float a = 0.7f * float(i), height = 0.4f + 0.25f * float(i % 8);
+        const glm::vec3 eye(3.5f * std::cos(a), height, 3.5f * std::sin(a));
+        const glm::vec3 target(-1.7f * std::cos(a + 0.9f), 0.1f * float(i % 5), -1.7f * std::sin(a + 0.9f));
+        const Image image = h.render(h.view(eye, target, light));
+        black += black_room_pixels(image, h.coverage());
+        ++views;
+    }
+    EXPECT_EQ(black, 0) << "in " << views << " views";
 }
