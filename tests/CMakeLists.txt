@@ -238,7 +238,7 @@ add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp
   render/fur_shadow_caster_test.cpp
   render/transform_feedback.cpp render/core_mesh_lod_test.cpp render/fur_march_test.cpp render/room_shadow_reach_test.cpp
   render/core_coat_test.cpp
-  render/floor_footprints_test.cpp render/render_tests_main.cpp)
+  render/floor_footprints_test.cpp render/bench_fill_rate_test.cpp render/render_tests_main.cpp)
 target_link_libraries(render_tests PRIVATE tribbles_app tribbles_bench GTest::gtest)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
@@ -340,7 +340,7 @@ set(BENCH_CHECKS
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
   "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells"
-  "render.fill_rate.fragments_per_second>0;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
+  "render.fill_rate.fragments_per_second>0;render.fill_rate.passed_fraction>0.999;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
 bench_json_test(bench.smoke bench "${BENCH_CHECKS}" "${TEST_OUT}/bench/bench.json"
   "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png'")
 # Scoring a stride of the frames (bench.scored_frames): of 3 frames 2 are

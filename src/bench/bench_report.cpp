@@ -166,7 +166,9 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
         .value("fragments_per_second", f.fragments_per_second)
         .value("quads_per_round", f.quads)
         .value("fragments_per_round", f.fragments_per_round)
-        .value("what", "full-screen quads, one texture fetch, depth test less-or-equal without writes, over blending; "
+        .value("passed_fraction", f.passed_fraction)
+        .value("what", "full-screen quads, one texture fetch, depth test less-or-equal without writes (depth cleared "
+                       "to the far plane first), over blending; fragments counted as the rows' are; "
                        "median of the rounds, half before the frames and half after");
     write_numbers(j, "round_ms", f.round_ms);
     j.end_object();
