@@ -340,7 +340,7 @@ set(BENCH_CHECKS
   "rows[high, no fur].fur_ssim_mean<rows[high].fur_ssim_mean;rows[high, no fur].fur_ssim_mean<rows[high, no fur].ssim_mean"
   "rows[high, no shadows].shadow_ssim_mean<rows[high].shadow_ssim_mean;rows[high].fur_ssim_mean<1"
   "rows[high].butteraugli_mean<rows[high, no fur].butteraugli_mean;rows[naive].draw_calls>rows[naive].shells"
-  "render.fill_rate.fragments_per_second>0;render.fill_rate.passed_fraction>0.999;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
+  "render.fill_rate.fragments_per_second>0;render.fill_rate.passed_fraction>0.999;render.fill_rate.round_cpu_ms.0>0;rows[high].fill_floor_ms>0;rows[high].x_fill_floor>0;rows[low].passes_ms.fur>0")
 bench_json_test(bench.smoke bench "${BENCH_CHECKS}" "${TEST_OUT}/bench/bench.json"
   "rm -rf '${TEST_OUT}/bench' && '${TRIBBLES_EXE}' --bench --out '${TEST_OUT}/bench' --size 96x54 --frames 2 --set bench.physics=0 --set bench.music=0 >/dev/null && test -s '${TEST_OUT}/bench/bench.png'")
 # Scoring a stride of the frames (bench.scored_frames): of 3 frames 2 are

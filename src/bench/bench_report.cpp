@@ -171,6 +171,7 @@ void write_render_bench(JsonWriter& j, const RenderBenchResult& r) {
                        "to the far plane first), over blending; fragments counted as the rows' are; "
                        "median of the rounds, half before the frames and half after");
     write_numbers(j, "round_ms", f.round_ms);
+    write_numbers(j, "round_cpu_ms", f.round_cpu_ms);
     j.end_object();
     write_passes(j, "high_passes_ms", r.high_passes);
     if (r.gpu_timed) {

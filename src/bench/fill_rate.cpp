@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "core/summary_stats.h"
 #include "gfx/shader.h"
@@ -18,7 +19,6 @@ constexpr int kTextureSize = 64;
 gl::Texture make_probe_texture() {
     std::vector<unsigned char> texels(kTextureSize * kTextureSize * 4);
     for (std::size_t i = 0; i < texels.size(); ++i) texels[i] = static_cast<unsigned char>((i * 37) & 0xff);
-    glActiveTexture(GL_TEXTURE0);
     glBindBuffer(GL_PIXEL_UNPACK_BUFFER, 0); // else glTexImage2D reads from that buffer
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     gl::Texture t = gl::make_texture(GL_TEXTURE_2D, "fill-rate probe");
@@ -39,6 +39,7 @@ void reset_fragment_state() {
     for (GLenum cap : {GL_FRAMEBUFFER_SRGB, GL_SAMPLE_ALPHA_TO_COVERAGE, GL_SAMPLE_COVERAGE, GL_SAMPLE_MASK,
                        GL_RASTERIZER_DISCARD, GL_COLOR_LOGIC_OP, GL_DEPTH_CLAMP})
         glDisable(cap);
+    glActiveTexture(GL_TEXTURE0);
     glBindSampler(0, 0); // unit 0's texture's own filtering
 }
 
@@ -65,17 +66,26 @@ double passed_fraction(double pixels) {
     return double(passed) / pixels;
 }
 
-// One round timed as draw + glFinish, its fragments counted by the query
-// the rows use (0 without it).
-double timed_round(int quads, std::vector<double>* round_ms) {
+double process_cpu_ms() {
+    timespec t{};
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
+    return t.tv_sec * 1e3 + t.tv_nsec * 1e-6;
+}
+
+// One round timed as draw + glFinish, in wall and in the process's CPU
+// time; returns its fragments counted by the query the rows use (0
+// without it).
+double timed_round(int quads, std::vector<double>* round_ms, std::vector<double>* round_cpu_ms) {
     const bool counted = GLEW_ARB_pipeline_statistics_query;
     const gl::Query q = counted ? gl::make_query() : gl::Query{};
+    const double cpu0 = process_cpu_ms();
     const auto t0 = std::chrono::steady_clock::now();
     if (counted) glBeginQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB, q.get());
     for (int i = 0; i < quads; ++i) glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
     if (counted) glEndQuery(GL_FRAGMENT_SHADER_INVOCATIONS_ARB);
     glFinish();
     round_ms->push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+    round_cpu_ms->push_back(process_cpu_ms() - cpu0);
     GLuint64 fragments = 0;
     if (counted) glGetQueryObjectui64v(q.get(), GL_QUERY_RESULT, &fragments);
     return double(fragments);
@@ -96,13 +106,13 @@ bool measure_fill_rate(const std::string& shader_dir, int width, int height, int
                        std::string* error) {
     const gl::Program program = gl::build_program({shader_dir, "bench_fill", {}}, error);
     if (!program) return false;
+    reset_fragment_state(); // first: rasterizer discard would drop the clear too
     const gl::Texture texture = make_probe_texture();
     const gl::VertexArray vao = gl::make_vertex_array("fill-rate probe");
     const double pixels = double(width) * double(height);
     out->quads = int(std::clamp(std::ceil(kFragmentsPerRound / pixels), 4.0, 100000.0));
 
     const gl::PassState s = fill_state(gl::screen_framebuffer(), width, height);
-    reset_fragment_state(); // first: rasterizer discard would drop the clear too
     clear_target(s);
     gl::apply(s);
     glUseProgram(program.get());
@@ -115,7 +125,7 @@ bool measure_fill_rate(const std::string& shader_dir, int width, int height, int
     out->passed_fraction = out->round_ms.empty() ? passed : std::min(out->passed_fraction, passed);
     glFinish();
     double counted = 0;
-    for (int r = 0; r < rounds; ++r) counted = timed_round(out->quads, &out->round_ms);
+    for (int r = 0; r < rounds; ++r) counted = timed_round(out->quads, &out->round_ms, &out->round_cpu_ms);
     out->fragments_per_round = counted > 0 ? counted : out->quads * pixels;
     glBindVertexArray(0);
     glBindTexture(GL_TEXTURE_2D, 0);

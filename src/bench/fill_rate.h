@@ -29,6 +29,9 @@ struct FillRate {
     double passed_fraction = 0;
     int quads = 0;                   // per round
     std::vector<double> round_ms;    // every round, in order
+    // The process's CPU time in each round (every llvmpipe thread's): what
+    // the machine's other load does not stretch.
+    std::vector<double> round_cpu_ms;
 };
 
 // The state the probe's quads draw with into framebuffer `fbo`: the fur's.

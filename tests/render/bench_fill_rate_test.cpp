@@ -38,6 +38,7 @@ void leave_hostile_state() {
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glEnable(GL_RASTERIZER_DISCARD);
     glDepthRange(0.0, 0.0);
+    glActiveTexture(GL_TEXTURE5);
 }
 
 } // namespace
@@ -57,6 +58,8 @@ TEST(BenchFillRate, EveryFragmentPassesAndIsCountedWhateverTheFramesLeft) {
     EXPECT_GE(f.fragments_per_round, pixels);
     EXPECT_LE(f.fragments_per_round, 1.25 * pixels);
     ASSERT_EQ(f.round_ms.size(), 1u);
+    ASSERT_EQ(f.round_cpu_ms.size(), 1u);
+    EXPECT_GT(f.round_cpu_ms[0], 0);
     EXPECT_GT(f.fragments_per_second, 0);
 }
 
@@ -83,6 +86,10 @@ TEST(BenchFillRate, DrawsWithTheFursStateAndGlDefaultsElsewhere) {
     for (GLenum cap : {GL_STENCIL_TEST, GL_SCISSOR_TEST, GL_RASTERIZER_DISCARD, GL_CULL_FACE, GL_FRAMEBUFFER_SRGB,
                        GL_SAMPLE_ALPHA_TO_COVERAGE})
         EXPECT_FALSE(glIsEnabled(cap)) << std::hex << cap;
+    glGetIntegerv(GL_ACTIVE_TEXTURE, v);
+    EXPECT_EQ(v[0], GL_TEXTURE0);
+    glGetIntegerv(GL_SAMPLER_BINDING, v);
+    EXPECT_EQ(v[0], 0);
     glGetIntegerv(GL_VIEWPORT, v);
     EXPECT_EQ(v[2], kWidth);
     EXPECT_EQ(v[3], kHeight);
