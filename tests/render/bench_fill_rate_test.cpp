@@ -41,15 +41,22 @@ void leave_hostile_state() {
     glActiveTexture(GL_TEXTURE5);
 }
 
+// One round of the probe measured after leave_hostile_state().
+class BenchFillRate : public ::testing::Test {
+protected:
+    void SetUp() override {
+        ASSERT_TRUE(harness_.ok()) << harness_.error();
+        leave_hostile_state();
+        std::string error;
+        ASSERT_TRUE(measure_fill_rate(shader_dir(), kWidth, kHeight, 1, &f, &error)) << error;
+    }
+    RenderHarness harness_{kWidth, kHeight};
+    FillRate f;
+};
+
 } // namespace
 
-TEST(BenchFillRate, EveryFragmentPassesAndIsCountedWhateverTheFramesLeft) {
-    RenderHarness h(kWidth, kHeight);
-    ASSERT_TRUE(h.ok()) << h.error();
-    leave_hostile_state();
-    FillRate f;
-    std::string error;
-    ASSERT_TRUE(measure_fill_rate(shader_dir(), kWidth, kHeight, 1, &f, &error)) << error;
+TEST_F(BenchFillRate, EveryFragmentPassesAndIsCountedWhateverTheFramesLeft) {
     EXPECT_EQ(glGetError(), GLenum(GL_NO_ERROR));
     EXPECT_EQ(f.passed_fraction, 1.0) << "of the check quad's fragments passed the depth test";
     // Every pixel of every quad shaded; llvmpipe counts whole 4x4 blocks, so
@@ -63,13 +70,7 @@ TEST(BenchFillRate, EveryFragmentPassesAndIsCountedWhateverTheFramesLeft) {
     EXPECT_GT(f.fragments_per_second, 0);
 }
 
-TEST(BenchFillRate, DrawsWithTheFursStateAndGlDefaultsElsewhere) {
-    RenderHarness h(kWidth, kHeight);
-    ASSERT_TRUE(h.ok()) << h.error();
-    leave_hostile_state();
-    FillRate f;
-    std::string error;
-    ASSERT_TRUE(measure_fill_rate(shader_dir(), kWidth, kHeight, 1, &f, &error)) << error;
+TEST_F(BenchFillRate, DrawsWithTheFursStateAndGlDefaultsElsewhere) {
     GLint v[4] = {0, 0, 0, 0};
     glGetIntegerv(GL_DEPTH_FUNC, v);
     EXPECT_EQ(v[0], GL_LEQUAL);
@@ -95,7 +96,7 @@ TEST(BenchFillRate, DrawsWithTheFursStateAndGlDefaultsElsewhere) {
     EXPECT_EQ(v[3], kHeight);
 }
 
-TEST(BenchFillRate, FillStateIsTheFursBlendAndDepth) {
+TEST(BenchFillState, IsTheFursBlendAndDepth) {
     const gl::PassState s = fill_state(7, kWidth, kHeight);
     EXPECT_EQ(s.framebuffer, 7u);
     EXPECT_EQ(s.viewport[2], kWidth);
