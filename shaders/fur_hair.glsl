@@ -39,7 +39,12 @@ float hair_coverage(vec4 hair, float h) {
 
 // A shell's opacity: the coverage matched to the reference shell count
 // (exponent: reference shells / shells), times its fade-in when partial.
+// FUR_FULL_COUNT: drawn at the reference count (exponent 1), where the
+// matching 1 - (1 - a)^1 is a itself: no log2 and exp2 (render/fur_march.h).
 float hair_alpha(vec4 hair, float h, float exponent, float fade) {
-    float a = hair_coverage(hair, h);
-    return (1.0 - exp2(exponent * log2(1.0 - min(a, 0.999)))) * fade;
+    float a = min(hair_coverage(hair, h), 0.999);
+#ifndef FUR_FULL_COUNT
+    a = 1.0 - exp2(exponent * log2(1.0 - a));
+#endif
+    return a * fade;
 }

@@ -26,24 +26,29 @@ public:
     // sample as a shell fragment is lit instead of once per pixel,
     // fur.march_pixel_* what else is done once per pixel,
     // fur.march_screen_lod where the hair's mip level comes from, and
-    // fur.march_skips adds the program for frames without a beat.
+    // fur.march_skips adds the programs for frames without a beat and for
+    // tribbles drawn at the reference shell count.
     bool init(const std::string& shader_dir, std::vector<std::string> defines, const FurTunables& fur,
               std::string* error);
-    explicit operator bool() const { return bool(program_); }
+    explicit operator bool() const { return bool(programs_[0][0]); }
     // Every program draw() may use, for their uniforms (null: not built).
-    std::array<const gl::Program*, 2> programs() const { return {&program_, still_ ? &still_ : nullptr}; }
+    std::array<const gl::Program*, 4> programs() const;
     // `tribbles`: one record a tribble in draw order, its bend_height.w the
-    // shell count; `beat`: the frame's (0: no tremble, no stretch).
+    // shell count, its alpha.x the opacity exponent (1: the reference
+    // count); `beat`: the frame's (0: no tremble, no stretch).
     // `scene_depth`: the depth to test against, in `state`'s pixels.
     // `hair_layout`: the shells' texture.
     void draw(const std::vector<FurInstanceRecord>& tribbles, float beat, const gl::PassState& state,
               GLuint hair_layout, GLuint scene_depth, RenderCounters* counters);
 
 private:
-    gl::Program program_;
-    // Without the tremble and the hairs' stretch (FUR_STILL): a frame whose
-    // beat is 0 has neither (llvmpipe runs both sides of a branch).
-    gl::Program still_;
+    // [still][full]: with fur.march_skips, [1][*] without the tremble and
+    // the hairs' stretch (FUR_STILL: a frame whose beat is 0 has neither)
+    // and [*][1] without the opacity's count matching (FUR_FULL_COUNT: a
+    // tribble at the reference count, exponent 1, needs none; its own run
+    // of the back-to-front order). llvmpipe runs both sides of a branch,
+    // so these are compiled out rather than branched over.
+    gl::Program programs_[2][2];
     gl::VertexArray vao_;
     gl::Buffer instances_;
 };

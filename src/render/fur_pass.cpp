@@ -285,9 +285,9 @@ void FurPass::set_hair_lod_bias(float scale) {
     const float bias = scale < 1 ? desc_.tunables.scale_sharpen * std::log2(scale) : 0.0f;
     if (bias == hair_lod_bias_) return;
     hair_lod_bias_ = bias;
-    const auto march = march_.programs();
-    const gl::Program* lit[] = {&program_, fins_ ? &fins_.program() : nullptr, march_ ? march[0] : nullptr,
-                                march_ ? march[1] : nullptr};
+    std::vector<const gl::Program*> lit = {&program_, fins_ ? &fins_.program() : nullptr};
+    if (march_)
+        for (const gl::Program* p : march_.programs()) lit.push_back(p);
     for (const gl::Program* p : lit) {
         if (!p) continue;
         glUseProgram(p->get());
