@@ -11,6 +11,7 @@
 // 27.4 dB.
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -144,7 +145,8 @@ TEST(FurMarch, MarchesIntoTheReducedTarget) {
 // The variants no preset draws today still build: lit per sample or per
 // pixel, with the benchmark's shadow term, the marched self-shadow
 // (reference), every shading term, without shadows, with each of the
-// per-pixel savings, off the beat and without the skips.
+// per-pixel savings, off the beat, at the reference count and without the
+// skips.
 TEST(FurMarch, EveryVariantCompiles) {
     RenderHarness h(16, 16); // for its GL context
     ASSERT_TRUE(h.ok()) << h.error();
@@ -153,7 +155,8 @@ TEST(FurMarch, EveryVariantCompiles) {
     for (const char* exact : {"FUR_MARCH_EXACT 1", ""})
         for (const char* extra : {"OUTPUT_SHADOW_TERM 1", "FUR_SELF_SHADOW 8", "FUR_SELF_SHADOW 1", "SHADOW_PCF 0",
                                   "FUR_MARCH_PIXEL_LIGHT 1", "FUR_MARCH_PIXEL_TREMBLE 1", "FUR_MARCH_SCREEN_LOD 1",
-                                  "FUR_STILL 1", "FUR_MARCH_NO_SKIPS 1", "FUR_MARCH_FAST_TREMBLE 1"}) {
+                                  "FUR_STILL 1", "FUR_MARCH_NO_SKIPS 1", "FUR_MARCH_FAST_TREMBLE 1",
+                                  "FUR_FULL_COUNT 1"}) {
             std::vector<std::string> defines = full;
             if (*exact) defines.push_back(exact);
             if (std::string(extra) == "SHADOW_PCF 0") defines[0] = extra;
@@ -192,9 +195,13 @@ TEST(FurMarch, ScreenLodStaysCloseToPerSampleLod) {
 }
 
 // What fur.march_skips leaves out (the tremble and the hairs' stretch off the
-// beat, the clamp's spheres for a bend inside its reach) changes no pixel: a
-// resting tribble and a bent one, off the beat and on it, drawn with the
-// skips and without are the same image.
+// beat, the clamp's spheres for a bend inside its reach, the count matching
+// at the reference count) changes no pixel beyond rounding: a resting
+// tribble and a bent one (both at 32 shells, exponent 1), off the beat and
+// on it, drawn with the skips and without are the same image but for a few
+// channels one step apart (5, 2, 2, 0 of 307200: 1 - exp2(log2(1 - a)) is a
+// only to float rounding). With the full-count opacity 3% off: 33000 to
+// 42000 channels differ.
 TEST(FurMarch, SkipsChangeNoPixel) {
     for (auto scene : {resting_scene, close_scene}) {
         for (float beat : {0.0f, 0.6f}) {
@@ -208,13 +215,17 @@ TEST(FurMarch, SkipsChangeNoPixel) {
             const Image skips = h.render(v);
             const PixelMask fur = dilate(PixelMask{kWidth, kHeight, h.coverage()}, 2);
             const Image all = RenderHarness(kWidth, kHeight, {"fur.march=1", "fur.march_skips=0"}).render(v);
-            int differ = 0;
-            for (std::size_t i = 0; i < all.rgba.size(); ++i) differ += all.rgba[i] != skips.rgba[i];
+            int differ = 0, most = 0;
+            for (std::size_t i = 0; i < all.rgba.size(); ++i) {
+                differ += all.rgba[i] != skips.rgba[i];
+                most = std::max(most, std::abs(int(all.rgba[i]) - int(skips.rgba[i])));
+            }
             const RegionError e = frame_error(all, skips, fur, none()).fur;
             std::printf("%s, beat %.1f: %d of %zu channels differ, fur SSIM %.5f, PSNR %.1f dB\n",
                         resting ? "resting" : "bent", beat, differ, all.rgba.size(), e.ssim, e.psnr);
             EXPECT_GT(fur.count(), 4000); // there is fur to compare
-            EXPECT_EQ(differ, 0) << (resting ? "resting" : "bent") << ", beat " << beat;
+            EXPECT_LE(most, 1) << (resting ? "resting" : "bent") << ", beat " << beat;
+            EXPECT_LE(differ, 20) << (resting ? "resting" : "bent") << ", beat " << beat;
         }
     }
 }
