@@ -90,17 +90,24 @@ int add_row(const std::string& sets, const std::string& quality, const std::stri
 }
 
 void print_table(const std::vector<std::unique_ptr<Row>>& rows) {
-    std::printf("%-40s %9s %9s %9s %9s %10s %8s %s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "frags_M", "psnr_min",
-                "fur_ssim_min/mean", "shadow_ssim_mean");
+    std::printf("%-40s %9s %9s %9s %9s %7s %10s %8s %s %s\n", "row", "cpu_ms", "shadow", "opaque", "fur", "fur_x", "frags_M",
+                "psnr_min", "fur_ssim_min/mean", "shadow_ssim_mean");
     for (auto& r : rows) {
         double frag = 0, pmin = 1e9, fmin = 1, fmean = 0, smean = 0;
         for (double x : r->shadow_ssim) smean += x / r->shadow_ssim.size();
         for (double x : r->fur_ssim) fmin = std::min(fmin, x), fmean += x / r->fur_ssim.size();
         for (double x : r->fragments) frag += x / r->fragments.size();
         for (double x : r->psnr) pmin = std::min(pmin, x);
-        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %10.2f %8.1f %.4f/%.4f %.4f\n", r->sets.empty() ? "(preset)" : r->sets.c_str(),
-                    summarize(r->cpu).median, summarize(r->shadow).median, summarize(r->opaque).median,
-                    summarize(r->fur).median, frag * 1e-6, pmin, fmin, fmean, smean);
+        // fur_x: the median of each frame's fur ms over the first row's, the
+        // same frame drawn moments apart (steadier than the medians' ratio
+        // on a loaded machine).
+        std::vector<double> fur_x;
+        for (std::size_t f = 0; f < r->fur.size(); ++f)
+            if (rows[0]->fur[f] > 0) fur_x.push_back(r->fur[f] / rows[0]->fur[f]);
+        std::printf("%-40s %9.1f %9.1f %9.1f %9.1f %7.3f %10.2f %8.1f %.4f/%.4f %.4f\n",
+                    r->sets.empty() ? "(preset)" : r->sets.c_str(), summarize(r->cpu).median, summarize(r->shadow).median,
+                    summarize(r->opaque).median, summarize(r->fur).median, summarize(fur_x).median, frag * 1e-6, pmin, fmin,
+                    fmean, smean);
     }
 }
 
