@@ -62,7 +62,11 @@ struct MeanSample {
 // never meets it: every sphere is the first (radius r), and the steps are
 // skipped. Their count is the tribble's, and llvmpipe skips a loop no lane
 // enters, where an `if` would run under lane masks (FUR_MARCH_NO_SKIPS:
-// always two steps, fur.march_skips=0).
+// always two steps, fur.march_skips=0). p lies on the last sphere, so n is
+// p over its radius, a division and no square root (FUR_MARCH_NORMALIZED_ROOT:
+// normalize(p), fur.march_radius_root=0; the same to rounding).
+float g_crossing_radius; // the last shell_point()'s sphere, for shell_root
+
 bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p, out vec3 n) {
     float k = h * h * u_depth, r = u_core + u_depth * h;
     vec3 bend = v_bend_count.xyz;
@@ -75,12 +79,20 @@ bool shell_point(vec3 o, vec3 d, float h, out float t, out vec3 p, out vec3 n) {
 #endif
     for (int j = 0; j < steps; ++j) {
         if (!sphere_near_hit(oc, d, radius, t)) return false;
-        n = normalize(oc + t * d);
-        radius = r + k * max(-u_max_inward - dot(bend, n), 0.0);
+        vec3 m = normalize(oc + t * d);
+#ifdef FUR_MARCH_NORMALIZED_ROOT
+        n = m; // a lane whose next sphere misses keeps it
+#endif
+        radius = r + k * max(-u_max_inward - dot(bend, m), 0.0);
     }
     if (!sphere_near_hit(oc, d, radius, t)) return false;
     p = oc + t * d;
+#ifdef FUR_MARCH_NORMALIZED_ROOT
     n = normalize(p);
+#else
+    n = p * (1.0 / radius);
+    g_crossing_radius = radius;
+#endif
     return true;
 }
 
@@ -103,17 +115,25 @@ vec3 tremble_at(vec3 n) {
 #endif
 }
 
-// The root direction n under crossing point p of height h, one fixed-point
-// step back along `tremble`, and its bend b there: fur_bend(n) with the
-// tremble from the point above, the same to first order. FUR_STILL: p's
-// own direction, worked out again from p (not shell_point's n) so that
+// The root direction n under crossing point p of height h (n in: the
+// crossing's, shell_point's), one fixed-point step back along `tremble`,
+// and its bend b there: fur_bend(n) with the tremble from the point above,
+// the same to first order. The tremble is tangential, so the slid point
+// lies sqrt(radius^2 + |slide|^2) from the centre: without a tremble
+// (FUR_STILL) the crossing's own n. FUR_MARCH_NORMALIZED_ROOT: normalized,
+// and FUR_STILL works n out from p again (not shell_point's n) so that
 // lanes which left the loop hold what they hold with the tremble, for the
-// quad's screen derivatives (FUR_MARCH_SCREEN_LOD): the same image.
-void shell_root(vec3 p, float h, vec3 tremble, out vec3 n, out vec3 b) {
-#ifndef FUR_STILL
+// quad's screen derivatives (FUR_MARCH_SCREEN_LOD): the same image. With
+// the radius the two programs differ at beat 0 in about 77 of 307200
+// channels, by up to 3 steps (tests/render/fur_march_test.cpp).
+void shell_root(vec3 p, float h, vec3 tremble, inout vec3 n, out vec3 b) {
+#if defined(FUR_MARCH_NORMALIZED_ROOT) && !defined(FUR_STILL)
     n = normalize(p - tremble * (h * h * u_depth));
-#else
+#elif defined(FUR_MARCH_NORMALIZED_ROOT)
     n = normalize(p);
+#elif !defined(FUR_STILL)
+    vec3 slide = tremble * (h * h * u_depth);
+    n = (p - slide) * (1.0 / sqrt(g_crossing_radius * g_crossing_radius + dot(slide, slide)));
 #endif
     b = v_bend_count.xyz + tremble;
     b += n * max(-u_max_inward - dot(b, n), 0.0);

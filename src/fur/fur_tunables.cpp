@@ -111,6 +111,11 @@ TunableTable<FurTunables> fur_tunable_table() {
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
+        // The same direction to rounding, without normalize()'s square root
+        // (docs/fur.md, Ray march): 720p high's fur pass ~3.5% cheaper, fur
+        // SSIM against the reference unchanged to 4 digits.
+        {&T::march_radius_root,    "fur.march_radius_root",  0,   1,   {1,    1,    1},
+         "with fur.march: each crossing's direction as its point over its sphere's radius, and the root's from the tremble's tangential slide (0: normalize() each)"},
         // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
         // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
         {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},

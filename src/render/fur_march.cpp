@@ -18,6 +18,7 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     if (fur.march_fast_tremble) defines.push_back("FUR_MARCH_FAST_TREMBLE 1");
     if (!fur.march_skips) defines.push_back("FUR_MARCH_NO_SKIPS 1");
     if (fur.march == 1 && fur.march_screen_lod) defines.push_back("FUR_MARCH_SCREEN_LOD 1");
+    if (!fur.march_radius_root) defines.push_back("FUR_MARCH_NORMALIZED_ROOT 1");
     const int variants = fur.march_skips ? 2 : 1;
     for (int still = 0; still < variants; ++still)
         for (int full = 0; full < variants; ++full) {
