@@ -101,11 +101,12 @@ TunableTable<FurTunables> fur_tunable_table() {
         {&T::march_fast_tremble,   "fur.march_fast_tremble", 0,   1,   {1,    1,    0},
          "with fur.march: the beat's tremble with sines in turns (a parabola, within 0.0011) and no cross products (0: sin and cos, as the shells)"},
         // Exact (docs/fur.md, Ray march): off the beat (every --no-music
-        // frame) a program without the tremble and the hairs' stretch, and
-        // one sphere a crossing for a tribble whose bend never meets the
-        // inward clamp. 0 is the tests' and the probe's yardstick.
+        // frame) a program without the tremble and the hairs' stretch, one
+        // sphere a crossing for a tribble whose bend never meets the inward
+        // clamp, and no count matching for a tribble at the reference count
+        // (to float rounding). 0 is the tests' and the probe's yardstick.
         {&T::march_skips,          "fur.march_skips",        0,   1,   {1,    1,    1},
-         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend); 0 computes it all, the same image"},
+         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend, the count matching at the reference count); 0 computes it all, the same image"},
         // The hair's mip level from the quad's screen derivatives of the
         // layout coordinate (docs/fur.md, Ray march): 720p high's fur pass
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
