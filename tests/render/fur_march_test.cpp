@@ -199,10 +199,11 @@ TEST(FurMarch, ScreenLodStaysCloseToPerSampleLod) {
 // at the reference count) changes no pixel beyond rounding: a resting
 // tribble and a bent one (both at 32 shells, exponent 1), off the beat and
 // on it, drawn with the skips and without are the same image but for a few
-// channels one step apart (5, 2, 2, 0 of 307200: 1 - exp2(log2(1 - a)) is a
+// channels one step apart (5, 2, 2, 3 of 307200: 1 - exp2(log2(1 - a)) is a
 // only to float rounding). With the full-count opacity 3% off: 33000 to
-// 42000 channels differ. With the normalized root (fur.march_radius_root=0):
-// with the radius the two programs differ in 77 channels off the beat.
+// 42000 channels differ. Drawn with fur.march_radius_root=0: with the
+// radius root the still and tremble programs differ off the beat in 77
+// channels by up to 3 steps (RadiusRootIsTheNormalizedOne bounds that).
 TEST(FurMarch, SkipsChangeNoPixel) {
     const char* normalized = "fur.march_radius_root=0";
     for (auto scene : {resting_scene, close_scene}) {
