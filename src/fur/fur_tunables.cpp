@@ -101,16 +101,22 @@ TunableTable<FurTunables> fur_tunable_table() {
         {&T::march_fast_tremble,   "fur.march_fast_tremble", 0,   1,   {1,    1,    0},
          "with fur.march: the beat's tremble with sines in turns (a parabola, within 0.0011) and no cross products (0: sin and cos, as the shells)"},
         // Exact (docs/fur.md, Ray march): off the beat (every --no-music
-        // frame) a program without the tremble and the hairs' stretch, and
-        // one sphere a crossing for a tribble whose bend never meets the
-        // inward clamp. 0 is the tests' and the probe's yardstick.
+        // frame) a program without the tremble and the hairs' stretch, one
+        // sphere a crossing for a tribble whose bend never meets the inward
+        // clamp, and no count matching for a tribble at the reference count
+        // (to float rounding). 0 is the tests' and the probe's yardstick.
         {&T::march_skips,          "fur.march_skips",        0,   1,   {1,    1,    1},
-         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend); 0 computes it all, the same image"},
+         "with fur.march: skip what a frame or a tribble does not need (the tremble and stretch off the beat, the inward clamp's spheres for a short bend, the count matching at the reference count); 0 computes it all, the same image"},
         // The hair's mip level from the quad's screen derivatives of the
         // layout coordinate (docs/fur.md, Ray march): 720p high's fur pass
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
+        // The same direction to rounding, without normalize()'s square root
+        // (docs/fur.md, Ray march): 720p high's fur pass ~3.5% cheaper, fur
+        // SSIM against the reference unchanged to 4 digits.
+        {&T::march_radius_root,    "fur.march_radius_root",  0,   1,   {1,    1,    1},
+         "with fur.march: each crossing's direction as its point over its sphere's radius, and the root's from the tremble's tangential slide (0: normalize() each)"},
         // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
         // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
         {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},
