@@ -40,9 +40,6 @@ flat in vec3 v_color;
 flat in float v_exponent;
 in vec3 v_world;
 out vec4 o_color;
-#ifdef FUR_MARCH_HEAD_ON_SHELLS
-#include "fur_march_head_on.glsl"
-#endif
 
 const float kOpaque = 0.998; // past this the shells further in change nothing visible
 
@@ -164,11 +161,7 @@ void main() {
     // The scene's surface under this pixel, in model units along the ray.
     float scene = view_distance(texelFetch(u_scene_depth, ivec2(gl_FragCoord.xy), 0).r) / (dot(ray, forward) * radius);
     float lod_scale = exp2(u_hair_lod_bias);
-    float count = v_bend_count.w, exponent = v_exponent;
-#ifdef FUR_MARCH_HEAD_ON_SHELLS
-    count = head_on_count(o, d, d_x, d_y, v_bend_count.xyz, count);
-    exponent *= v_bend_count.w / count; // reference shells / this pixel's
-#endif
+    float count = v_bend_count.w;
     int shells = int(count + 0.999); // shell_instances()
     vec3 tremble; // FUR_MARCH_PIXEL_TREMBLE: the outermost crossing's for every sample
     {
@@ -206,7 +199,7 @@ void main() {
 #endif
         vec4 hair = textureGrad(u_hair, uvw, duv_x * lod_scale, duv_y * lod_scale);
         float fade = i == shells - 1 ? clamp(count - float(shells - 1), 0.0, 1.0) : 1.0; // shell_fade()
-        float a = hair_alpha(hair, h, exponent, fade);
+        float a = hair_alpha(hair, h, v_exponent, fade);
 #ifdef FUR_MARCH_PIXEL_LIGHT
         float w = (a < 1.0 / 255.0 ? 0.0 : a) * (1.0 - sum.a); // as the shells discard
         sum.a += w;

@@ -111,13 +111,6 @@ TunableTable<FurTunables> fur_tunable_table() {
         // ~6% cheaper for 0.0005 of fur-region SSIM against the reference.
         {&T::march_screen_lod,     "fur.march_screen_lod",   0,   1,   {1,    1,    1},
          "with fur.march=1: the hair's mip level from the screen derivatives of each shell's crossings, as a shell fragment's (0: worked out per sample from the ray's)"},
-        // Measured, not kept in a preset (docs/fur.md, Ray march): on the
-        // yardstick frames it buys time at less error than a uniform cut of
-        // fur.shells, but not within high's budget against the reference.
-        {&T::march_head_on_shells, "fur.march_head_on_shells", 0.1, 1, {1,    1,    1},
-         "with fur.march=1: the share of a coat's shells a pixel keeps where its ray runs along the hair, rising to all of them across it (1: every pixel all, the same image)"},
-        {&T::march_head_on_min_shells, "fur.march_head_on_min_shells", 1, 128, {20, 20, 20},
-         "with fur.march_head_on_shells < 1: the fewest shells it leaves a pixel (never more than the tribble's own)"},
         // Exact (docs/fur.md, Fur at reduced resolution): on llvmpipe reading
         // OSMesa's depth back costs a copy, a blit of it a full-screen draw.
         {&T::scale_read_back,      "fur.scale_read_back",    0,   1,   {1,    1,    1},

@@ -37,8 +37,6 @@ struct FurTunables {
     bool march_fast_tremble = true;   // fur.march_fast_tremble: the march's tremble with sines in turns (0: sin, cos)
     bool march_skips = true;          // fur.march_skips: the march skips work a frame or tribble does not need (0: the same image, slower)
     bool march_screen_lod = true;     // fur.march_screen_lod: the march's hair mip level from screen derivatives (0: worked out per sample)
-    float march_head_on_shells = 1;   // fur.march_head_on_shells: the march's share of shells kept where the ray runs along the hair (1: all)
-    int march_head_on_min_shells = 20; // fur.march_head_on_min_shells: the fewest shells fur.march_head_on_shells leaves a pixel
     bool scale_read_back = true;      // fur.scale_read_back: with fur.scale < 1 and the march, a depth that is no texture is read back and reduced on the CPU (0: copied by a blit)
     int scale_tile = 8;               // fur.scale_tile: with fur.scale < 1, composite only tiles this wide that reach coverage (0: every rectangle)
 };

@@ -1,7 +1,5 @@
 #include "render/fur_march.h"
 
-#include <string>
-
 namespace tribbles {
 namespace {
 constexpr GLuint kHairUnit = 0;       // the hair layout, where render/fur_pass.cpp binds it
@@ -17,10 +15,6 @@ bool FurMarch::init(const std::string& shader_dir, std::vector<std::string> defi
     if (fur.march_fast_tremble) defines.push_back("FUR_MARCH_FAST_TREMBLE 1");
     if (!fur.march_skips) defines.push_back("FUR_MARCH_NO_SKIPS 1");
     if (fur.march == 1 && fur.march_screen_lod) defines.push_back("FUR_MARCH_SCREEN_LOD 1");
-    if (fur.march == 1 && fur.march_head_on_shells < 1) {
-        defines.push_back("FUR_MARCH_HEAD_ON_SHELLS " + std::to_string(fur.march_head_on_shells));
-        defines.push_back("FUR_MARCH_HEAD_ON_MIN " + std::to_string(float(fur.march_head_on_min_shells)));
-    }
     program_ = gl::build_program({shader_dir, "fur_march", defines}, error);
     if (!program_) return false;
     if (fur.march_skips) {

@@ -11,7 +11,6 @@
 // 27.4 dB.
 #include <gtest/gtest.h>
 
-#include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <string>
@@ -226,45 +225,4 @@ TEST(FurMarch, FastTrembleStaysOnTheStrands) {
     const RegionError e = against_march_with(close_scene, "fur.march_fast_tremble=0", "fast tremble against sin and cos");
     EXPECT_GE(e.ssim, 0.999); // measured 0.99997 (0.912 with the cosine's quarter turn left out)
     EXPECT_GE(e.psnr, 50.0);  // 70.7 dB (37.0)
-}
-
-// Fewer shells where the ray runs along the hair (fur.march_head_on_shells,
-// off in the presets): at 1 no pixel changes; at 0.5 the coat's silhouette
-// band, where rays cross the hair, keeps its count and so nearly its pixels,
-// while the middle of the disc, seen along the hair, changes. Measured on
-// the resting tribble: band 0.24, middle 0.75 levels of mean difference; the
-// share cut everywhere (the across term dropped): band 0.43, middle 1.02.
-TEST(FurMarch, HeadOnShellsKeepTheCountAcrossTheHair) {
-    RenderHarness bare(kWidth, kHeight, {"fur.march=1", "fur.enabled=0"});
-    ASSERT_TRUE(bare.ok()) << bare.error();
-    const FrameView v = resting_scene(bare);
-    const Image core = bare.render(v);
-    const Image preset = RenderHarness(kWidth, kHeight, {"fur.march=1"}).render(v);
-    const Image one = RenderHarness(kWidth, kHeight, {"fur.march=1", "fur.march_head_on_shells=1"}).render(v);
-    const Image half = RenderHarness(kWidth, kHeight, {"fur.march=1", "fur.march_head_on_shells=0.5"}).render(v);
-    EXPECT_TRUE(one.rgba == preset.rgba);
-    // The fur: where the coat changes the bare frame; its band: fur within
-    // a pixel of no fur; its middle: fur 12 or more pixels in.
-    PixelMask fur{kWidth, kHeight, std::vector<std::uint8_t>(kWidth * kHeight, 0)};
-    for (int i = 0; i < kWidth * kHeight; ++i)
-        for (int c = 0; c < 3; ++c) fur.on[i] |= core.rgba[4 * i + c] != preset.rgba[4 * i + c];
-    PixelMask bare_mask = fur;
-    for (auto& m : bare_mask.on) m = !m;
-    const PixelMask near3 = dilate(bare_mask, 1), near12 = dilate(bare_mask, 12);
-    double band = 0, middle = 0;
-    int band_n = 0, middle_n = 0;
-    for (int i = 0; i < kWidth * kHeight; ++i) {
-        if (!fur.on[i]) continue;
-        double diff = 0;
-        for (int c = 0; c < 3; ++c) diff += std::abs(int(half.rgba[4 * i + c]) - int(preset.rgba[4 * i + c])) / 3.0;
-        if (near3.on[i]) band += diff, ++band_n;
-        else if (!near12.on[i]) middle += diff, ++middle_n;
-    }
-    ASSERT_GT(band_n, 500);
-    ASSERT_GT(middle_n, 2000);
-    band /= band_n, middle /= middle_n;
-    std::printf("head-on shells 0.5: band %.3f (%d px), middle %.3f (%d px) levels of mean difference\n", band,
-                band_n, middle, middle_n);
-    EXPECT_GT(middle, 0.5); // the middle is cut
-    EXPECT_LT(band, 0.33);  // the band keeps its count
 }
