@@ -120,7 +120,10 @@ int BodyPass::draw_depth(const FrameView& view, const gl::PassState& target, con
     // The light's frustum planes: its window holds what the camera sees and
     // its far plane lies behind it, so a body outside cannot shade anything visible.
     const int drawn = gather(view, Frustum::from_matrix(light_view_projection), desc_.cull, culled);
-    if (drawn == 0) return 0;
+    // Under the coat every core lies inside its fur's solid shadow shell, so
+    // seen from the light the shell hides it: its depth would lose the depth
+    // test to the coat's everywhere, and it casts through the coat instead.
+    if (drawn == 0 || desc_.under_coat) return drawn;
     gl::apply(target);
     glUseProgram(depth_program_.get());
     glUniformMatrix4fv(depth_matrix_, 1, GL_FALSE, glm::value_ptr(light_view_projection));

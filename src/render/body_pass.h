@@ -37,7 +37,7 @@ struct BodyPassDesc {
     bool cull = true;                          // cull.enabled
     float radius_scale = 1.0f;                 // drawn radius / physics radius (the fur's core)
     std::vector<std::string> receiver_defines; // shadow_receiver_defines() for the lit program
-    bool under_coat = false; // render.core_coat where the fur's coat shadows every core (render/core_coat.h)
+    bool under_coat = false; // render.core_coat where the fur's coat shadows every core (render/core_coat.h): no direct light, no shadow depth
 };
 
 class BodyPass {
@@ -48,8 +48,9 @@ public:
     // tested and written, back faces culled), which it draws with as it is.
     void draw(const FrameView& view, const gl::PassState& target, RenderCounters* counters);
     // Into the shadow map with the caster state `target` (ShadowPass::caster_state):
-    // depth only, from the light. Returns how many bodies it drew; *culled
-    // gets how many it skipped.
+    // depth only, from the light. Returns how many bodies cast (under the
+    // coat they cast through it and are not drawn); *culled gets how many it
+    // skipped.
     int draw_depth(const FrameView& view, const gl::PassState& target, const glm::mat4& light_view_projection,
                    RenderCounters* counters, int* culled);
 

@@ -157,6 +157,11 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
     // Bound of a furry tribble: core + fur + the longest bend.
     const float bound = desc_.shape.core_fraction + desc_.shape.depth_fraction * (1 + bend_.max_bend);
     const glm::vec3 forward(-view.view[0][2], -view.view[1][2], -view.view[2][2]);
+    // The solid coat without rims: fur.vert keeps only the shell within half
+    // a slab of the coat's height and sends every other shell's vertices
+    // outside the clip volume, so those need not be sent at all (kept with a
+    // margin: the shader's test decides).
+    const bool coat_only = shadow && depth_solid_program_ && !rim_;
 
     // Room for every tribble at the most shells once, so no frame allocates
     // when the camera comes close or the crowd comes into view.
@@ -189,9 +194,10 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
         const float exponent = desc_.reference_shells / v.shells;
         out->shells += shell_instances(v.shells);
         const int n = per_tribble ? 1 : shell_instances(v.shells);
+        const float slab = 1.0f / v.shells, coat = std::floor(desc_.tunables.shadow_solid / slab + 1e-3f) * slab;
         // Consecutive tribbles of one tessellation are one draw.
         if (out->runs.empty() || out->runs.back().level != v.level) out->runs.push_back({v.level, out->count, 0});
-        out->runs.back().count += n;
+        int pushed = 0;
         const glm::quat& q = b.orientation;
         const glm::vec3 color = desc_.tunables.palettes ? coat_color(b.id, b.color) : b.color;
         // Inner to outer; into the shadow map outer to inner, nearest the
@@ -201,10 +207,13 @@ void FurPass::fill_instances(const FrameView& view, const glm::mat4* light_vp, i
             const int s = shadow ? n - 1 - k : k;
             const float height = per_tribble ? v.shells : shell_height(s, v.shells);
             const float fade = per_tribble ? 1.0f : shell_fade(s, v.shells);
+            if (coat_only && std::abs(height - coat) > 0.75f * slab) continue;
+            ++pushed;
             out->data.push_back({glm::vec4(b.position, b.radius), glm::vec4(q.x, q.y, q.z, q.w), glm::vec4(bend, height),
                                  glm::vec4(color, fade), glm::vec4(exponent, 0.0f, 1.0f / v.shells, 0.0f)});
         }
-        out->count += n;
+        out->runs.back().count += pushed;
+        out->count += pushed;
     }
 }
 

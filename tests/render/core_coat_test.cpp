@@ -98,3 +98,15 @@ TEST(CoreCoat, CoresWithoutACoatKeepTheirLight) {
         EXPECT_GT(compare_images(lit, kept, 8).psnr_db, 90.0);
     }
 }
+
+TEST(CoreCoat, BareCoresStillCastTheirShadow) {
+    // Without fur nothing hides a core from the light, so its own depth
+    // must reach the map: under a light from nearly straight above the
+    // walls cast nothing into view, and the floor shows the cores' shadows.
+    const glm::vec3 light = glm::normalize(glm::vec3(0.05f, 1.0f, 0.02f));
+    const Image cast = render_with({"fur.enabled=0"}, light);
+    const Image unshadowed = render_with({"fur.enabled=0", "shadow.enabled=0"}, light);
+    const double psnr = compare_images(cast, unshadowed, 8).psnr_db;
+    std::printf("bare cores, shadows on against off: %.1f dB\n", psnr);
+    EXPECT_LT(psnr, 35.0) << "the cores' shadows are missing";
+}
