@@ -72,17 +72,18 @@ void RunRects::end_band() {
     next_.clear();
 }
 
-void ScreenTiles::rects(std::vector<PixelRect>* rects) {
+void ScreenTiles::rects(std::vector<PixelRect>* rects, bool marked) {
+    const unsigned char wanted = marked ? 1 : 0;
     runs_.begin(rects);
     for (int ty = 0; ty < rows_; ++ty) {
         const int y0 = ty * tile_, y1 = std::min(height_, y0 + tile_);
         for (int tx = 0; tx < columns_;) {
-            if (!marked_[std::size_t(ty * columns_ + tx)]) {
+            if (marked_[std::size_t(ty * columns_ + tx)] != wanted) {
                 ++tx;
                 continue;
             }
             int end = tx;
-            while (end < columns_ && marked_[std::size_t(ty * columns_ + end)]) ++end;
+            while (end < columns_ && marked_[std::size_t(ty * columns_ + end)] == wanted) ++end;
             runs_.add(tx * tile_, std::min(width_, end * tile_), y0, y1);
             tx = end;
         }

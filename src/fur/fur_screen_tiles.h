@@ -45,10 +45,10 @@ public:
     // No tile marked, over a width x height viewport of tile x tile tiles.
     void reset(int width, int height, int tile);
     void mark(const PixelRect& r);
-    // The marked tiles as disjoint rectangles (clipped to the viewport) into
-    // *out: each tile row's runs, a run merged with the same run in the row
-    // above.
-    void rects(std::vector<PixelRect>* out);
+    // The marked tiles (the unmarked ones with marked false) as disjoint
+    // rectangles (clipped to the viewport) into *out: each tile row's runs, a
+    // run merged with the same run in the row above.
+    void rects(std::vector<PixelRect>* out, bool marked = true);
     bool any() const;
 
 private:

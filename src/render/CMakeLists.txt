@@ -10,6 +10,7 @@ add_library(tribbles_render STATIC
   room_mesh.cpp
   room_shadow_reach.cpp
   floor_footprints.cpp
+  floor_shadow_tiles.cpp
   body_pass.cpp
   core_coat.cpp
   fur_pass.cpp

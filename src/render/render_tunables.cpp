@@ -60,6 +60,12 @@ const TunableTable<RenderTunables>& render_tunable_table() {
         // few core pixels where the bend opens the coat), for 6-7 ms of the
         // opaque pass at high and 3 at low (docs/bench.md). The reference
         // casts no solid coat, so there it does nothing.
+        // Exact (outside the tiles the lookup returns full light). High: the
+        // opaque pass 42.8 -> 39.5 ms one-thread on the headless run's first
+        // second; with one tap (low, medium) it saves nothing (docs/bench.md).
+        // The reference keeps the lookup everywhere, as the truth.
+        {&T::floor_shadow_tiles, "render.floor_shadow_tiles", 0, 1, {0, 0, 0},
+         "the floor's shadow lookup only in the screen tiles a caster's floor footprint reaches, the rest drawn without it (set at start-up; exact)"},
         {&T::core_coat,        "render.core_coat",   0, 1, {1, 1, 1},
          "cores inside the fur's solid shadow coat drawn without direct light (set at start-up): their lookup finds the coat"},
         // The reference's 128 faint shells need it: in 8 bits each blend

@@ -1,7 +1,7 @@
 // The renderer's knobs: the shadow map (shadow.*) and what the passes skip
 // or show (cull.enabled, render.cores_first, render.float_color,
 // render.room_shadow_reach, render.core_coat,
-// render.floor_footprints, overlay.*).
+// render.floor_footprints, render.floor_shadow_tiles, overlay.*).
 // Defaults are the `high` preset; the tables beside them name them and give
 // the other presets.
 #pragma once
@@ -27,6 +27,7 @@ struct RenderTunables {
     bool float_color = false;     // render.float_color: compose in float colour (render/float_target.h)
     bool room_shadow_reach = false; // render.room_shadow_reach: room patches no shadow reaches skip the lookup
     bool floor_footprints = false; // render.floor_footprints: the floor's shadow lookup only where a caster's shadow can fall
+    bool floor_shadow_tiles = true; // render.floor_shadow_tiles: the same by screen tiles, the floor's triangles kept
     bool core_coat = true;        // render.core_coat: cores under the fur's solid shadow coat take no direct light
     bool overlay = true;          // overlay.enabled: in a window
     bool overlay_headless = false; // overlay.headless

@@ -28,7 +28,9 @@ bool Renderer::init(const RendererDesc& desc, std::string* error) {
     // The footprints mark the stencil, which the coverage marks and the
     // shadow term's frame need for themselves.
     const bool footprints = desc.render.floor_footprints && desc.shadow.enabled && !desc.mark_coverage && !shadow_term_;
-    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_shadow_reach, footprints}, error))
+    const bool floor_tiles = desc.render.floor_shadow_tiles && desc.shadow.enabled;
+    if (!room_.init({desc.shader_dir, desc.room, receiver, desc.render.room_shadow_reach, footprints, floor_tiles},
+                    error))
         return false;
     FurPassDesc fur;
     fur.shader_dir = desc.shader_dir;

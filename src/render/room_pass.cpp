@@ -90,6 +90,7 @@ bool RoomPass::init(const RoomPassDesc& desc, std::string* error) {
     shadow_reach_ = desc.shadow_reach;
     mesh_ = gl::upload_mesh(room.mesh, "room");
     floor_footprints_ = desc.floor_footprints;
+    floor_tiles_ = desc.floor_tiles && !desc.floor_footprints;
     floor_top_.uv_per_metre = kUvPerMetre;
     floor_top_.min = glm::vec2(INFINITY);
     floor_top_.max = glm::vec2(-INFINITY);
@@ -152,6 +153,10 @@ void RoomPass::draw(const FrameView& view, const ShadowPass& shadow, const Shado
                 draw_floor_by_footprints(b, target, counters);
                 continue;
             }
+            if (floor_tiles_ && m == kFloor && light == kShadowed) {
+                draw_floor_by_tiles(b, view, target, counters);
+                continue;
+            }
             glUseProgram(programs_[m][light].get());
             glMultiDrawElements(GL_TRIANGLES, b.counts.data(), GL_UNSIGNED_INT, b.offsets.data(),
                                 GLsizei(b.counts.size()));
@@ -189,6 +194,25 @@ void RoomPass::draw_floor_by_footprints(const Batch& floor, const gl::PassState&
                         GLsizei(floor.counts.size()));
     counters->draw_calls += 1;
     gl::apply(target);
+}
+
+void RoomPass::draw_floor_by_tiles(const Batch& floor, const FrameView& view, const gl::PassState& target,
+                                   RenderCounters* counters) {
+    floor_footprints(casters_, floor_top_, &footprints_);
+    const int width = target.viewport[2], height = target.viewport[3];
+    mark_floor_shadow_tiles(footprints_, view.projection * view.view, width, height, &tiles_);
+    glEnable(GL_SCISSOR_TEST); // gl::apply turns it off again
+    for (const bool shadowed : {true, false}) {
+        tiles_.rects(&rects_, shadowed);
+        glUseProgram(programs_[kFloor][shadowed ? kShadowed : kUnshadowed].get());
+        for (const PixelRect& r : rects_) {
+            glScissor(target.viewport[0] + r.x0, target.viewport[1] + r.y0, r.x1 - r.x0, r.y1 - r.y0);
+            glMultiDrawElements(GL_TRIANGLES, floor.counts.data(), GL_UNSIGNED_INT, floor.offsets.data(),
+                                GLsizei(floor.counts.size()));
+            counters->draw_calls += 1;
+        }
+    }
+    glDisable(GL_SCISSOR_TEST);
 }
 
 void RoomPass::draw_depth(const gl::PassState& target, const glm::mat4& light_view_projection,

@@ -13,6 +13,7 @@
 #include "gfx/shader.h"
 #include "render/frame_view.h"
 #include "render/floor_footprints.h"
+#include "render/floor_shadow_tiles.h"
 #include "render/render_tunables.h"
 #include "render/room_mesh.h"
 #include "scene/room.h"
@@ -27,6 +28,8 @@ struct RoomPassDesc {
     // render.floor_footprints: the floor's lookup only inside the casters'
     // footprints (render/floor_footprints.h); needs the stencil to itself.
     bool floor_footprints = false;
+    // render.floor_shadow_tiles: the same by screen tiles (render/floor_shadow_tiles.h).
+    bool floor_tiles = false;
 };
 
 class ShadowPass;
@@ -60,6 +63,10 @@ private:
     // The floor's patches toward the light: its footprints with the lookup,
     // marking the stencil, then the rest without it (render.floor_footprints).
     void draw_floor_by_footprints(const Batch& floor, const gl::PassState& target, RenderCounters* counters);
+    // The same by screen tiles, the floor drawn whole under scissors
+    // (render.floor_shadow_tiles).
+    void draw_floor_by_tiles(const Batch& floor, const FrameView& view, const gl::PassState& target,
+                             RenderCounters* counters);
 
     bool shadow_reach_ = true;
     gl::Program programs_[kMaterialCount][kLightCount]; // room.frag, ROOM_FLOOR for the floor
@@ -71,6 +78,9 @@ private:
     gl::Program depth_program_;
     gl::GpuMesh mesh_;
     bool floor_footprints_ = false;
+    bool floor_tiles_ = false;
+    ScreenTiles tiles_;               // reused: where the floor's shadow can fall
+    std::vector<PixelRect> rects_;
     FloorTop floor_top_;
     MeshData footprints_;          // refilled each frame
     gl::GpuMesh footprint_mesh_;

@@ -29,7 +29,8 @@ FrameView crowd(RenderHarness& h, glm::vec3 light) {
 }
 
 Image render_with(const char* footprints, glm::vec3 light) {
-    RenderHarness h(kWidth, kHeight, {footprints}, false, false); // the stencil to the room
+    // The floor's screen tiles off: the lookup everywhere unless footprints.
+    RenderHarness h(kWidth, kHeight, {footprints, "render.floor_shadow_tiles=0"}, false, false); // the stencil to the room
     EXPECT_TRUE(h.ok()) << h.error();
     return h.ok() ? h.render(crowd(h, light)) : Image{};
 }
