@@ -149,6 +149,8 @@ std::vector<BenchRowSpec> bench_row_specs() {
          "walls shaded before the cores hide them"},
         {"high, cores lit", RowGroup::Saving, Q::High, [](T& t) { t.render.core_coat = false; },
          "cores under the fur's solid shadow coat shaded with their lookup and direct light (no render.core_coat)"},
+        {"high, floor lookup everywhere", RowGroup::Saving, Q::High, [](T& t) { t.render.floor_shadow_tiles = false; },
+         "the floor's shadow lookup in every pixel, not only in the screen tiles a footprint reaches (no render.floor_shadow_tiles)"},
         {"high, floor footprints", RowGroup::Saving, Q::High, [](T& t) { t.render.floor_footprints = true; },
          "the floor's shadow lookup only inside the casters' footprints (a saving not taken)"},
         {"high, room shadow reach", RowGroup::Saving, Q::High, [](T& t) { t.render.room_shadow_reach = true; },
