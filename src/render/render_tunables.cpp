@@ -56,16 +56,16 @@ const TunableTable<RenderTunables>& render_tunable_table() {
         // 0.7-2.5 ms more; with one tap (low, medium) it never pays (docs/bench.md).
         {&T::floor_footprints, "render.floor_footprints", 0, 1, {0, 0, 0},
          "the floor's shadow lookup only inside the casters' footprints, the rest skipped by the stencil (set at start-up; within rounding)"},
+        // Exact (outside the tiles the lookup returns full light). High: the
+        // opaque pass 42.8 -> 39.5 ms one-thread on the headless run's first
+        // second, 47 -> 40 over the flight; with one tap (low, medium) it saves nothing (docs/bench.md).
+        // The reference keeps the lookup everywhere, as the truth.
+        {&T::floor_shadow_tiles, "render.floor_shadow_tiles", 0, 1, {0, 0, 0},
+         "the floor's shadow lookup only in the screen tiles a caster's floor footprint reaches, the rest drawn without it (set at start-up; exact)"},
         // Identical frames at high on the 720p flight, 85-90 dB at low (a
         // few core pixels where the bend opens the coat), for 6-7 ms of the
         // opaque pass at high and 3 at low (docs/bench.md). The reference
         // casts no solid coat, so there it does nothing.
-        // Exact (outside the tiles the lookup returns full light). High: the
-        // opaque pass 42.8 -> 39.5 ms one-thread on the headless run's first
-        // second; with one tap (low, medium) it saves nothing (docs/bench.md).
-        // The reference keeps the lookup everywhere, as the truth.
-        {&T::floor_shadow_tiles, "render.floor_shadow_tiles", 0, 1, {0, 0, 0},
-         "the floor's shadow lookup only in the screen tiles a caster's floor footprint reaches, the rest drawn without it (set at start-up; exact)"},
         {&T::core_coat,        "render.core_coat",   0, 1, {1, 1, 1},
          "cores inside the fur's solid shadow coat drawn without direct light (set at start-up): their lookup finds the coat"},
         // The reference's 128 faint shells need it: in 8 bits each blend
