@@ -237,8 +237,9 @@ add_executable(render_tests render/render_harness.cpp render/fur_render_test.cpp
   render/fur_self_shadow_test.cpp render/fur_vertex_light_test.cpp render/fur_maths_test.cpp
   render/fur_shadow_caster_test.cpp
   render/transform_feedback.cpp render/core_mesh_lod_test.cpp render/fur_march_test.cpp render/room_shadow_reach_test.cpp
+  render/floor_shadow_tiles_test.cpp
   render/core_coat_test.cpp
-  render/floor_footprints_test.cpp render/floor_shadow_tiles_test.cpp render/render_tests_main.cpp)
+  render/floor_footprints_test.cpp render/render_tests_main.cpp)
 target_link_libraries(render_tests PRIVATE tribbles_app tribbles_bench GTest::gtest)
 target_compile_definitions(render_tests PRIVATE TRIBBLES_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 gtest_discover_tests(render_tests PROPERTIES LABELS render WORKING_DIRECTORY ${TEST_OUT}/golden DISCOVERY_TIMEOUT 60)
