@@ -1,6 +1,7 @@
 #include "render/floor_footprints.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include <glm/geometric.hpp>
@@ -8,7 +9,21 @@
 namespace tribbles {
 namespace {
 
-using Polygon = std::vector<glm::vec2>; // x, z
+// A polygon in x, z with room for a caster's 8 points, their hull's 16
+// slots of scratch and a point more from each of the 4 clips: footprints
+// are made for every caster every frame, so they stay off the heap.
+struct Polygon {
+    std::array<glm::vec2, 24> points;
+    std::size_t count = 0;
+    std::size_t size() const { return count; }
+    glm::vec2& operator[](std::size_t i) { return points[i]; }
+    const glm::vec2& operator[](std::size_t i) const { return points[i]; }
+    glm::vec2* begin() { return points.data(); }
+    glm::vec2* end() { return points.data() + count; }
+    const glm::vec2* begin() const { return points.data(); }
+    const glm::vec2* end() const { return points.data() + count; }
+    void push_back(const glm::vec2& p) { points[count++] = p; }
+};
 
 float cross(const glm::vec2& o, const glm::vec2& a, const glm::vec2& b) {
     return (a.x - o.x) * (b.y - o.y) - (a.y - o.y) * (b.x - o.x);
@@ -18,13 +33,14 @@ float cross(const glm::vec2& o, const glm::vec2& a, const glm::vec2& b) {
 Polygon convex_hull(Polygon p) {
     std::sort(p.begin(), p.end(),
               [](const glm::vec2& a, const glm::vec2& b) { return a.x < b.x || (a.x == b.x && a.y < b.y); });
-    Polygon h(2 * p.size());
+    Polygon h;
+    h.count = 2 * p.size();
     std::size_t k = 0;
     for (std::size_t i = 0; i < p.size(); h[k++] = p[i++])
         while (k >= 2 && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
     for (std::size_t i = p.size() - 1, t = k + 1; i-- > 0; h[k++] = p[i])
         while (k >= t && cross(h[k - 2], h[k - 1], p[i]) <= 0) --k;
-    h.resize(k > 1 ? k - 1 : k);
+    h.count = k > 1 ? k - 1 : k;
     return h;
 }
 
